@@ -1,0 +1,17 @@
+add_library(wctgv_core
+  analytic/scaling.cpp
+  analytic/wctgv_solution.cpp
+)
+target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
+
+# The subcommands, as a library so that tests drive them without a process.
+add_library(wctgv_cli
+  cli/common.cpp
+  cli/solution.cpp
+)
+target_link_libraries(wctgv_cli PUBLIC wctgv_core CLI11::CLI11)
+
+add_executable(wctgv cli/main.cpp)
+target_link_libraries(wctgv PRIVATE wctgv_cli)

@@ -1,0 +1,13 @@
+// Option parsing shared by the subcommands: values CLI11 cannot check by type alone.
+#pragma once
+
+#include <string>
+
+namespace wctgv::cli {
+
+// "inf" (inviscid) or a number > 0; UsageError naming --reynolds otherwise.
+double parseReynolds(const std::string& text);
+// printf("%.15g"): the precision every CSV the toolkit prints uses.
+std::string formatNumber(double value);
+
+}  // namespace wctgv::cli

@@ -1,0 +1,27 @@
+// The wctgv executable: a thin layer of CLI11 subcommands over the library. main maps the error
+// tree to exit codes so callers can tell what kind of failure happened.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/solution.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"wctgv: cross-verification of mesh and particle solvers on the weakly-compressible "
+               "Taylor-Green vortex (SPHERIC Test 22)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "wctgv 0.1.0");
+  wctgv::cli::setupSolution(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const wctgv::Error& e) {
+    std::cerr << "wctgv: error: " << e.what() << '\n';
+    return e.exitCode();
+  } catch (const std::exception& e) {
+    std::cerr << "wctgv: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

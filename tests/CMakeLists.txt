@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(wctgv_tests
+  analytic/test_solution.cpp
+  analytic/test_identities.cpp
+  analytic/test_scaling.cpp
+  cli/test_solution_command.cpp
+)
+target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
+target_compile_definitions(wctgv_tests PRIVATE WCTGV_EXECUTABLE="$<TARGET_FILE:wctgv>")
+add_dependencies(wctgv_tests wctgv)
+gtest_discover_tests(wctgv_tests DISCOVERY_TIMEOUT 60)
+
+# The executable itself, as a user calls it.
+add_test(NAME cli.solution.centre
+  COMMAND wctgv solution --x 0.5 --y 0.5 --t 0 --mach 0.1 --reynolds 100)
+set_tests_properties(cli.solution.centre PROPERTIES
+  PASS_REGULAR_EXPRESSION "x,y,t,u,v,p,rho,omega\n0.5,0.5,0,[-0-9.e]+,[-0-9.e]+,0.500940789473684,1.00500940789474,")
+add_test(NAME cli.solution.bad_viscous COMMAND wctgv solution --viscous Q)
+set_tests_properties(cli.solution.bad_viscous PROPERTIES WILL_FAIL TRUE)
