@@ -1,6 +1,15 @@
 add_library(wctgv_core
   analytic/scaling.cpp
   analytic/wctgv_solution.cpp
+  core/fs.cpp
+  core/scene.cpp
+  foam/case_writer.cpp
+  foam/dictionary.cpp
+  foam/field_writer.cpp
+  foam/format.cpp
+  foam/mesh.cpp
+  foam/output_file.cpp
+  foam/scene_dict.cpp
 )
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
@@ -9,6 +18,7 @@ target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCAS
 # The subcommands, as a library so that tests drive them without a process.
 add_library(wctgv_cli
   cli/common.cpp
+  cli/init.cpp
   cli/solution.cpp
 )
 target_link_libraries(wctgv_cli PUBLIC wctgv_core CLI11::CLI11)

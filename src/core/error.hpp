@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace wctgv {
 
@@ -33,6 +34,18 @@ class Error : public std::runtime_error {
 class UsageError : public Error {
  public:
   explicit UsageError(const std::string& message) : Error(ExitCode::Usage, message) {}
+};
+
+// One named parameter out of range. `key` is its name in system/wctgvDict, so a reader can point
+// at the entry's line; the message names it as the command-line flag does.
+class InvalidParameter : public UsageError {
+ public:
+  InvalidParameter(std::string key, const std::string& message)
+      : UsageError(message), key_(std::move(key)) {}
+  const std::string& key() const noexcept { return key_; }
+
+ private:
+  std::string key_;
 };
 
 // A file was read but its content is wrong: "FILE:LINE: what was expected, what was found".

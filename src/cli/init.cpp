@@ -1,0 +1,78 @@
+#include "cli/init.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "core/scene.hpp"
+#include "foam/case_writer.hpp"
+
+namespace wctgv::cli {
+
+void setupInit(CLI::App& app) {
+  auto o = std::make_shared<InitOptions>();
+  CLI::App* sub = app.add_subcommand("init", "Write the WC-TGV into a ready-to-run OpenFOAM case");
+  sub->add_option("CASE", o->casePath, "case directory to create")->required();
+  sub->add_option("--cells", o->cells, "N: an N x N periodic mesh")->capture_default_str();
+  sub->add_option("--mach", o->mach, "Mach number U0/c0 in (0, 1)")->capture_default_str();
+  sub->add_option("--reynolds", o->reynolds, "Reynolds number U0 L/nu, or inf")
+      ->capture_default_str();
+  sub->add_option("--init", o->init, "initial state: wc (weakly-compressible) or classic")
+      ->capture_default_str();
+  sub->add_option("--solver", o->solver, "sonicLiquidFoam (viscous form D) or rhoPimpleFoam (N)")
+      ->capture_default_str();
+  sub->add_option("--cell-value", o->cellValue,
+                  "average (exact cell averages) or centre (sampled at cell centres)")
+      ->capture_default_str();
+  sub->add_option("--length", o->length, "L [m]")->capture_default_str();
+  sub->add_option("--velocity", o->velocity, "U0 [m/s]")->capture_default_str();
+  sub->add_option("--density", o->density, "rho0 [kg/m^3]")->capture_default_str();
+  sub->add_option("--p-ref", o->pRef, "p_ref [Pa]: the pressure where rho = rho0")
+      ->capture_default_str();
+  sub->add_option("--end-time", o->endTime, "end time, dimensionless (units of L/U0)")
+      ->capture_default_str();
+  sub->add_option("--write-interval", o->writeInterval, "time between writes, dimensionless")
+      ->capture_default_str();
+  sub->add_option("--courant", o->courant, "acoustic Courant number (c0 + U0) dt/dx")
+      ->capture_default_str();
+  sub->add_option("--format", o->format, "ascii or binary")->capture_default_str();
+  sub->add_flag("--force", o->force, "replace CASE if it exists and is not empty");
+  sub->callback([o]() { runInit(*o, std::cout, std::cerr); });
+}
+
+void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
+  Scene scene;
+  scene.scales.length = o.length;
+  scene.scales.velocity = o.velocity;
+  scene.scales.density = o.density;
+  scene.scales.pRef = o.pRef;
+  scene.scales.mach = o.mach;
+  scene.scales.reynolds = parseReynolds(o.reynolds);
+  scene.solver = parseFoamSolver(o.solver, "--solver");
+  scene.viscousForm = viscousFormOf(scene.solver);
+  scene.initialState = analytic::parseInitialState(o.init.c_str(), "--init");
+  scene.cellValue = parseCellValue(o.cellValue, "--cell-value");
+  scene.format = parseFoamFormat(o.format, "--format");
+  scene.cells = o.cells;
+  scene.endTime = o.endTime;
+  scene.writeInterval = o.writeInterval;
+  scene.courant = o.courant;
+  scene.validate();
+  if (scene.scales.mach > 0.3)
+    err << "wctgv: warning: --mach " << o.mach
+        << " is above 0.3: the expansion in Ma^2 is no longer accurate there\n";
+
+  const auto start = std::chrono::steady_clock::now();
+  foam::writeCase(o.casePath, scene, o.force);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out << "wrote " << o.casePath << ": " << scene.cells << "x" << scene.cells << " cells, "
+      << toString(scene.solver) << ", " << analytic::toString(scene.initialState) << " state, Ma "
+      << formatNumber(scene.scales.mach) << ", Re " << o.reynolds << ", dt "
+      << formatNumber(scene.timeStep()) << " (dimensionless), " << toString(scene.format) << ", "
+      << formatNumber(seconds) << " s\n";
+}
+
+}  // namespace wctgv::cli

@@ -1,0 +1,105 @@
+#include "core/fs.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "core/error.hpp"
+
+namespace wctgv {
+namespace {
+
+std::string uniqueSuffix() {
+  static std::mt19937_64 rng{std::random_device{}()};
+  return std::to_string(::getpid()) + "-" + std::to_string(rng() % 1000000007ULL);
+}
+
+std::string describe(const std::error_code& ec) { return ec.message(); }
+
+}  // namespace
+
+void writeFileAtomic(const fs::path& path, std::string_view data) {
+  const fs::path tmp = path.string() + ".tmp-" + uniqueSuffix();
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError(path.string() + ": cannot write: " + std::strerror(errno));
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw IoError(path.string() + ": write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw IoError(path.string() + ": cannot replace: " + describe(ec));
+  }
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
+  std::string data;
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0) throw IoError(path.string() + ": cannot read");
+  data.resize(static_cast<std::size_t>(size));
+  in.seekg(0);
+  in.read(data.data(), size);
+  if (!in) throw IoError(path.string() + ": read failed");
+  return data;
+}
+
+StagedDirectory::StagedDirectory(const fs::path& destination, bool force)
+    : destination_(fs::absolute(destination).lexically_normal()) {
+  if (destination_.filename().empty()) destination_ = destination_.parent_path();
+  std::error_code ec;
+  if (fs::exists(destination_, ec)) {
+    if (!fs::is_directory(destination_, ec))
+      throw IoError(destination.string() + ": exists and is not a directory");
+    if (!fs::is_empty(destination_, ec) && !force)
+      throw IoError(destination.string() +
+                    ": exists and is not empty; pass --force to replace it");
+  }
+  const fs::path parent = destination_.parent_path();
+  fs::create_directories(parent, ec);
+  if (ec) throw IoError(parent.string() + ": cannot create directory: " + describe(ec));
+  staging_ = parent / ("." + destination_.filename().string() + ".wctgv-" + uniqueSuffix());
+  if (!fs::create_directory(staging_, ec) || ec)
+    throw IoError(parent.string() + ": cannot create a directory there: " +
+                  (ec ? describe(ec) : std::string("it exists")));
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+void StagedDirectory::commit() {
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(destination_, ec)) {
+    old = destination_.parent_path() /
+          ("." + destination_.filename().string() + ".wctgv-old-" + uniqueSuffix());
+    fs::rename(destination_, old, ec);
+    if (ec) throw IoError(destination_.string() + ": cannot move aside: " + describe(ec));
+  }
+  fs::rename(staging_, destination_, ec);
+  if (ec) {
+    std::error_code ignored;
+    if (!old.empty()) fs::rename(old, destination_, ignored);
+    throw IoError(destination_.string() + ": cannot create: " + describe(ec));
+  }
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+}  // namespace wctgv

@@ -1,0 +1,146 @@
+#include "foam/case_writer.hpp"
+
+#include <cstdlib>
+#include <vector>
+
+#include "analytic/wctgv_solution.hpp"
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "foam/field_writer.hpp"
+#include "foam/format.hpp"
+#include "foam/mesh.hpp"
+#include "foam/scene_dict.hpp"
+
+namespace wctgv::foam {
+
+namespace {
+// Reference temperature and heat capacity of rhoPimpleFoam's thermo: the energy equation is
+// solved but, with gamma = 1 and an isothermal start, T stays at T0; the values only set scales.
+constexpr double kReferenceTemperature = 300.0;
+constexpr double kHeatCapacity = 1000.0;
+}  // namespace
+
+std::string templateRoot() {
+  if (const char* dir = std::getenv("WCTGV_FOAMCASE_DIR"); dir && *dir) return dir;
+  return WCTGV_FOAMCASE_DIR;
+}
+
+std::map<std::string, std::string> templateValues(const Scene& scene) {
+  const auto& s = scene.scales;
+  const double psi = s.compressibility();
+  return {
+      {"END_TIME", number(s.toTime(scene.endTime))},
+      {"DELTA_T", number(s.toTime(scene.timeStep()))},
+      {"WRITE_INTERVAL", number(s.toTime(scene.writeInterval))},
+      {"WRITE_FORMAT", toString(scene.format)},
+      {"WRITE_PRECISION", "17"},
+      {"RHO0", number(s.density)},
+      {"P0", number(s.pRef)},
+      {"PSI", number(psi)},
+      {"MU", number(s.dynamicViscosity())},
+      // adiabaticPerfectFluid: rho = rho0 ((p + B)/(p0 + B))^(1/gamma); with gamma = 1 and
+      // B = rho0/psi - p0 it is exactly the linear rho = rho0 + psi (p - p0).
+      {"B", number(s.density / psi - s.pRef)},
+      {"T0", number(kReferenceTemperature)},
+      {"CV", number(kHeatCapacity)},
+  };
+}
+
+void instantiateTemplate(const std::string& templateDir, const std::string& caseDir,
+                         const std::map<std::string, std::string>& values) {
+  std::error_code ec;
+  if (!fs::is_directory(templateDir, ec))
+    throw IoError(templateDir + ": template case not found (set WCTGV_FOAMCASE_DIR)");
+  for (const auto& entry : fs::recursive_directory_iterator(templateDir)) {
+    const fs::path rel = fs::relative(entry.path(), templateDir);
+    const fs::path out = fs::path(caseDir) / rel;
+    if (entry.is_directory()) {
+      fs::create_directories(out);
+      continue;
+    }
+    const std::string text = readFile(entry.path());
+    std::string result;
+    result.reserve(text.size());
+    long line = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\n') ++line;
+      if (text[i] != '@') {
+        result += text[i];
+        continue;
+      }
+      const std::size_t end = text.find('@', i + 1);
+      const std::string name = end == std::string::npos ? "" : text.substr(i + 1, end - i - 1);
+      const auto it = values.find(name);
+      if (it == values.end())
+        throw InputError(entry.path().string(), line,
+                         "placeholder '@" + name + "@' has no value; known: END_TIME, DELTA_T, ...");
+      result += it->second;
+      i = end;
+    }
+    fs::create_directories(out.parent_path());
+    writeFileAtomic(out, result);
+  }
+}
+
+namespace {
+
+std::vector<PatchCondition> periodicBoundary() {
+  std::vector<PatchCondition> b;
+  for (const auto& name : periodicSquarePatches())
+    b.push_back({name, name == "frontAndBack" ? "empty" : "cyclic"});
+  return b;
+}
+
+void writeInitialFields(const std::string& timeDir, const Scene& scene) {
+  const analytic::Solution solution(scene.solutionParameters());
+  const auto& s = scene.scales;
+  const auto n = static_cast<std::size_t>(scene.cells);
+  const double h = scene.cellSize();
+  std::vector<double> centres(n);
+  for (std::size_t i = 0; i < n; ++i) centres[i] = (static_cast<double>(i) + 0.5) * h;
+  const double width = scene.cellValue == CellValue::Average ? h : 0.0;
+
+  const std::size_t count = n * n;
+  std::vector<double> u(count), v(count), p(count);
+  solution.evaluateGrid(0.0, centres.data(), n, centres.data(), n, width, width,
+                        {u.data(), v.data(), p.data(), nullptr, nullptr});
+
+  VolField U{"U", "[0 1 -1 0 0 0 0]", 3, std::vector<double>(3 * count), {}, periodicBoundary()};
+  for (std::size_t c = 0; c < count; ++c) {
+    U.values[3 * c] = s.toVelocity(u[c]);
+    U.values[3 * c + 1] = s.toVelocity(v[c]);
+    U.values[3 * c + 2] = 0.0;
+  }
+  u = {};
+  v = {};
+  writeVolField(timeDir, "0", U, scene.format);
+  U.values = {};
+
+  VolField P{"p", "[1 -1 -2 0 0 0 0]", 1, std::move(p), {}, periodicBoundary()};
+  for (double& x : P.values) x = s.toPressure(x);
+  writeVolField(timeDir, "0", P, scene.format);
+
+  if (scene.solver == FoamSolver::RhoPimpleFoam) {
+    const VolField T{"T", "[0 0 0 1 0 0 0]", 1, {}, {kReferenceTemperature},
+                     periodicBoundary()};
+    writeVolField(timeDir, "0", T, scene.format);
+  }
+}
+
+}  // namespace
+
+void writeCase(const std::string& casePath, const Scene& scene, bool force) {
+  scene.validate();
+  StagedDirectory stage(casePath, force);
+  const std::string dir = stage.path().string();
+  instantiateTemplate(templateRoot() + "/" + toString(scene.solver), dir, templateValues(scene));
+  fs::create_directories(dir + "/constant/polyMesh");
+  fs::create_directories(dir + "/0");
+  writePolyMesh(dir + "/constant/polyMesh", periodicSquare(scene.cells, scene.scales.length),
+                scene.format);
+  writeInitialFields(dir + "/0", scene);
+  writeFileAtomic(sceneDictPath(dir), sceneDictText(scene));
+  stage.commit();
+}
+
+}  // namespace wctgv::foam

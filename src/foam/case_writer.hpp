@@ -1,0 +1,35 @@
+// A complete OpenFOAM case of the WC-TGV from a Scene: the template of foamCase/<solver>/ with
+// the scene's values substituted, the periodic mesh in constant/polyMesh, the initial fields in
+// 0/, and the scene itself in system/wctgvDict. The case is built in a temporary sibling directory
+// and renamed into place, so a failure leaves nothing behind and a user's case is never half
+// replaced.
+//
+// Cell values. A finite-volume solver's unknowns are cell averages, so by default each cell gets
+// the exact average of the analytic field over it (every term of the solution is a product of
+// sines and cosines, whose averages are closed-form: analytic::Harmonics). Sampling at the centre
+// (cellValue centre) differs from it by O(dx^2) and is kept for comparison.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "core/scene.hpp"
+
+namespace wctgv::foam {
+
+// The directory of the template cases: $WCTGV_FOAMCASE_DIR, else the source tree's foamCase/.
+std::string templateRoot();
+
+// The @NAME@ values that the templates of foamCase/ use, all dimensional.
+std::map<std::string, std::string> templateValues(const Scene& scene);
+
+// Copies `templateDir` into `caseDir`, replacing every @NAME@ from `values`; InputError naming the
+// template file and line for a placeholder without a value.
+void instantiateTemplate(const std::string& templateDir, const std::string& caseDir,
+                         const std::map<std::string, std::string>& values);
+
+// Writes the whole case (see above). IoError when `casePath` exists and is not empty and `force`
+// is false, or cannot be written.
+void writeCase(const std::string& casePath, const Scene& scene, bool force);
+
+}  // namespace wctgv::foam

@@ -1,0 +1,95 @@
+#include "foam/scene_dict.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "foam/format.hpp"
+
+namespace wctgv::foam {
+
+std::string sceneDictPath(const std::string& casePath) { return casePath + "/system/wctgvDict"; }
+
+std::string sceneDictText(const Scene& s) {
+  const auto& c = s.scales;
+  std::string t = header("dictionary", "system", "wctgvDict");
+  t += "// The scene of this case, written by `wctgv init`. Every later wctgv step reads it from\n"
+       "// here. Times are dimensionless (units of length/velocity); the OpenFOAM files hold the\n"
+       "// dimensional values derived from it.\n\n";
+  auto line = [&t](const char* key, const std::string& value, const char* comment) {
+    std::string k(key);
+    k.resize(16, ' ');
+    std::string v = value + ";";
+    v.resize(24, ' ');
+    t += k + v + "// " + comment + "\n";
+  };
+  line("length", number(c.length), "L [m], side of the periodic square");
+  line("velocity", number(c.velocity), "U0 [m/s], peak velocity");
+  line("density", number(c.density), "rho0 [kg/m^3]");
+  line("pRef", number(c.pRef), "p_ref [Pa], pressure at rho = rho0");
+  line("mach", number(c.mach), "Ma = U0/c0");
+  line("reynolds", c.isInviscid() ? std::string("inf") : number(c.reynolds),
+       "Re = U0 L/nu, inf: inviscid");
+  line("viscousForm", analytic::toString(s.viscousForm), "D, N or K (shared/wctgv-solution.md)");
+  line("initialState", analytic::toString(s.initialState), "wc or classic");
+  line("cells", std::to_string(s.cells), "N: N x N cells");
+  line("cellValue", toString(s.cellValue), "average or centre");
+  line("solver", toString(s.solver), "OpenFOAM solver of the case");
+  line("format", toString(s.format), "ascii or binary");
+  line("endTime", number(s.endTime), "dimensionless");
+  line("writeInterval", number(s.writeInterval), "dimensionless");
+  line("courant", number(s.courant), "acoustic Courant number (c0 + U0) dt/dx");
+  return t;
+}
+
+Scene sceneFromDict(const Dictionary& d) {
+  d.rejectUnknown({"FoamFile", "length", "velocity", "density", "pRef", "mach", "reynolds",
+                   "viscousForm", "initialState", "cells", "cellValue", "solver", "format",
+                   "endTime", "writeInterval", "courant"});
+  Scene s;
+  auto& c = s.scales;
+  c.length = d.scalar("length");
+  c.velocity = d.scalar("velocity");
+  c.density = d.scalar("density");
+  c.pRef = d.scalar("pRef");
+  c.mach = d.scalar("mach");
+  const auto& re = d.require("reynolds");
+  if (re.value.size() == 1 && re.value[0].kind == Token::Kind::Word && re.value[0].text == "inf")
+    c.reynolds = std::numeric_limits<double>::infinity();
+  else
+    c.reynolds = d.scalar("reynolds");
+  // Choices and ranges: the same checks as for flags, reported at the entry's line.
+  auto entryCheck = [&d](const char* key, auto&& fn) {
+    try {
+      return fn();
+    } catch (const UsageError& e) {
+      throw InputError(where(d, d.require(key)) + e.what());
+    }
+  };
+  s.viscousForm = entryCheck("viscousForm", [&] {
+    return analytic::parseViscousForm(d.word("viscousForm").c_str(), "viscousForm");
+  });
+  s.initialState = entryCheck("initialState", [&] {
+    return analytic::parseInitialState(d.word("initialState").c_str(), "initialState");
+  });
+  const long cells = d.integer("cells");
+  s.cells = static_cast<int>(std::max(-1L, std::min(cells, 1L << 30)));
+  s.cellValue = entryCheck("cellValue", [&] { return parseCellValue(d.word("cellValue"), "cellValue"); });
+  s.solver = entryCheck("solver", [&] { return parseFoamSolver(d.word("solver"), "solver"); });
+  s.format = entryCheck("format", [&] { return parseFoamFormat(d.word("format"), "format"); });
+  s.endTime = d.scalar("endTime");
+  s.writeInterval = d.scalar("writeInterval");
+  s.courant = d.scalar("courant");
+  try {
+    s.validate();
+  } catch (const InvalidParameter& e) {
+    throw InputError(where(d, d.require(e.key())) + e.what());
+  }
+  return s;
+}
+
+Scene readScene(const std::string& casePath) {
+  return sceneFromDict(Dictionary::read(sceneDictPath(casePath)));
+}
+
+}  // namespace wctgv::foam

@@ -1,0 +1,19 @@
+// The Scene on disk: CASE/system/wctgvDict, an OpenFOAM dictionary that OpenFOAM ignores and every
+// step of wctgv reads back. Unknown keys are rejected so that a typo fails loudly.
+#pragma once
+
+#include <string>
+
+#include "core/scene.hpp"
+#include "foam/dictionary.hpp"
+
+namespace wctgv::foam {
+
+std::string sceneDictText(const Scene& scene);
+// InputError naming the file, line and entry on a missing, unknown or malformed entry, and
+// on a value out of range.
+Scene sceneFromDict(const Dictionary& dict);
+Scene readScene(const std::string& casePath);  // CASE/system/wctgvDict
+std::string sceneDictPath(const std::string& casePath);
+
+}  // namespace wctgv::foam
