@@ -5,9 +5,11 @@ add_library(wctgv_core
   core/scene.cpp
   foam/case_writer.cpp
   foam/dictionary.cpp
+  foam/field_reader.cpp
   foam/field_writer.cpp
   foam/format.cpp
   foam/mesh.cpp
+  foam/mesh_geometry.cpp
   foam/output_file.cpp
   foam/scene_dict.cpp
 )

@@ -5,13 +5,24 @@ add_executable(wctgv_tests
   analytic/test_solution.cpp
   analytic/test_identities.cpp
   analytic/test_scaling.cpp
+  cli/test_init_command.cpp
   cli/test_solution_command.cpp
+  foam/test_case_writer.cpp
+  foam/test_dictionary.cpp
+  foam/test_mesh.cpp
+  foam/test_scene_dict.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
 target_compile_definitions(wctgv_tests PRIVATE WCTGV_EXECUTABLE="$<TARGET_FILE:wctgv>")
 add_dependencies(wctgv_tests wctgv)
 gtest_discover_tests(wctgv_tests DISCOVERY_TIMEOUT 60)
+
+# Runs the real OpenFOAM binaries: a separate executable so it can be run alone (ctest -L openfoam).
+add_executable(wctgv_openfoam_tests openfoam/test_openfoam_cases.cpp)
+target_include_directories(wctgv_openfoam_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wctgv_openfoam_tests PRIVATE wctgv_core GTest::gtest_main)
+gtest_discover_tests(wctgv_openfoam_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam TIMEOUT 300)
 
 # The executable itself, as a user calls it.
 add_test(NAME cli.solution.centre

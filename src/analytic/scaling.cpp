@@ -14,7 +14,9 @@ std::string show(double v) {
   return s.str();
 }
 void require(bool ok, const char* key, const char* flag, const char* expected, double value) {
-  if (!ok) throw InvalidParameter(key, std::string(flag) + ": expected " + expected + ", got " + show(value));
+  if (!ok)
+    throw InvalidParameter(key,
+                           std::string(flag) + ": expected " + expected + ", got " + show(value));
 }
 }  // namespace
 

@@ -12,14 +12,19 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kK = 2.0 * kPi;
 
-double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
+double sinc(double z) {
+  return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z;
+}
 
 // c_V of P3 for each viscous form.
 double pressureCoefficient(ViscousForm form) {
   switch (form) {
-    case ViscousForm::D: return kPi / 10.0;
-    case ViscousForm::N: return -kPi / 15.0;
-    case ViscousForm::K: return kPi / 5.0;
+    case ViscousForm::D:
+      return kPi / 10.0;
+    case ViscousForm::N:
+      return -kPi / 15.0;
+    case ViscousForm::K:
+      return kPi / 5.0;
   }
   return 0.0;
 }
@@ -28,9 +33,12 @@ double pressureCoefficient(ViscousForm form) {
 
 const char* toString(ViscousForm form) {
   switch (form) {
-    case ViscousForm::D: return "D";
-    case ViscousForm::N: return "N";
-    case ViscousForm::K: return "K";
+    case ViscousForm::D:
+      return "D";
+    case ViscousForm::N:
+      return "N";
+    case ViscousForm::K:
+      return "K";
   }
   return "?";
 }
@@ -86,7 +94,9 @@ Solution::Solution(const Parameters& parameters) : params_(parameters) {
     throw UsageError("nu = 1/Re: expected a finite value >= 0, got " + std::to_string(params_.nu));
 }
 
-double Solution::decay(double t) const { return std::exp(-8.0 * kPi * kPi * params_.nu * t); }
+double Solution::decay(double t) const {
+  return std::exp(-8.0 * kPi * kPi * params_.nu * t);
+}
 
 Solution::Weights Solution::weights(double t) const {
   const double F = decay(t), F2 = F * F, F3 = F2 * F, F4 = F2 * F2;
@@ -109,7 +119,8 @@ Solution::Weights Solution::weights(double t) const {
 
 PointValues Solution::combine(const Weights& w, const Harmonics& hx, const Harmonics& hy) {
   const double P4 = (31.0 / 6080.0) * (hx.c2 + hy.c2 - hx.c4 - hy.c4) +
-                    (159.0 / 1520.0) * hx.c2 * hy.c2 - (1.0 / 190.0) * (hx.c2 * hy.c4 + hx.c4 * hy.c2);
+                    (159.0 / 1520.0) * hx.c2 * hy.c2 -
+                    (1.0 / 190.0) * (hx.c2 * hy.c4 + hx.c4 * hy.c2);
   PointValues r;
   r.u = w.u0 * hx.s1 * hy.c1 + w.u2 * hx.s2 +
         w.u3 * (97.0 * hx.s1 * hy.c3 - 221.0 * hx.s3 * hy.c1 + 63.0 * hx.s3 * hy.c3);
@@ -117,8 +128,8 @@ PointValues Solution::combine(const Weights& w, const Harmonics& hx, const Harmo
         w.u3 * (221.0 * hx.c1 * hy.s3 - 97.0 * hx.c3 * hy.s1 - 63.0 * hx.c3 * hy.s3);
   r.p = w.pc2 * (hx.c2 + hy.c2) + w.p3 * (hx.c3 * hy.c1 - hx.c1 * hy.c3) + w.p4 * P4;
   r.rho = 1.0 + w.eps * r.p;
-  r.omega = w.w0 * hx.s1 * hy.s1 +
-            w.w3 * (54.0 * hx.s3 * hy.s3 + 10.0 * (hx.s1 * hy.s3 + hx.s3 * hy.s1));
+  r.omega =
+      w.w0 * hx.s1 * hy.s1 + w.w3 * (54.0 * hx.s3 * hy.s3 + 10.0 * (hx.s1 * hy.s3 + hx.s3 * hy.s1));
   return r;
 }
 

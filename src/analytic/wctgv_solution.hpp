@@ -102,9 +102,9 @@ class Solution {
  private:
   // The time-dependent weights of each spatial term at one time.
   struct Weights {
-    double u0, u2, u3;    // on U0, U2/(nu k/2), U3
-    double pc2, p3, p4;   // on (c2X + c2Y), (c3X cY - cX c3Y), P4
-    double w0, w3;        // on sX sY, W3/(7k/3040)
+    double u0, u2, u3;   // on U0, U2/(nu k/2), U3
+    double pc2, p3, p4;  // on (c2X + c2Y), (c3X cY - cX c3Y), P4
+    double w0, w3;       // on sX sY, W3/(7k/3040)
     double eps;
   };
   Weights weights(double t) const;

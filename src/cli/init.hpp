@@ -19,7 +19,7 @@ struct InitOptions {
   std::string solver = "sonicLiquidFoam";
   std::string cellValue = "average";
   double length = 1.0, velocity = 1.0, density = 1.0, pRef = 0.0;
-  double endTime = 1.0, writeInterval = 0.1, courant = 0.5;
+  double endTime = 1.0, writeInterval = 0.1, courant = 0.2;
   std::string format = "ascii";
   bool force = false;
 };

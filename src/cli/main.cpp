@@ -8,8 +8,9 @@
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"wctgv: cross-verification of mesh and particle solvers on the weakly-compressible "
-               "Taylor-Green vortex (SPHERIC Test 22)"};
+  CLI::App app{
+      "wctgv: cross-verification of mesh and particle solvers on the weakly-compressible "
+      "Taylor-Green vortex (SPHERIC Test 22)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "wctgv 0.1.0");
   wctgv::cli::setupSolution(app);

@@ -43,8 +43,8 @@ void runSolution(const SolutionOptions& o, std::ostream& out) {
   params.eps = scales.eps();
   params.nu = scales.nu();
   params.form = analytic::parseViscousForm(o.viscous.c_str(), "--viscous");
-  params.state = o.classic ? analytic::InitialState::Classic
-                           : analytic::InitialState::WeaklyCompressible;
+  params.state =
+      o.classic ? analytic::InitialState::Classic : analytic::InitialState::WeaklyCompressible;
   const analytic::Solution solution(params);
 
   std::vector<double> xs, ys;

@@ -13,11 +13,11 @@ namespace wctgv {
 
 enum class ExitCode : int {
   Success = 0,
-  Usage = 2,        // a flag or parameter value out of range
-  Input = 3,        // a file's content is not what was expected
-  Io = 4,           // a file or directory cannot be read, written or created
-  Numerical = 5,    // NaN/Inf or runaway growth in a computed field
-  External = 6,     // an external program (OpenFOAM) failed
+  Usage = 2,      // a flag or parameter value out of range
+  Input = 3,      // a file's content is not what was expected
+  Io = 4,         // a file or directory cannot be read, written or created
+  Numerical = 5,  // NaN/Inf or runaway growth in a computed field
+  External = 6,   // an external program (OpenFOAM) failed
 };
 
 class Error : public std::runtime_error {
@@ -78,12 +78,11 @@ class ExternalError : public Error {
 #ifdef NDEBUG
 #define WCTGV_ASSERT(cond, msg) ((void)0)
 #else
-#define WCTGV_ASSERT(cond, msg)                                                              \
-  do {                                                                                       \
-    if (!(cond)) {                                                                           \
-      std::fprintf(stderr, "%s:%d: assertion '%s' failed: %s\n", __FILE__, __LINE__, #cond, \
-                   msg);                                                                     \
-      std::abort();                                                                          \
-    }                                                                                        \
+#define WCTGV_ASSERT(cond, msg)                                                                   \
+  do {                                                                                            \
+    if (!(cond)) {                                                                                \
+      std::fprintf(stderr, "%s:%d: assertion '%s' failed: %s\n", __FILE__, __LINE__, #cond, msg); \
+      std::abort();                                                                               \
+    }                                                                                             \
   } while (0)
 #endif

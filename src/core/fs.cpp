@@ -17,7 +17,9 @@ std::string uniqueSuffix() {
   return std::to_string(::getpid()) + "-" + std::to_string(rng() % 1000000007ULL);
 }
 
-std::string describe(const std::error_code& ec) { return ec.message(); }
+std::string describe(const std::error_code& ec) {
+  return ec.message();
+}
 
 }  // namespace
 
@@ -65,8 +67,7 @@ StagedDirectory::StagedDirectory(const fs::path& destination, bool force)
     if (!fs::is_directory(destination_, ec))
       throw IoError(destination.string() + ": exists and is not a directory");
     if (!fs::is_empty(destination_, ec) && !force)
-      throw IoError(destination.string() +
-                    ": exists and is not empty; pass --force to replace it");
+      throw IoError(destination.string() + ": exists and is not empty; pass --force to replace it");
   }
   const fs::path parent = destination_.parent_path();
   fs::create_directories(parent, ec);

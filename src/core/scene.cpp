@@ -19,8 +19,12 @@ std::string show(double v) {
 const char* toString(FoamSolver solver) {
   return solver == FoamSolver::RhoPimpleFoam ? "rhoPimpleFoam" : "sonicLiquidFoam";
 }
-const char* toString(FoamFormat format) { return format == FoamFormat::Binary ? "binary" : "ascii"; }
-const char* toString(CellValue value) { return value == CellValue::Centre ? "centre" : "average"; }
+const char* toString(FoamFormat format) {
+  return format == FoamFormat::Binary ? "binary" : "ascii";
+}
+const char* toString(CellValue value) {
+  return value == CellValue::Centre ? "centre" : "average";
+}
 
 FoamSolver parseFoamSolver(const std::string& text, const std::string& what) {
   if (text == "sonicLiquidFoam") return FoamSolver::SonicLiquidFoam;
@@ -45,7 +49,8 @@ analytic::ViscousForm viscousFormOf(FoamSolver solver) {
 void Scene::validate() const {
   scales.validate();
   if (cells < 4 || cells > 65536)
-    throw InvalidParameter("cells", "cells: expected N in [4, 65536], got " + std::to_string(cells));
+    throw InvalidParameter("cells",
+                           "cells: expected N in [4, 65536], got " + std::to_string(cells));
   if (!(endTime > 0.0 && std::isfinite(endTime)))
     throw InvalidParameter("endTime", "end-time: expected a finite time > 0, got " + show(endTime));
   if (!(writeInterval > 0.0 && writeInterval <= endTime))

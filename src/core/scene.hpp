@@ -32,13 +32,15 @@ struct Scene {
   analytic::ViscousForm viscousForm = analytic::ViscousForm::D;
   analytic::InitialState initialState = analytic::InitialState::WeaklyCompressible;
 
-  int cells = 64;                         // N: the mesh is N x N cells, the SPH lattice N x N
+  int cells = 64;                            // N: the mesh is N x N cells, the SPH lattice N x N
   CellValue cellValue = CellValue::Average;  // exact cell averages (see foam/case_writer.hpp)
   FoamSolver solver = FoamSolver::SonicLiquidFoam;
   FoamFormat format = FoamFormat::Ascii;
   double endTime = 1.0;        // dimensionless end time
   double writeInterval = 0.1;  // dimensionless time between written times
-  double courant = 0.5;        // acoustic Courant number (c0 + U0) dt / dx
+  // Acoustic Courant number (c0 + U0) dt / dx. 0.2: at 0.5 the time error of backward (BDF2) in
+  // sonicLiquidFoam reaches 7e-5 in U on 64^2, the size of the spatial error being measured.
+  double courant = 0.2;
 
   // UsageError naming the first parameter out of range. Mach above 0.3 is valid but warned of by
   // the CLI (the expansion in Ma^2 loses accuracy there).

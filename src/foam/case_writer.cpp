@@ -72,8 +72,9 @@ void instantiateTemplate(const std::string& templateDir, const std::string& case
       const std::string name = end == std::string::npos ? "" : text.substr(i + 1, end - i - 1);
       const auto it = values.find(name);
       if (it == values.end())
-        throw InputError(entry.path().string(), line,
-                         "placeholder '@" + name + "@' has no value; known: END_TIME, DELTA_T, ...");
+        throw InputError(
+            entry.path().string(), line,
+            "placeholder '@" + name + "@' has no value; known: END_TIME, DELTA_T, ...");
       result += it->second;
       i = end;
     }
@@ -121,8 +122,7 @@ void writeInitialFields(const std::string& timeDir, const Scene& scene) {
   writeVolField(timeDir, "0", P, scene.format);
 
   if (scene.solver == FoamSolver::RhoPimpleFoam) {
-    const VolField T{"T", "[0 0 0 1 0 0 0]", 1, {}, {kReferenceTemperature},
-                     periodicBoundary()};
+    const VolField T{"T", "[0 0 0 1 0 0 0]", 1, {}, {kReferenceTemperature}, periodicBoundary()};
     writeVolField(timeDir, "0", T, scene.format);
   }
 }

@@ -10,8 +10,10 @@
 namespace wctgv::foam {
 namespace {
 
-bool isPunct(char c) { return c == '{' || c == '}' || c == '(' || c == ')' || c == '[' ||
-                              c == ']' || c == ';' || c == ','; }
+bool isPunct(char c) {
+  return c == '{' || c == '}' || c == '(' || c == ')' || c == '[' || c == ']' || c == ';' ||
+         c == ',';
+}
 
 bool parseDouble(std::string_view s, double& value) {
   if (s.empty()) return false;
@@ -25,8 +27,10 @@ bool parseDouble(std::string_view s, double& value) {
 
 std::string describe(const Token& t) {
   switch (t.kind) {
-    case Token::Kind::String: return "\"" + t.text + "\"";
-    default: return "'" + t.text + "'";
+    case Token::Kind::String:
+      return "\"" + t.text + "\"";
+    default:
+      return "'" + t.text + "'";
   }
 }
 
@@ -38,7 +42,8 @@ std::string joined(const std::vector<Token>& tokens) {
 
 }  // namespace
 
-Tokenizer::Tokenizer(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+Tokenizer::Tokenizer(std::string_view text, std::string file)
+    : text_(text), file_(std::move(file)) {}
 
 void Tokenizer::skipSpaceAndComments() {
   while (pos_ < text_.size()) {
@@ -138,7 +143,8 @@ Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line) {
         }
         e.value.push_back(v);
         if (!tokens.next(v))
-          throw InputError(d.file_, e.line, "entry '" + e.key + "': expected ';' before end of file");
+          throw InputError(d.file_, e.line,
+                           "entry '" + e.key + "': expected ';' before end of file");
       }
     }
     d.entries_.push_back(std::move(e));
@@ -152,7 +158,9 @@ Dictionary Dictionary::parse(std::string_view text, const std::string& file) {
   return parseEntries(tokens, true, 1);
 }
 
-Dictionary Dictionary::read(const std::string& path) { return parse(readFile(path), path); }
+Dictionary Dictionary::read(const std::string& path) {
+  return parse(readFile(path), path);
+}
 
 const Dictionary::Entry* Dictionary::find(const std::string& key) const {
   // The last definition wins, as in OpenFOAM.

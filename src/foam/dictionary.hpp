@@ -46,8 +46,8 @@ class Dictionary {
   struct Entry {
     std::string key;
     long line = 0;
-    std::vector<Token> value;           // the tokens before ';' (empty for a sub-dictionary)
-    std::shared_ptr<Dictionary> dict;   // set for "key { ... }"
+    std::vector<Token> value;          // the tokens before ';' (empty for a sub-dictionary)
+    std::shared_ptr<Dictionary> dict;  // set for "key { ... }"
   };
 
   // InputError "FILE:LINE: ..." on a syntax error.
@@ -64,8 +64,8 @@ class Dictionary {
   const Entry* find(const std::string& key) const;
   // InputError "FILE:LINE: missing entry 'key'" (the line of the dictionary).
   const Entry& require(const std::string& key) const;
-  double scalar(const std::string& key) const;  // one number
-  long integer(const std::string& key) const;   // one whole number
+  double scalar(const std::string& key) const;     // one number
+  long integer(const std::string& key) const;      // one whole number
   std::string word(const std::string& key) const;  // one word or string
   const Dictionary& subDict(const std::string& key) const;
   // InputError on the first key that is not in `allowed`, listing what is.

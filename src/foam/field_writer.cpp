@@ -34,7 +34,8 @@ void writeVolField(const std::string& timeDir, const std::string& location, cons
     f.text(";\n\n");
   } else {
     const std::size_t n = field.values.size() / static_cast<std::size_t>(field.components);
-    f.text(vector ? "internalField   nonuniform List<vector> \n" : "internalField   nonuniform List<scalar> \n");
+    f.text(vector ? "internalField   nonuniform List<vector> \n"
+                  : "internalField   nonuniform List<scalar> \n");
     f.label(static_cast<std::int64_t>(n));
     f.text("\n(");
     if (binary) {

@@ -14,10 +14,10 @@ struct PatchCondition {
 };
 
 struct VolField {
-  std::string name;         // object: U, p, T
-  std::string dimensions;   // "[0 1 -1 0 0 0 0]"
-  int components = 1;       // 1: scalar, 3: vector
-  std::vector<double> values;  // components per cell, interleaved; empty when uniform
+  std::string name;             // object: U, p, T
+  std::string dimensions;       // "[0 1 -1 0 0 0 0]"
+  int components = 1;           // 1: scalar, 3: vector
+  std::vector<double> values;   // components per cell, interleaved; empty when uniform
   std::vector<double> uniform;  // the uniform value (components entries) when values is empty
   std::vector<PatchCondition> boundary;
 };

@@ -19,7 +19,8 @@ std::string header(const std::string& foamClass, const std::string& location,
   s += "    class       " + foamClass + ";\n";
   if (!note.empty()) s += "    note        \"" + note + "\";\n";
   if (!location.empty()) s += "    location    \"" + location + "\";\n";
-  s += "    object      " + object + ";\n}\n"
+  s += "    object      " + object +
+       ";\n}\n"
        "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
   return s;
 }

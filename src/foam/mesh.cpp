@@ -68,7 +68,8 @@ PolyMesh periodicSquare(int n, double length) {
     m.patches.push_back(std::move(p));
   };
   Patch left = patch("left", "cyclic", "right", length, 0.0);  // normal -x
-  for (label j = 0; j < N; ++j) face(pt(0, j, 0), pt(0, j, 1), pt(0, j + 1, 1), pt(0, j + 1, 0), j * N);
+  for (label j = 0; j < N; ++j)
+    face(pt(0, j, 0), pt(0, j, 1), pt(0, j + 1, 1), pt(0, j + 1, 0), j * N);
   close(left);
   Patch right = patch("right", "cyclic", "left", -length, 0.0);  // normal +x
   for (label j = 0; j < N; ++j)

@@ -16,19 +16,19 @@ using label = std::int32_t;  // the toolkit writes label=32 (arch "LSB;label=32;
 
 struct Patch {
   std::string name;
-  std::string type;  // cyclic, empty, patch, wall, processor, ...
-  label start = 0;   // first face
-  label size = 0;    // number of faces
-  std::string neighbourPatch;              // cyclic only
-  std::array<double, 3> separation{};      // cyclic only: neighbour face centre minus this one
+  std::string type;                    // cyclic, empty, patch, wall, processor, ...
+  label start = 0;                     // first face
+  label size = 0;                      // number of faces
+  std::string neighbourPatch;          // cyclic only
+  std::array<double, 3> separation{};  // cyclic only: neighbour face centre minus this one
 };
 
 struct PolyMesh {
   std::vector<double> points;      // x, y, z per point
   std::vector<label> faceOffsets;  // nFaces + 1 entries into faceLabels
   std::vector<label> faceLabels;
-  std::vector<label> owner;        // per face
-  std::vector<label> neighbour;    // per internal face
+  std::vector<label> owner;      // per face
+  std::vector<label> neighbour;  // per internal face
   std::vector<Patch> patches;
   label cells = 0;
 

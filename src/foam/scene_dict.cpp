@@ -8,7 +8,9 @@
 
 namespace wctgv::foam {
 
-std::string sceneDictPath(const std::string& casePath) { return casePath + "/system/wctgvDict"; }
+std::string sceneDictPath(const std::string& casePath) {
+  return casePath + "/system/wctgvDict";
+}
 
 std::string sceneDictText(const Scene& s) {
   const auto& c = s.scales;
@@ -74,7 +76,8 @@ Scene sceneFromDict(const Dictionary& d) {
   });
   const long cells = d.integer("cells");
   s.cells = static_cast<int>(std::max(-1L, std::min(cells, 1L << 30)));
-  s.cellValue = entryCheck("cellValue", [&] { return parseCellValue(d.word("cellValue"), "cellValue"); });
+  s.cellValue =
+      entryCheck("cellValue", [&] { return parseCellValue(d.word("cellValue"), "cellValue"); });
   s.solver = entryCheck("solver", [&] { return parseFoamSolver(d.word("solver"), "solver"); });
   s.format = entryCheck("format", [&] { return parseFoamFormat(d.word("format"), "format"); });
   s.endTime = d.scalar("endTime");

@@ -179,10 +179,10 @@ TEST(Identities, VorticityIsTheCurlOfTheVelocity) {
     for (double x : {0.1, 0.42, 0.8})
       for (double y : {0.07, 0.55}) {
         auto c = [&](double dx, double dy) { return s.at(x + dx, y + dy, t); };
-        const double vx = (-c(2 * h, 0).v + 8 * c(h, 0).v - 8 * c(-h, 0).v + c(-2 * h, 0).v) /
-                          (12 * h);
-        const double uy = (-c(0, 2 * h).u + 8 * c(0, h).u - 8 * c(0, -h).u + c(0, -2 * h).u) /
-                          (12 * h);
+        const double vx =
+            (-c(2 * h, 0).v + 8 * c(h, 0).v - 8 * c(-h, 0).v + c(-2 * h, 0).v) / (12 * h);
+        const double uy =
+            (-c(0, 2 * h).u + 8 * c(0, h).u - 8 * c(0, -h).u + c(0, -2 * h).u) / (12 * h);
         EXPECT_NEAR(s.at(x, y, t).omega, vx - uy, 1e-7);
       }
   }

@@ -19,8 +19,8 @@ void expectRelative(double expected, double actual, double tol, const char* what
   if (expected == 0.0)
     EXPECT_NEAR(actual, 0.0, tol) << what;
   else
-    EXPECT_NEAR(actual / expected, 1.0, tol) << what << ": expected " << expected << " got "
-                                              << actual;
+    EXPECT_NEAR(actual / expected, 1.0, tol)
+        << what << ": expected " << expected << " got " << actual;
 }
 
 struct ReferenceRow {
@@ -33,10 +33,10 @@ const ReferenceRow kReference[] = {
     {ViscousForm::D, 0.0, 0.1, 0.2, 1.814095796023e-01, -7.695257892855e-01, -1.252834248053e-01,
      9.987471657519e-01, 7.021256107789e+00},
     {ViscousForm::D, 0.0, 0.5, 0.5, 0.0, 0.0, 5.009407894737e-01, 1.005009407895e+00, 0.0},
-    {ViscousForm::D, 0.25, 0.1, 0.2, 1.490100377654e-01, -6.316292708896e-01,
-     -8.435512773902e-02, 9.991564487226e-01, 5.764482304708e+00},
-    {ViscousForm::N, 0.25, 0.1, 0.2, 1.490100377654e-01, -6.316292708896e-01,
-     -8.437575125452e-02, 9.991562424875e-01, 5.764482304708e+00},
+    {ViscousForm::D, 0.25, 0.1, 0.2, 1.490100377654e-01, -6.316292708896e-01, -8.435512773902e-02,
+     9.991564487226e-01, 5.764482304708e+00},
+    {ViscousForm::N, 0.25, 0.1, 0.2, 1.490100377654e-01, -6.316292708896e-01, -8.437575125452e-02,
+     9.991562424875e-01, 5.764482304708e+00},
     {ViscousForm::K, 0.0, 0.1, 0.2, 1.814095796023e-01, -7.695257892855e-01, -1.252658627685e-01,
      9.987473413723e-01, 7.021256107789e+00},
 };
@@ -95,10 +95,10 @@ TEST(Solution, PressurePerturbationHasZeroMeanSoMassIsExact) {
     for (auto state : {InitialState::WeaklyCompressible, InitialState::Classic}) {
       const Solution s = make(0.04, 0.01, form, state);
       for (double t : {0.0, 0.5}) {
-        EXPECT_NEAR(domainMean(s, t, 24, [](double, double, double p, double) { return p; }),
-                    0.0, 1e-14);
-        EXPECT_NEAR(domainMean(s, t, 24, [](double, double, double, double r) { return r; }),
-                    1.0, 1e-14);
+        EXPECT_NEAR(domainMean(s, t, 24, [](double, double, double p, double) { return p; }), 0.0,
+                    1e-14);
+        EXPECT_NEAR(domainMean(s, t, 24, [](double, double, double, double r) { return r; }), 1.0,
+                    1e-14);
       }
     }
 }

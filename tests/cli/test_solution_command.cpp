@@ -33,8 +33,14 @@ TEST(SolutionCommand, PrintsHeaderAndOnePoint) {
   ASSERT_EQ(l.size(), 2u);
   EXPECT_EQ(l[0], "x,y,t,u,v,p,rho,omega");
   // The N row of the reference table of shared/wctgv-solution.md.
-  const double expected[] = {0.1, 0.2, 0.25, 1.490100377654e-01, -6.316292708896e-01,
-                             -8.437575125452e-02, 9.991562424875e-01, 5.764482304708e+00};
+  const double expected[] = {0.1,
+                             0.2,
+                             0.25,
+                             1.490100377654e-01,
+                             -6.316292708896e-01,
+                             -8.437575125452e-02,
+                             9.991562424875e-01,
+                             5.764482304708e+00};
   std::istringstream row(l[1]);
   for (double e : expected) {
     std::string cell;
@@ -62,22 +68,28 @@ TEST(SolutionCommand, RejectsBadValuesWithTheFlagName) {
   using wctgv::testing::expectError;
   SolutionOptions o;
   o.reynolds = "-3";
-  expectError<UsageError>([&] {
-    std::ostringstream out;
-    runSolution(o, out);
-  }, "--reynolds: expected a number > 0 or 'inf', got '-3'");
+  expectError<UsageError>(
+      [&] {
+        std::ostringstream out;
+        runSolution(o, out);
+      },
+      "--reynolds: expected a number > 0 or 'inf', got '-3'");
   o = SolutionOptions{};
   o.mach = 0;
-  expectError<UsageError>([&] {
-    std::ostringstream out;
-    runSolution(o, out);
-  }, "mach: expected a value in (0, 1), got 0");
+  expectError<UsageError>(
+      [&] {
+        std::ostringstream out;
+        runSolution(o, out);
+      },
+      "mach: expected a value in (0, 1), got 0");
   o = SolutionOptions{};
   o.t = -1;
-  expectError<UsageError>([&] {
-    std::ostringstream out;
-    runSolution(o, out);
-  }, "--t: expected a time >= 0, got -1");
+  expectError<UsageError>(
+      [&] {
+        std::ostringstream out;
+        runSolution(o, out);
+      },
+      "--t: expected a time >= 0, got -1");
 }
 
 }  // namespace

@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "analytic/wctgv_solution.hpp"
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "foam/case_writer.hpp"
+#include "foam/field_reader.hpp"
+#include "foam/scene_dict.hpp"
+#include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace wctgv::foam {
+namespace {
+
+using wctgv::testing::expectError;
+using wctgv::testing::TempDir;
+
+Scene small(FoamFormat format = FoamFormat::Ascii) {
+  Scene s;
+  s.cells = 8;
+  s.scales.length = 0.5;
+  s.scales.velocity = 2.0;
+  s.scales.density = 1000.0;
+  s.scales.pRef = 1e5;
+  s.scales.mach = 0.2;
+  s.scales.reynolds = 50;
+  s.format = format;
+  s.endTime = 0.1;
+  s.writeInterval = 0.05;
+  return s;
+}
+
+std::size_t entries(const std::string& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(CaseWriter, WritesTheCaseTheSceneDescribes) {
+  TempDir tmp;
+  const Scene scene = small();
+  writeCase(tmp / "case", scene, false);
+  for (const char* f :
+       {"system/controlDict", "system/fvSchemes", "system/fvSolution", "system/wctgvDict",
+        "constant/polyMesh/points", "constant/polyMesh/faces", "constant/polyMesh/owner",
+        "constant/polyMesh/neighbour", "constant/polyMesh/boundary", "0/U", "0/p"})
+    EXPECT_TRUE(fs::exists(tmp / ("case/" + std::string(f)))) << f;
+  EXPECT_FALSE(fs::exists(tmp / "case/0/T")) << "sonicLiquidFoam needs no temperature";
+  EXPECT_EQ(entries(tmp.path()), 1u) << "no staging directory left beside the case";
+  // Every placeholder was substituted.
+  for (const auto& e : fs::recursive_directory_iterator(tmp / "case/system"))
+    EXPECT_EQ(readFile(e.path()).find('@'), std::string::npos) << e.path();
+  const Scene back = readScene(tmp / "case");
+  EXPECT_EQ(back.cells, 8);
+  EXPECT_EQ(back.scales.pRef, 1e5);
+}
+
+TEST(CaseWriter, FieldsAreTheExactCellAveragesAtTheDimensionalScale) {
+  TempDir tmp;
+  const Scene scene = small();
+  writeCase(tmp / "case", scene, false);
+  const FieldFile U = readField(tmp / "case/0/U");
+  const FieldFile p = readField(tmp / "case/0/p");
+  ASSERT_EQ(U.size(), 64u);
+  ASSERT_EQ(p.size(), 64u);
+  const analytic::Solution exact(scene.solutionParameters());
+  const double h = 1.0 / 8;
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const auto c = static_cast<std::size_t>(j * 8 + i);
+      const auto r = exact.cellAverage((i + 0.5) * h, (j + 0.5) * h, h, h, 0.0);
+      // Shortest round-trip text: the written value is the double we computed, bit for bit.
+      EXPECT_EQ(U.values[3 * c], 2.0 * r.u);
+      EXPECT_EQ(U.values[3 * c + 1], 2.0 * r.v);
+      EXPECT_EQ(U.values[3 * c + 2], 0.0);
+      EXPECT_EQ(p.values[c], 1e5 + 1000.0 * 4.0 * r.p);
+    }
+}
+
+TEST(CaseWriter, BinaryHoldsTheSameValuesAsAscii) {
+  TempDir tmp;
+  writeCase(tmp / "a", small(FoamFormat::Ascii), false);
+  writeCase(tmp / "b", small(FoamFormat::Binary), false);
+  for (const char* f : {"0/U", "0/p"}) {
+    const FieldFile a = readField(tmp / ("a/" + std::string(f)));
+    const FieldFile b = readField(tmp / ("b/" + std::string(f)));
+    EXPECT_EQ(a.values, b.values) << f;
+  }
+  EXPECT_NE(readFile(tmp / "b/0/U").find("arch        \"LSB;label=32;scalar=64\""),
+            std::string::npos);
+  // 8 bytes a value against ~20 characters of shortest round-trip text.
+  EXPECT_LT(fs::file_size(tmp / "b/0/p"), fs::file_size(tmp / "a/0/p"));
+}
+
+TEST(CaseWriter, CellAveragesScaleTheClassicVortexBySincSquared) {
+  TempDir tmp;
+  Scene s = small();
+  s.initialState = analytic::InitialState::Classic;
+  writeCase(tmp / "avg", s, false);
+  s.cellValue = CellValue::Centre;
+  writeCase(tmp / "ctr", s, false);
+  const auto a = readField(tmp / "avg/0/U").values, c = readField(tmp / "ctr/0/U").values;
+  // u = sin(kx) cos(ky): averaging over h = 1/8 in both directions scales it by sinc(pi/8)^2.
+  const double sinc = std::sin(M_PI / 8) / (M_PI / 8);
+  int compared = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::abs(c[k]) > 1e-12) {
+      EXPECT_NEAR(a[k] / c[k], sinc * sinc, 1e-12) << k;
+      ++compared;
+    }
+  EXPECT_EQ(compared, 128);
+}
+
+TEST(CaseWriter, RhoPimpleFoamGetsATemperatureField) {
+  TempDir tmp;
+  Scene s = small();
+  s.solver = FoamSolver::RhoPimpleFoam;
+  s.viscousForm = viscousFormOf(s.solver);
+  writeCase(tmp / "case", s, false);
+  const FieldFile T = readField(tmp / "case/0/T");
+  EXPECT_TRUE(T.uniform);
+  EXPECT_EQ(T.values, std::vector<double>{300.0});
+  EXPECT_TRUE(fs::exists(tmp / "case/constant/thermophysicalProperties"));
+}
+
+TEST(CaseWriter, NeverReplacesAUsersCaseWithoutForce) {
+  TempDir tmp;
+  fs::create_directories(tmp / "case");
+  { std::ofstream(tmp / "case/notes.txt") << "mine"; }
+  expectError<IoError>([&] { writeCase(tmp / "case", small(), false); },
+                       "case: exists and is not empty; pass --force to replace it");
+  EXPECT_EQ(readFile(tmp / "case/notes.txt"), "mine");
+  EXPECT_EQ(entries(tmp.path()), 1u);
+  writeCase(tmp / "case", small(), true);
+  EXPECT_FALSE(fs::exists(tmp / "case/notes.txt"));
+  EXPECT_TRUE(fs::exists(tmp / "case/0/U"));
+  EXPECT_EQ(entries(tmp.path()), 1u);
+}
+
+TEST(CaseWriter, AnEmptyDirectoryIsFilled) {
+  TempDir tmp;
+  fs::create_directories(tmp / "case");
+  writeCase(tmp / "case", small(), false);
+  EXPECT_TRUE(fs::exists(tmp / "case/0/p"));
+}
+
+TEST(CaseWriter, AFailureLeavesNothingBehind) {
+  TempDir tmp;
+  setenv("WCTGV_FOAMCASE_DIR", (tmp / "nowhere").c_str(), 1);
+  expectError<IoError>([&] { writeCase(tmp / "case", small(), false); },
+                       "nowhere/sonicLiquidFoam: template case not found");
+  unsetenv("WCTGV_FOAMCASE_DIR");
+  EXPECT_EQ(entries(tmp.path()), 0u);
+}
+
+TEST(CaseWriter, UnknownPlaceholderNamesTemplateFileAndLine) {
+  TempDir tmp;
+  fs::create_directories(tmp / "tpl/system");
+  { std::ofstream(tmp / "tpl/system/controlDict") << "a 1;\nendTime @END_TIME@;\nb @BOGUS@;\n"; }
+  expectError<InputError>(
+      [&] { instantiateTemplate(tmp / "tpl", tmp / "out", templateValues(small())); },
+      "tpl/system/controlDict:3: placeholder '@BOGUS@' has no value");
+}
+
+TEST(CaseWriter, UnwritableParentIsAnIoError) {
+  // A regular file where the parent directory should be: no permission trick, so it holds for
+  // root as well.
+  TempDir tmp;
+  { std::ofstream(tmp / "file") << "x"; }
+  expectError<IoError>([&] { writeCase(tmp / "file/case", small(), false); },
+                       "file: cannot create directory");
+  EXPECT_EQ(readFile(tmp / "file"), "x");
+  EXPECT_EQ(entries(tmp.path()), 1u);
+}
+
+}  // namespace
+}  // namespace wctgv::foam

@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "foam/dictionary.hpp"
+#include "support/expect_error.hpp"
+
+namespace wctgv::foam {
+namespace {
+
+using wctgv::testing::expectError;
+
+TEST(Dictionary, ParsesEntriesSubDictionariesListsAndComments) {
+  const char* text = R"(FoamFile { version 2.0; format ascii; class dictionary; object x; }
+// a comment
+application     sonicLiquidFoam;   /* block
+comment */
+deltaT          1e-3;
+name            "quoted string";
+PISO
+{
+    nCorrectors 3;
+    inner { a -2.5; }
+}
+vector          (1 2 3);
+dims            [0 1 -1 0 0 0 0];
+)";
+  const Dictionary d = Dictionary::parse(text, "controlDict");
+  EXPECT_EQ(d.word("application"), "sonicLiquidFoam");
+  EXPECT_DOUBLE_EQ(d.scalar("deltaT"), 1e-3);
+  EXPECT_EQ(d.word("name"), "quoted string");
+  EXPECT_EQ(d.subDict("PISO").integer("nCorrectors"), 3);
+  EXPECT_DOUBLE_EQ(d.subDict("PISO").subDict("inner").scalar("a"), -2.5);
+  EXPECT_EQ(d.require("vector").value.size(), 5u);
+  EXPECT_EQ(d.require("dims").line, 13);
+  EXPECT_EQ(d.subDict("FoamFile").word("format"), "ascii");
+}
+
+TEST(Dictionary, LastDefinitionWins) {
+  const Dictionary d = Dictionary::parse("a 1; a 2;", "f");
+  EXPECT_DOUBLE_EQ(d.scalar("a"), 2.0);
+}
+
+TEST(Dictionary, ErrorsNameFileLineAndEntry) {
+  expectError<InputError>([] { Dictionary::parse("a 1;\nb 2\n", "sys/d"); },
+                          "sys/d:2: entry 'b': expected ';' before end of file");
+  expectError<InputError>([] { Dictionary::parse("a 1;\nsub\n{\n b 1;\n", "d"); },
+                          "d:3: '{' opened here is never closed");
+  expectError<InputError>([] { Dictionary::parse("a 1;\n}\n", "d"); }, "d:2: unmatched '}'");
+  expectError<InputError>([] { Dictionary::parse("/* open\n\n", "d"); },
+                          "d:1: unterminated /* comment");
+  const Dictionary d = Dictionary::parse("x abc;\n\ny 1.5;\nz (1 2);", "f");
+  expectError<InputError>([&] { d.scalar("x"); }, "f:1: entry 'x': expected a number, got 'abc'");
+  expectError<InputError>([&] { d.integer("y"); },
+                          "f:3: entry 'y': expected a whole number, got '1.5'");
+  expectError<InputError>([&] { d.word("z"); },
+                          "f:4: entry 'z': expected a single word, got '( 1 2 )'");
+  expectError<InputError>([&] { d.scalar("missing"); }, "f:1: missing entry 'missing'");
+  expectError<InputError>(
+      [&] {
+        d.rejectUnknown({"x", "z"});
+      },
+      "f:3: entry 'y': unknown entry; expected one of: x, z");
+}
+
+}  // namespace
+}  // namespace wctgv::foam

@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <regex>
+
+#include "core/error.hpp"
+#include "foam/scene_dict.hpp"
+#include "support/expect_error.hpp"
+
+namespace wctgv::foam {
+namespace {
+
+using wctgv::testing::expectError;
+
+Scene sample() {
+  Scene s;
+  s.scales.length = 0.25;
+  s.scales.velocity = 2.0;
+  s.scales.density = 998.2;
+  s.scales.pRef = 101325.0;
+  s.scales.mach = 0.07;
+  s.scales.reynolds = 1234.5;
+  s.viscousForm = analytic::ViscousForm::N;
+  s.initialState = analytic::InitialState::Classic;
+  s.cells = 48;
+  s.cellValue = CellValue::Centre;
+  s.solver = FoamSolver::RhoPimpleFoam;
+  s.format = FoamFormat::Binary;
+  s.endTime = 2.5;
+  s.writeInterval = 0.125;
+  s.courant = 0.3;
+  return s;
+}
+
+TEST(SceneDict, RoundTripIsExact) {
+  const Scene a = sample();
+  const Scene b = sceneFromDict(Dictionary::parse(sceneDictText(a), "wctgvDict"));
+  EXPECT_EQ(a.scales.length, b.scales.length);
+  EXPECT_EQ(a.scales.velocity, b.scales.velocity);
+  EXPECT_EQ(a.scales.density, b.scales.density);
+  EXPECT_EQ(a.scales.pRef, b.scales.pRef);
+  EXPECT_EQ(a.scales.mach, b.scales.mach);
+  EXPECT_EQ(a.scales.reynolds, b.scales.reynolds);
+  EXPECT_EQ(a.viscousForm, b.viscousForm);
+  EXPECT_EQ(a.initialState, b.initialState);
+  EXPECT_EQ(a.cells, b.cells);
+  EXPECT_EQ(a.cellValue, b.cellValue);
+  EXPECT_EQ(a.solver, b.solver);
+  EXPECT_EQ(a.format, b.format);
+  EXPECT_EQ(a.endTime, b.endTime);
+  EXPECT_EQ(a.writeInterval, b.writeInterval);
+  EXPECT_EQ(a.courant, b.courant);
+  EXPECT_EQ(a.timeStep(), b.timeStep());
+}
+
+TEST(SceneDict, InviscidIsWrittenAsInf) {
+  Scene a = sample();
+  a.scales.reynolds = std::numeric_limits<double>::infinity();
+  const std::string text = sceneDictText(a);
+  EXPECT_NE(text.find("reynolds        inf;"), std::string::npos) << text;
+  EXPECT_TRUE(sceneFromDict(Dictionary::parse(text, "d")).scales.isInviscid());
+}
+
+// The line of `key` in the written text, to build the expected messages.
+int lineOf(const std::string& text, const std::string& key) {
+  int line = 1;
+  for (std::size_t p = 0; p < text.size(); ++p) {
+    if (text.compare(p, key.size() + 1, key + " ") == 0 && (p == 0 || text[p - 1] == '\n'))
+      return line;
+    if (text[p] == '\n') ++line;
+  }
+  return -1;
+}
+
+TEST(SceneDict, RejectsTyposAndBadValuesAtTheirLine) {
+  const std::string good = sceneDictText(sample());
+  const int machLine = lineOf(good, "mach");
+  ASSERT_GT(machLine, 0);
+
+  const std::string typo = std::regex_replace(good, std::regex("\nmach "), "\nmahc ");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(typo, "c/system/wctgvDict")); },
+                          "c/system/wctgvDict:" + std::to_string(machLine) +
+                              ": entry 'mahc': unknown entry; expected one of: FoamFile, length");
+
+  const std::string range =
+      std::regex_replace(good, std::regex("mach            0.07;"), "mach            1.5;");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(range, "w")); },
+                          "w:" + std::to_string(machLine) +
+                              ": entry 'mach': mach: expected a value in (0, 1), got 1.5");
+
+  const std::string solver = std::regex_replace(good, std::regex("rhoPimpleFoam;"), "icoFoam;");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(solver, "w")); },
+                          "entry 'solver': solver: expected sonicLiquidFoam or rhoPimpleFoam, got "
+                          "'icoFoam'");
+
+  const std::string cells =
+      std::regex_replace(good, std::regex("cells           48;"), "cells           2;");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(cells, "w")); },
+                          "entry 'cells': cells: expected N in [4, 65536], got 2");
+
+  const std::string missing = std::regex_replace(good, std::regex("\ncourant [^\n]*"), "");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(missing, "w")); },
+                          "w:1: missing entry 'courant'");
+}
+
+TEST(Scene, TimeStepFillsWriteIntervalsAndHonoursBothLimits) {
+  Scene s;
+  s.cells = 32;
+  s.scales.mach = 0.1;
+  s.scales.reynolds = 100;
+  s.courant = 0.5;
+  s.writeInterval = 0.1;
+  const double dt = s.timeStep();
+  EXPECT_LE(dt, 0.5 / 32 / 11.0 * (1 + 1e-12));
+  const double steps = s.writeInterval / dt;
+  EXPECT_NEAR(steps, std::round(steps), 1e-9);
+  // A viscous-dominated scene: dx^2 / (4 nu) binds.
+  s.scales.reynolds = 0.01;
+  EXPECT_LE(s.timeStep(), 0.25 / (32.0 * 32.0) * 0.01 * (1 + 1e-12));
+}
+
+}  // namespace
+}  // namespace wctgv::foam
