@@ -31,3 +31,4 @@ set_tests_properties(cli.solution.centre PROPERTIES
   PASS_REGULAR_EXPRESSION "x,y,t,u,v,p,rho,omega\n0.5,0.5,0,[-0-9.e]+,[-0-9.e]+,0.500940789473684,1.00500940789474,")
 add_test(NAME cli.solution.bad_viscous COMMAND wctgv solution --viscous Q)
 set_tests_properties(cli.solution.bad_viscous PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:wctgv>)
