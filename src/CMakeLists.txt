@@ -3,23 +3,33 @@ add_library(wctgv_core
   analytic/wctgv_solution.cpp
   core/fs.cpp
   core/scene.cpp
+  foam/case_reader.cpp
   foam/case_writer.cpp
   foam/dictionary.cpp
   foam/field_reader.cpp
   foam/field_writer.cpp
+  foam/foam_file.cpp
   foam/format.cpp
   foam/mesh.cpp
   foam/mesh_geometry.cpp
+  foam/mesh_reader.cpp
   foam/output_file.cpp
   foam/scene_dict.cpp
+  metrics/case_errors.cpp
+  metrics/convergence.cpp
+  metrics/error_table.cpp
+  metrics/fv_mesh.cpp
+  metrics/norms.cpp
 )
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+find_package(ZLIB REQUIRED)
+target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB)
 target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
 
 # The subcommands, as a library so that tests drive them without a process.
 add_library(wctgv_cli
   cli/common.cpp
+  cli/errors.cpp
   cli/init.cpp
   cli/solution.cpp
 )

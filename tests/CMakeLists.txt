@@ -7,10 +7,14 @@ add_executable(wctgv_tests
   analytic/test_scaling.cpp
   cli/test_init_command.cpp
   cli/test_solution_command.cpp
+  foam/test_case_reader.cpp
   foam/test_case_writer.cpp
   foam/test_dictionary.cpp
+  foam/test_field_reader.cpp
   foam/test_mesh.cpp
+  foam/test_mesh_reader.cpp
   foam/test_scene_dict.cpp
+  metrics/test_case_errors.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)

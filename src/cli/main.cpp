@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cli/errors.hpp"
 #include "cli/init.hpp"
 #include "cli/solution.hpp"
 #include "core/error.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "wctgv 0.1.0");
   wctgv::cli::setupSolution(app);
   wctgv::cli::setupInit(app);
+  wctgv::cli::setupErrors(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,26 @@
+// `wctgv errors CASE...`: how far each written time of each case is from the analytic WC-TGV; with
+// several cases of one study, the observed convergence order of each norm.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace wctgv::cli {
+
+struct ErrorsOptions {
+  std::vector<std::string> cases;
+  std::string time = "all";
+  // The Scene, for a case without system/wctgvDict only.
+  std::string mach, reynolds, viscous, init, cellValue;
+  double length = 1.0, velocity = 1.0, density = 1.0, pRef = 0.0;
+};
+
+void setupErrors(CLI::App& app);
+void runErrors(const ErrorsOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace wctgv::cli

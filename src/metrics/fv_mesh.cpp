@@ -1,0 +1,98 @@
+#include "metrics/fv_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "core/error.hpp"
+
+namespace wctgv::metrics {
+
+FvMesh::FvMesh(const foam::PolyMesh& mesh) : mesh_(mesh), geometry_(foam::computeGeometry(mesh)) {
+  const auto nFaces = static_cast<std::size_t>(mesh.nFaces());
+  const auto& g = geometry_;
+  other_.assign(nFaces, -1);
+  weight_.assign(nFaces, 1.0);
+  empty_.assign(nFaces, false);
+  auto normalDistance = [&g](std::size_t f, const double* a, const double* b) {
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k) d += g.faceAreas[3 * f + k] * (a[k] - b[k]);
+    return std::abs(d);
+  };
+  for (std::size_t f = 0; f < mesh.neighbour.size(); ++f) {
+    const auto o = static_cast<std::size_t>(mesh.owner[f]);
+    const auto n = static_cast<std::size_t>(mesh.neighbour[f]);
+    other_[f] = mesh.neighbour[f];
+    const double dOwn = normalDistance(f, &g.faceCentres[3 * f], &g.cellCentres[3 * o]);
+    const double dNei = normalDistance(f, &g.cellCentres[3 * n], &g.faceCentres[3 * f]);
+    weight_[f] = dNei / (dOwn + dNei);
+  }
+  std::map<std::string, const foam::Patch*> byName;
+  for (const auto& p : mesh.patches) byName[p.name] = &p;
+  for (const auto& p : mesh.patches) {
+    if (p.type == "empty") {
+      for (foam::label i = 0; i < p.size; ++i) empty_[static_cast<std::size_t>(p.start + i)] = true;
+      continue;
+    }
+    if (p.type != "cyclic") continue;
+    const auto it = byName.find(p.neighbourPatch);
+    if (it == byName.end() || it->second->size != p.size)
+      throw InputError("boundary: cyclic patch '" + p.name + "' has no matching neighbourPatch '" +
+                       p.neighbourPatch + "'");
+    const foam::Patch& q = *it->second;
+    for (foam::label i = 0; i < p.size; ++i) {
+      const auto f = static_cast<std::size_t>(p.start + i);
+      const auto fq = static_cast<std::size_t>(q.start + i);
+      const auto o = static_cast<std::size_t>(mesh.owner[f]);
+      const auto n = static_cast<std::size_t>(mesh.owner[fq]);
+      other_[f] = mesh.owner[fq];
+      // Distances on each side of the periodic face, each measured on its own side.
+      const double dOwn = normalDistance(f, &g.faceCentres[3 * f], &g.cellCentres[3 * o]);
+      const double dNei = normalDistance(fq, &g.faceCentres[3 * fq], &g.cellCentres[3 * n]);
+      weight_[f] = dNei / (dOwn + dNei);
+    }
+  }
+  for (double v : g.cellVolumes) totalVolume_ += v;
+}
+
+std::vector<double> FvMesh::gradient(const std::vector<double>& field, int components) const {
+  const auto k = static_cast<std::size_t>(components);
+  std::vector<double> grad(cells() * k * 3, 0.0);
+  const auto& g = geometry_;
+  const std::size_t nInternal = mesh_.neighbour.size();
+  for (std::size_t f = 0; f < static_cast<std::size_t>(mesh_.nFaces()); ++f) {
+    if (empty_[f]) continue;
+    const auto o = static_cast<std::size_t>(mesh_.owner[f]);
+    const foam::label other = other_[f];
+    const double w = weight_[f];
+    for (std::size_t c = 0; c < k; ++c) {
+      const double own = field[o * k + c];
+      const double face =
+          other < 0 ? own : w * own + (1.0 - w) * field[static_cast<std::size_t>(other) * k + c];
+      for (std::size_t j = 0; j < 3; ++j) {
+        const double flux = g.faceAreas[3 * f + j] * face;
+        grad[3 * (o * k + c) + j] += flux;
+        if (f < nInternal) grad[3 * (static_cast<std::size_t>(other) * k + c) + j] -= flux;
+      }
+    }
+  }
+  for (std::size_t cell = 0; cell < cells(); ++cell)
+    for (std::size_t i = 0; i < 3 * k; ++i) grad[3 * k * cell + i] /= g.cellVolumes[cell];
+  return grad;
+}
+
+std::vector<std::size_t> FvMesh::nearestCells(double x, double y, std::size_t k) const {
+  std::vector<std::pair<double, std::size_t>> d(cells());
+  for (std::size_t c = 0; c < cells(); ++c) {
+    const double dx = geometry_.cellCentres[3 * c] - x, dy = geometry_.cellCentres[3 * c + 1] - y;
+    d[c] = {dx * dx + dy * dy, c};
+  }
+  k = std::min(k, d.size());
+  std::partial_sort(d.begin(), d.begin() + static_cast<long>(k), d.end());
+  std::vector<std::size_t> out(k);
+  for (std::size_t i = 0; i < k; ++i) out[i] = d[i].second;
+  return out;
+}
+
+}  // namespace wctgv::metrics
