@@ -36,3 +36,14 @@ set_tests_properties(cli.solution.centre PROPERTIES
 add_test(NAME cli.solution.bad_viscous COMMAND wctgv solution --viscous Q)
 set_tests_properties(cli.solution.bad_viscous PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:wctgv>)
+
+# Verification cases (MFEM miniapp style): real solver runs with check flags.
+add_test(NAME verification.sonicLiquidFoam.inviscid
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --require-order U_L2=1.8
+          --require-order p_L2=1.8 -- --mach 0.1 --reynolds inf --end-time 0.2 --write-interval 0.2)
+add_test(NAME verification.sonicLiquidFoam.re100
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --require-order omega_L2=1.8
+          --require-order ke_relerr=1.8 -- --mach 0.1 --reynolds 100 --end-time 0.2 --write-interval 0.2)
+set_tests_properties(verification.sonicLiquidFoam.inviscid verification.sonicLiquidFoam.re100
+  PROPERTIES LABELS "verification;openfoam" TIMEOUT 900
+  ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")

@@ -74,6 +74,8 @@ void setupErrors(CLI::App& app) {
       ->required();
   sub->add_option("--time", o->time, "times: 'all', 'latest', 0.1,0.2 or ranges 0.1:0.5")
       ->capture_default_str();
+  sub->add_option("--require-order", o->requireOrder,
+                  "NORM=MIN, e.g. U_L2=1.8: exit 7 when the observed order is lower");
   sub->add_option("--mach", o->mach, "scene of a case without system/wctgvDict: Mach number");
   sub->add_option("--reynolds", o->reynolds, "... Reynolds number or inf");
   sub->add_option("--viscous", o->viscous, "... viscous form D, N or K (default D)");
@@ -160,15 +162,35 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
       out << '\n';
     }
     out << "  order ";
+    std::vector<double> orders;
     for (int k = 0; k < 8; ++k) {
       std::vector<double> e;
       for (const auto* t : last) e.push_back(value(*t, k));
-      const double q = metrics::observedOrder(h, e);
+      orders.push_back(metrics::observedOrder(h, e));
       std::ostringstream s;
-      s << std::fixed << std::setprecision(2) << q;
+      s << std::fixed << std::setprecision(2) << orders.back();
       out << std::setw(15) << s.str();
     }
     out << '\n';
+    for (const std::string& req : o.requireOrder) {
+      const auto eq = req.find('=');
+      const std::string norm = req.substr(0, eq);
+      int k = 0;
+      while (k < 8 && norm != names[k]) ++k;
+      char* end = nullptr;
+      const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
+      if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0')
+        throw UsageError("--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
+                         "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" + req + "'");
+      const double q = orders[static_cast<std::size_t>(k)];
+      if (!(q >= min))
+        throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) + ", required >= " +
+                          formatNumber(min));
+      out << "check: order of " << norm << " " << formatNumber(q) << " >= " << formatNumber(min)
+          << ": ok\n";
+    }
+  } else if (!o.requireOrder.empty()) {
+    throw UsageError("--require-order needs two or more cases");
   }
   if (failures > 0)
     throw Error(*firstCode, std::to_string(failures) + " time(s) could not be measured (see above)");

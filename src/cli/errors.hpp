@@ -15,6 +15,8 @@ namespace wctgv::cli {
 struct ErrorsOptions {
   std::vector<std::string> cases;
   std::string time = "all";
+  // "NORM=MIN": fail (exit 7) when the observed order of NORM is below MIN; needs 2+ cases.
+  std::vector<std::string> requireOrder;
   // The Scene, for a case without system/wctgvDict only.
   std::string mach, reynolds, viscous, init, cellValue;
   double length = 1.0, velocity = 1.0, density = 1.0, pRef = 0.0;

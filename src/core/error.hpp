@@ -18,6 +18,7 @@ enum class ExitCode : int {
   Io = 4,         // a file or directory cannot be read, written or created
   Numerical = 5,  // NaN/Inf or runaway growth in a computed field
   External = 6,   // an external program (OpenFOAM) failed
+  Check = 7,      // a verification check (--require-order) was not met
 };
 
 class Error : public std::runtime_error {
@@ -69,6 +70,12 @@ class NumericalError : public Error {
 class ExternalError : public Error {
  public:
   explicit ExternalError(const std::string& message) : Error(ExitCode::External, message) {}
+};
+
+// A verification program's check flag was not met: the measured value and the bound.
+class CheckFailed : public Error {
+ public:
+  explicit CheckFailed(const std::string& message) : Error(ExitCode::Check, message) {}
 };
 
 }  // namespace wctgv
