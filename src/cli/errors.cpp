@@ -29,13 +29,15 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::P
   const std::string dict = foam::sceneDictPath(casePath);
   if (std::filesystem::exists(dict)) {
     if (sceneFlagsGiven(o))
-      throw UsageError(dict + " holds the scene of this case; scene flags (--mach, ...) are only "
-                              "for a case without it");
+      throw UsageError(dict +
+                       " holds the scene of this case; scene flags (--mach, ...) are only "
+                       "for a case without it");
     return foam::readScene(casePath);
   }
   if (o.mach.empty() || o.reynolds.empty())
-    throw UsageError(casePath + ": no system/wctgvDict; give the scene with --mach and --reynolds "
-                                "(and --viscous, --init, --length, ... where not the default)");
+    throw UsageError(casePath +
+                     ": no system/wctgvDict; give the scene with --mach and --reynolds "
+                     "(and --viscous, --init, --length, ... where not the default)");
   Scene s;
   s.scales.length = o.length;
   s.scales.velocity = o.velocity;
@@ -43,7 +45,8 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::P
   s.scales.pRef = o.pRef;
   s.scales.mach = std::stod(o.mach);
   s.scales.reynolds = parseReynolds(o.reynolds);
-  s.viscousForm = analytic::parseViscousForm(o.viscous.empty() ? "D" : o.viscous.c_str(), "--viscous");
+  s.viscousForm =
+      analytic::parseViscousForm(o.viscous.empty() ? "D" : o.viscous.c_str(), "--viscous");
   s.initialState = analytic::parseInitialState(o.init.empty() ? "wc" : o.init.c_str(), "--init");
   // Without the scene we cannot know how cells were initialised: compare with centre values.
   s.cellValue = parseCellValue(o.cellValue.empty() ? "centre" : o.cellValue, "--cell-value");
@@ -139,18 +142,26 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
                          formatNumber(r.times.back().time) + ", " + results[0].path + " at " +
                          formatNumber(results[0].times.back().time) + " (use --time)");
     }
-    const char* names[] = {"U_L2", "U_Linf", "p_L2", "pMeanFree_L2", "rho_L2", "omega_L2", "ke_relerr",
-                           "pCentre_relerr"};
+    const char* names[] = {"U_L2",   "U_Linf",   "p_L2",      "pMeanFree_L2",
+                           "rho_L2", "omega_L2", "ke_relerr", "pCentre_relerr"};
     auto value = [](const metrics::TimeErrors& t, int k) {
       switch (k) {
-        case 0: return t.U.l2;
-        case 1: return t.U.linf;
-        case 2: return t.p.l2;
-        case 3: return t.pMeanFree.l2;
-        case 4: return t.hasRho ? t.rho.l2 : NAN;
-        case 5: return t.omega.l2;
-        case 6: return std::abs(t.keRelError);
-        default: return std::abs(t.pCentreRelError);
+        case 0:
+          return t.U.l2;
+        case 1:
+          return t.U.linf;
+        case 2:
+          return t.p.l2;
+        case 3:
+          return t.pMeanFree.l2;
+        case 4:
+          return t.hasRho ? t.rho.l2 : NAN;
+        case 5:
+          return t.omega.l2;
+        case 6:
+          return std::abs(t.keRelError);
+        default:
+          return std::abs(t.pCentreRelError);
       }
     };
     out << "\nconvergence at t = " << formatNumber(last[0]->time) << " (dimensionless)\n  N     ";
@@ -180,12 +191,14 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
       char* end = nullptr;
       const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
       if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0')
-        throw UsageError("--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
-                         "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" + req + "'");
+        throw UsageError(
+            "--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
+            "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" +
+            req + "'");
       const double q = orders[static_cast<std::size_t>(k)];
       if (!(q >= min))
-        throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) + ", required >= " +
-                          formatNumber(min));
+        throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) +
+                          ", required >= " + formatNumber(min));
       out << "check: order of " << norm << " " << formatNumber(q) << " >= " << formatNumber(min)
           << ": ok\n";
     }
@@ -193,7 +206,8 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
     throw UsageError("--require-order needs two or more cases");
   }
   if (failures > 0)
-    throw Error(*firstCode, std::to_string(failures) + " time(s) could not be measured (see above)");
+    throw Error(*firstCode,
+                std::to_string(failures) + " time(s) could not be measured (see above)");
 }
 
 }  // namespace wctgv::cli

@@ -37,7 +37,8 @@ std::vector<TimeDir> listTimes(const std::string& dir) {
     if (parseTime(name, v)) out.push_back({name, v});
   }
   if (ec) throw IoError(dir + ": cannot list: " + ec.message());
-  std::sort(out.begin(), out.end(), [](const TimeDir& a, const TimeDir& b) { return a.value < b.value; });
+  std::sort(out.begin(), out.end(),
+            [](const TimeDir& a, const TimeDir& b) { return a.value < b.value; });
   return out;
 }
 
@@ -70,7 +71,8 @@ std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::s
     } else {
       double v;
       if (!parseTime(item, v))
-        throw UsageError("--time: expected a time, a range a:b, 'latest' or 'all', got '" + item + "'");
+        throw UsageError("--time: expected a time, a range a:b, 'latest' or 'all', got '" + item +
+                         "'");
       for (std::size_t i = 0; i < times.size(); ++i)
         if (sameTime(times[i].value, v)) mark(i);
     }
@@ -89,8 +91,9 @@ CaseReader::CaseReader(std::string casePath) : path_(std::move(casePath)) {
   while (fs::is_directory(path_ + "/processor" + std::to_string(processors_), ec)) ++processors_;
   const std::string meshDir = path_ + "/constant/polyMesh";
   if (!fs::exists(meshDir + "/owner", ec) && !fs::exists(meshDir + "/owner.gz", ec))
-    throw IoError(meshDir + ": no mesh (a decomposed case needs the undecomposed mesh beside its "
-                            "processor directories, as decomposePar leaves it)");
+    throw IoError(meshDir +
+                  ": no mesh (a decomposed case needs the undecomposed mesh beside its "
+                  "processor directories, as decomposePar leaves it)");
   mesh_ = readPolyMesh(meshDir);
   requirePeriodic2D(mesh_, meshDir);
   for (int p = 0; p < processors_; ++p) {
@@ -109,9 +112,11 @@ CaseReader::CaseReader(std::string casePath) : path_(std::move(casePath)) {
   times_ = listTimes(processors_ > 0 ? path_ + "/processor0" : path_);
 }
 
-std::string CaseReader::fieldPath(int processor, const TimeDir& time, const std::string& name) const {
-  return processor < 0 ? path_ + "/" + time.name + "/" + name
-                       : path_ + "/processor" + std::to_string(processor) + "/" + time.name + "/" + name;
+std::string CaseReader::fieldPath(int processor, const TimeDir& time,
+                                  const std::string& name) const {
+  return processor < 0
+             ? path_ + "/" + time.name + "/" + name
+             : path_ + "/processor" + std::to_string(processor) + "/" + time.name + "/" + name;
 }
 
 bool CaseReader::hasField(const TimeDir& time, const std::string& name) const {
@@ -143,10 +148,12 @@ FieldFile CaseReader::field(const TimeDir& time, const std::string& name) const 
     FieldFile local = checked(readField(fieldPath(p, time, name)), map.size());
     if (p == 0) {
       global = local;
-      global.file = fieldPath(-1, time, name) + " (from " + std::to_string(processors_) + " processors)";
+      global.file =
+          fieldPath(-1, time, name) + " (from " + std::to_string(processors_) + " processors)";
       global.values.assign(cells * static_cast<std::size_t>(local.components), 0.0);
     } else if (local.components != global.components) {
-      throw InputError(local.file + ": " + local.foamClass + " where processor0 has " + global.foamClass);
+      throw InputError(local.file + ": " + local.foamClass + " where processor0 has " +
+                       global.foamClass);
     }
     const auto k = static_cast<std::size_t>(local.components);
     for (std::size_t c = 0; c < map.size(); ++c)

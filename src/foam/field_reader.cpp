@@ -36,8 +36,8 @@ FieldFile parse(FoamFile f) {
         if (!tokens.next(v)) throw f.error("internalField: truncated");
         if (out.components > 1 && c == 0) {
           if (v.text != "(")
-            throw InputError(f.path(), v.line, "internalField: expected '(' of a vector, got '" +
-                                                   v.text + "'");
+            throw InputError(f.path(), v.line,
+                             "internalField: expected '(' of a vector, got '" + v.text + "'");
           tokens.next(v);
         }
         if (v.kind != Token::Kind::Number)
@@ -73,6 +73,8 @@ FieldFile parseField(std::string text, const std::string& file) {
   return parse(FoamFile::fromText(std::move(text), file));
 }
 
-FieldFile readField(const std::string& path) { return parse(FoamFile::open(path)); }
+FieldFile readField(const std::string& path) {
+  return parse(FoamFile::open(path));
+}
 
 }  // namespace wctgv::foam

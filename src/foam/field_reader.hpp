@@ -16,7 +16,9 @@ struct FieldFile {
   int components = 1;
   bool uniform = false;
   std::vector<double> values;  // components per cell (the uniform value alone when uniform)
-  std::size_t size() const { return uniform ? 0 : values.size() / static_cast<std::size_t>(components); }
+  std::size_t size() const {
+    return uniform ? 0 : values.size() / static_cast<std::size_t>(components);
+  }
 };
 
 // InputError "FILE:LINE: ..." for a malformed or truncated file; IoError when it cannot be read.

@@ -119,7 +119,8 @@ void FoamFile::expect(char c, const std::string& what) {
   if (p >= t_.size())
     throw error(what + ": expected '" + std::string(1, c) + "', got end of file (truncated?)");
   if (t_[p] != c)
-    throw error(what + ": expected '" + std::string(1, c) + "', got '" + std::string(1, t_[p]) + "'");
+    throw error(what + ": expected '" + std::string(1, c) + "', got '" + std::string(1, t_[p]) +
+                "'");
   tokens_.seek(p + 1, tokens_.line());
 }
 
@@ -132,8 +133,8 @@ double FoamFile::number(const std::string& what, std::size_t index) {
   if (first < last && *first == '+') ++first;
   const auto r = std::from_chars(first, last, v);
   if (p >= t_.size() || r.ec != std::errc()) {
-    const std::string got = p >= t_.size() ? "end of file (truncated?)"
-                                           : "'" + std::string(t_.substr(p, 12)) + "'";
+    const std::string got =
+        p >= t_.size() ? "end of file (truncated?)" : "'" + std::string(t_.substr(p, 12)) + "'";
     throw error(what + ": expected a number for element " + std::to_string(index) + ", got " + got);
   }
   tokens_.seek(static_cast<std::size_t>(r.ptr - t_.data()), tokens_.line());

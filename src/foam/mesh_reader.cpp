@@ -13,8 +13,8 @@ std::vector<label> toLabels(const std::vector<std::int64_t>& v, const std::strin
   std::vector<label> out(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (v[i] < 0 || v[i] > 2147483647)
-      throw InputError(file + ": label " + std::to_string(v[i]) + " at index " +
-                       std::to_string(i) + " is out of range");
+      throw InputError(file + ": label " + std::to_string(v[i]) + " at index " + std::to_string(i) +
+                       " is out of range");
     out[i] = static_cast<label>(v[i]);
   }
   return out;
@@ -81,10 +81,9 @@ PolyMesh readPolyMesh(const std::string& dir) {
 
   const auto nFaces = m.faceOffsets.size() - 1;
   if (m.owner.size() != nFaces)
-    throw InputError(dir + "/owner: " + std::to_string(m.owner.size()) + " entries, expected one per face (" +
-                     std::to_string(nFaces) + ")");
-  if (m.neighbour.size() > nFaces)
-    throw InputError(dir + "/neighbour: more entries than faces");
+    throw InputError(dir + "/owner: " + std::to_string(m.owner.size()) +
+                     " entries, expected one per face (" + std::to_string(nFaces) + ")");
+  if (m.neighbour.size() > nFaces) throw InputError(dir + "/neighbour: more entries than faces");
   for (label x : m.faceLabels)
     if (x >= m.nPoints())
       throw InputError(dir + "/faces: point label " + std::to_string(x) + " beyond the " +
@@ -96,7 +95,8 @@ PolyMesh readPolyMesh(const std::string& dir) {
   for (const Patch& p : m.patches)
     if (p.start < m.nInternalFaces() || p.start + p.size > m.nFaces())
       throw InputError(dir + "/boundary: patch '" + p.name + "' faces [" + std::to_string(p.start) +
-                       ", " + std::to_string(p.start + p.size) + ") are outside the boundary faces");
+                       ", " + std::to_string(p.start + p.size) +
+                       ") are outside the boundary faces");
   return m;
 }
 

@@ -65,8 +65,9 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
     y[c] = s.fromLength(g.cellCentres[3 * c + 1]);
     volumes[c] = g.cellVolumes[c];
   }
-  const bool average = scene.cellValue == CellValue::Average &&
-                       n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
+  const bool average =
+      scene.cellValue == CellValue::Average &&
+      n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
   std::vector<double> eu(n), ev(n), ep(n), erho(n), eomega(n);
   if (average) {
     for (std::size_t c = 0; c < n; ++c) {

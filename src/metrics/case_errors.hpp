@@ -19,8 +19,8 @@ struct TimeErrors {
   std::string timeName;  // the directory
   double time = 0;       // dimensionless
   Norms U, p, pMeanFree, rho, omega;
-  bool hasRho = false;   // rho written by the solver (else rho, KE and mass use the state equation)
-  double ke = 0, keExact = 0, keRelError = 0;  // kinetic energy per unit mass
+  bool hasRho = false;  // rho written by the solver (else rho, KE and mass use the state equation)
+  double ke = 0, keExact = 0, keRelError = 0;                 // kinetic energy per unit mass
   double pCentre = 0, pCentreExact = 0, pCentreRelError = 0;  // at (0.5, 0.5)
   double massDrift = 0;  // sum(rho V) / sum(V) - 1: relative change of the total mass
 };

@@ -12,13 +12,18 @@ namespace wctgv::metrics {
 namespace {
 
 void addNorms(std::vector<std::string>& c, const std::string& field) {
-  for (const char* n : {"L1", "L2", "Linf", "L1rel", "L2rel", "Linfrel"}) c.push_back(field + "_" + n);
+  for (const char* n : {"L1", "L2", "Linf", "L1rel", "L2rel", "Linfrel"})
+    c.push_back(field + "_" + n);
 }
 void addNorms(std::vector<double>& v, const Norms& n, bool present = true) {
   for (double x : {n.l1, n.l2, n.linf, n.l1Rel, n.l2Rel, n.linfRel}) v.push_back(present ? x : NAN);
 }
-std::string num(double v) { return std::isfinite(v) ? foam::number(v) : std::string("nan"); }
-std::string jsonNum(double v) { return std::isfinite(v) ? foam::number(v) : std::string("null"); }
+std::string num(double v) {
+  return std::isfinite(v) ? foam::number(v) : std::string("nan");
+}
+std::string jsonNum(double v) {
+  return std::isfinite(v) ? foam::number(v) : std::string("null");
+}
 std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -33,8 +38,8 @@ std::string quote(const std::string& s) {
 std::vector<std::string> errorColumns() {
   std::vector<std::string> c = {"time"};
   for (const char* f : {"U", "p", "pMeanFree", "rho", "omega"}) addNorms(c, f);
-  for (const char* k : {"ke", "ke_exact", "ke_relerr", "pCentre", "pCentre_exact",
-                        "pCentre_relerr", "mass_drift"})
+  for (const char* k :
+       {"ke", "ke_exact", "ke_relerr", "pCentre", "pCentre_exact", "pCentre_relerr", "mass_drift"})
     c.push_back(k);
   return c;
 }
@@ -46,8 +51,8 @@ std::vector<double> errorRow(const TimeErrors& t) {
   addNorms(v, t.pMeanFree);
   addNorms(v, t.rho, t.hasRho);
   addNorms(v, t.omega);
-  for (double x : {t.ke, t.keExact, t.keRelError, t.pCentre, t.pCentreExact, t.pCentreRelError,
-                   t.massDrift})
+  for (double x :
+       {t.ke, t.keExact, t.keRelError, t.pCentre, t.pCentreExact, t.pCentreRelError, t.massDrift})
     v.push_back(x);
   return v;
 }
@@ -71,12 +76,12 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
   std::string s = "{\n";
   s += "  \"case\": " + quote(casePath) + ",\n";
   s += "  \"solver\": " + quote(solver) + ",\n";
-  s += "  \"scene\": {\"mach\": " + jsonNum(sc.mach) + ", \"reynolds\": " +
-       (sc.isInviscid() ? std::string("null") : jsonNum(sc.reynolds)) +
-       ", \"cells\": " + std::to_string(scene.cells) + ", \"viscousForm\": " +
-       quote(analytic::toString(scene.viscousForm)) + ", \"initialState\": " +
-       quote(analytic::toString(scene.initialState)) + ", \"cellValue\": " +
-       quote(toString(scene.cellValue)) + "},\n";
+  s += "  \"scene\": {\"mach\": " + jsonNum(sc.mach) +
+       ", \"reynolds\": " + (sc.isInviscid() ? std::string("null") : jsonNum(sc.reynolds)) +
+       ", \"cells\": " + std::to_string(scene.cells) +
+       ", \"viscousForm\": " + quote(analytic::toString(scene.viscousForm)) +
+       ", \"initialState\": " + quote(analytic::toString(scene.initialState)) +
+       ", \"cellValue\": " + quote(toString(scene.cellValue)) + "},\n";
   s += "  \"times\": " + std::to_string(times.size()) + ",\n";
   s += "  \"acousticNoise\": " + jsonNum(noise) + ",\n";
   const auto cols = errorColumns();
@@ -97,15 +102,15 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
     s += "  \"maxAbsOverTime\": " + object(worst) + ",\n";
   }
   s += "  \"note\": " +
-       quote(sc.isInviscid()
-                 ? "inviscid: the analytic solution is exact to O(Ma^4)"
-                 : "viscous: the analytic solution carries an O(Ma^2/Re) model error") +
+       quote(sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
+                             : "viscous: the analytic solution carries an O(Ma^2/Re) model error") +
        "\n}\n";
   return s;
 }
 
-void writeErrorFiles(const std::string& casePath, const std::string& name, const std::string& solver,
-                     const Scene& scene, const std::vector<TimeErrors>& times) {
+void writeErrorFiles(const std::string& casePath, const std::string& name,
+                     const std::string& solver, const Scene& scene,
+                     const std::vector<TimeErrors>& times) {
   const std::string dir = casePath + "/postProcessing/" + name;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

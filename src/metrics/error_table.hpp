@@ -19,7 +19,8 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
                         const std::vector<TimeErrors>& times, double acousticNoise);
 
 // Writes both files atomically under CASE/postProcessing/<name>/.
-void writeErrorFiles(const std::string& casePath, const std::string& name, const std::string& solver,
-                     const Scene& scene, const std::vector<TimeErrors>& times);
+void writeErrorFiles(const std::string& casePath, const std::string& name,
+                     const std::string& solver, const Scene& scene,
+                     const std::vector<TimeErrors>& times);
 
 }  // namespace wctgv::metrics

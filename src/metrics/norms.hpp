@@ -7,7 +7,7 @@
 namespace wctgv::metrics {
 
 struct Norms {
-  double l1 = 0, l2 = 0, linf = 0;        // absolute: sum |e| V / sum V, sqrt(sum e^2 V / sum V), max
+  double l1 = 0, l2 = 0, linf = 0;  // absolute: sum |e| V / sum V, sqrt(sum e^2 V / sum V), max
   double l1Rel = 0, l2Rel = 0, linfRel = 0;  // each divided by the same norm of the exact field
 };
 

@@ -1,11 +1,10 @@
-#include "foam/case_reader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "foam/case_reader.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_writer.hpp"
 #include "foam/mesh.hpp"
@@ -38,8 +37,10 @@ TEST(Times, ListedNumericallyAndSelectedAsOpenFoamDoes) {
   EXPECT_EQ(names(selectTimes(times, ":0.001,0.2")), "0 1e-3 0.2 ");
   EXPECT_EQ(names(selectTimes(times, "0.1:")), "0.1 0.2 ");
   EXPECT_EQ(names(selectTimes(times, "0.10000000000001")), "0.1 ");
-  expectError<UsageError>([&] { selectTimes(times, "0.3"); }, "--time: '0.3' matches no time directory");
-  expectError<UsageError>([&] { selectTimes(times, "a:b"); }, "--time: expected a range like 0.1:0.5, got 'a:b'");
+  expectError<UsageError>([&] { selectTimes(times, "0.3"); },
+                          "--time: '0.3' matches no time directory");
+  expectError<UsageError>([&] { selectTimes(times, "a:b"); },
+                          "--time: expected a range like 0.1:0.5, got 'a:b'");
 }
 
 TEST(CaseReader, AListShorterThanTheMeshIsAnError) {
@@ -69,7 +70,8 @@ TEST(CaseReader, DecomposedFieldsAreScatteredThroughCellProcAddressing) {
     const std::string dir = tmp / ("c/processor" + std::to_string(proc));
     std::filesystem::create_directories(dir + "/constant/polyMesh");
     std::filesystem::create_directories(dir + "/0.1");
-    std::string addressing = "FoamFile { version 2.0; format ascii; class labelList; object cellProcAddressing; }\n8\n(";
+    std::string addressing =
+        "FoamFile { version 2.0; format ascii; class labelList; object cellProcAddressing; }\n8\n(";
     std::vector<double> values;
     for (int c = proc; c < 16; c += 2) {
       addressing += " " + std::to_string(c);
@@ -89,7 +91,8 @@ TEST(CaseReader, DecomposedFieldsAreScatteredThroughCellProcAddressing) {
 }
 
 TEST(CaseReader, MissingCaseOrMesh) {
-  expectError<IoError>([] { CaseReader("/nonexistent/case"); }, "/nonexistent/case: no such case directory");
+  expectError<IoError>([] { CaseReader("/nonexistent/case"); },
+                       "/nonexistent/case: no such case directory");
   TempDir tmp;
   expectError<IoError>([&] { CaseReader r(tmp.path()); }, "constant/polyMesh: no mesh");
 }

@@ -1,5 +1,3 @@
-#include "foam/mesh_reader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "foam/mesh_reader.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
@@ -51,13 +50,15 @@ TEST(MeshReader, RejectsMeshesThatAreNotThePeriodicSquare) {
   PolyMesh m = readPolyMesh(tmp.path());
   PolyMesh walls = m;
   walls.patches[0].type = "wall";
-  expectError<InputError>([&] { requirePeriodic2D(walls, "c/constant/polyMesh"); },
-                          "c/constant/polyMesh/boundary: patch 'left' is of type wall; the WC-TGV needs a "
-                          "periodic mesh");
+  expectError<InputError>(
+      [&] { requirePeriodic2D(walls, "c/constant/polyMesh"); },
+      "c/constant/polyMesh/boundary: patch 'left' is of type wall; the WC-TGV needs a "
+      "periodic mesh");
   PolyMesh thick = m;
   thick.points[3 * 30 + 2] = 0.1;
-  expectError<InputError>([&] { requirePeriodic2D(thick, "c"); },
-                          "c/points: the mesh is not 2D: point 30 lies between the front and back planes");
+  expectError<InputError>(
+      [&] { requirePeriodic2D(thick, "c"); },
+      "c/points: the mesh is not 2D: point 30 lies between the front and back planes");
   PolyMesh noEmpty = m;
   noEmpty.patches.pop_back();
   expectError<InputError>([&] { requirePeriodic2D(noEmpty, "c"); }, "c/boundary: no empty patch");
@@ -68,7 +69,8 @@ TEST(MeshReader, BadFilesAreNamed) {
   writePolyMesh(tmp.path(), periodicSquare(4, 1.0), FoamFormat::Ascii);
   const std::string owner = readFile(tmp / "owner");
   writeFileAtomic(tmp / "owner", std::regex_replace(owner, std::regex("\n72\n\\("), "\n71\n("));
-  expectError<InputError>([&] { readPolyMesh(tmp.path()); }, "owner (71 labels): expected ')', got '");
+  expectError<InputError>([&] { readPolyMesh(tmp.path()); },
+                          "owner (71 labels): expected ')', got '");
   writeFileAtomic(tmp / "owner", owner);
   std::filesystem::remove(tmp / "neighbour");
   expectError<IoError>([&] { readPolyMesh(tmp.path()); }, "neighbour: no such file");

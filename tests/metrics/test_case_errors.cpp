@@ -1,5 +1,3 @@
-#include "metrics/case_errors.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 #include "foam/field_reader.hpp"
 #include "foam/mesh.hpp"
 #include "foam/scene_dict.hpp"
+#include "metrics/case_errors.hpp"
 #include "metrics/convergence.hpp"
 #include "metrics/error_table.hpp"
 #include "support/expect_error.hpp"
@@ -122,7 +121,8 @@ TEST(CaseErrors, NaNIsANumericalErrorNamingCellAndField) {
                               "c/0.5/U: NaN in cell 5 component 1");
   f = initialFields(tmp / "c");
   f.p[63] = INFINITY;
-  expectError<NumericalError>([&] { timeErrors(s, fv, f, 0.0, "0", "c/0.5"); }, "c/0.5/p: Inf in cell 63");
+  expectError<NumericalError>([&] { timeErrors(s, fv, f, 0.0, "0", "c/0.5"); },
+                              "c/0.5/p: Inf in cell 63");
 }
 
 TEST(ErrorTable, CsvHasOneColumnPerValueAndJsonTheLatestRow) {
@@ -138,7 +138,8 @@ TEST(ErrorTable, CsvHasOneColumnPerValueAndJsonTheLatestRow) {
   EXPECT_EQ(row.rfind("0.25,0,0.0015,", 0), 0u) << row;
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
   EXPECT_NE(row.find("nan"), std::string::npos) << "rho norms are nan without a rho field";
-  const std::string json = summaryJson("c", "sonicLiquidFoam", scene(8, CellValue::Average), {t}, 0.5);
+  const std::string json =
+      summaryJson("c", "sonicLiquidFoam", scene(8, CellValue::Average), {t}, 0.5);
   EXPECT_NE(json.find("\"U_L2\": 0.0015"), std::string::npos) << json;
   EXPECT_NE(json.find("\"rho_L2\": null"), std::string::npos);
   EXPECT_NE(json.find("\"acousticNoise\": 0.5"), std::string::npos);

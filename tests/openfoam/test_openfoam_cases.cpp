@@ -9,8 +9,8 @@
 
 #include "core/fs.hpp"
 #include "core/scene.hpp"
-#include "foam/case_writer.hpp"
 #include "foam/case_reader.hpp"
+#include "foam/case_writer.hpp"
 #include "foam/field_reader.hpp"
 #include "metrics/case_errors.hpp"
 #include "support/temp_dir.hpp"
@@ -165,12 +165,16 @@ TEST(OpenFoamFiles, ParallelRunIsReadWithoutReconstructPar) {
   s.endTime = 0.01;
   s.writeInterval = 0.005;
   writeCase(dir, s, false);
-  writeFileAtomic(dir + "/system/decomposeParDict",
-                  "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-                  "numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n");
+  writeFileAtomic(
+      dir + "/system/decomposeParDict",
+      "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+      "numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n");
   ASSERT_EQ(foam(dir, "decomposePar", "decomposePar"), 0) << log(dir, "decomposePar");
-  ASSERT_EQ(foam(dir, "mpirun --allow-run-as-root --oversubscribe -np 2 -x WM_PROJECT_DIR "
-                      "sonicLiquidFoam -parallel", "solver"), 0)
+  ASSERT_EQ(foam(dir,
+                 "mpirun --allow-run-as-root --oversubscribe -np 2 -x WM_PROJECT_DIR "
+                 "sonicLiquidFoam -parallel",
+                 "solver"),
+            0)
       << log(dir, "solver");
   const CaseReader reader(dir);
   ASSERT_TRUE(reader.decomposed());

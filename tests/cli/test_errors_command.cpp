@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "cli/errors.hpp"
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "foam/case_writer.hpp"
+#include "foam/field_writer.hpp"
+#include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace wctgv::cli {
+namespace {
+
+using wctgv::testing::expectError;
+using wctgv::testing::TempDir;
+
+// A case whose time 0.5 holds the initial fields again (a perfect "solver" for inviscid wc).
+std::string makeCase(const TempDir& tmp, const std::string& name, int cells) {
+  Scene s;
+  s.cells = cells;
+  s.scales.reynolds = std::numeric_limits<double>::infinity();
+  const std::string dir = tmp / name;
+  foam::writeCase(dir, s, false);
+  std::filesystem::copy(dir + "/0", dir + "/0.5");
+  return dir;
+}
+
+ErrorsOptions options(std::vector<std::string> cases) {
+  ErrorsOptions o;
+  o.cases = std::move(cases);
+  return o;
+}
+
+TEST(ErrorsCommand, WritesCsvAndSummaryAndPrintsTheTable) {
+  TempDir tmp;
+  const std::string dir = makeCase(tmp, "c", 8);
+  std::ostringstream out, err;
+  runErrors(options({dir}), out, err);
+  EXPECT_TRUE(err.str().empty()) << err.str();
+  EXPECT_NE(out.str().find(": 2 times, 8x8, Ma 0.1"), std::string::npos) << out.str();
+  const std::string csv = readFile(dir + "/postProcessing/wctgv/errors.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  // Inviscid wc is steady, so the copied initial state is exact at t = 0.5 too.
+  EXPECT_NE(csv.find("\n0.5,0,0,0,0,0,0,"), std::string::npos) << csv;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/postProcessing/wctgv/summary.json"));
+}
+
+TEST(ErrorsCommand, ABadTimeIsReportedAndTheOthersStillMeasured) {
+  TempDir tmp;
+  const std::string dir = makeCase(tmp, "c", 8);
+  std::filesystem::copy(dir + "/0", dir + "/0.25");
+  const std::string p = readFile(dir + "/0.25/p");
+  writeFileAtomic(dir + "/0.25/p", p.substr(0, p.size() / 2));  // truncated
+  std::ostringstream out, err;
+  expectError<Error>([&] { runErrors(options({dir}), out, err); },
+                     "1 time(s) could not be measured (see above)");
+  EXPECT_NE(err.str().find(dir + "/0.25/p:"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("(truncated?)"), std::string::npos) << err.str();
+  EXPECT_NE(out.str().find(": 2 times"), std::string::npos) << out.str();
+}
+
+TEST(ErrorsCommand, SceneComesFromTheDictOrFromFlagsNeverBoth) {
+  TempDir tmp;
+  const std::string dir = makeCase(tmp, "c", 8);
+  ErrorsOptions o = options({dir});
+  o.mach = "0.2";
+  std::ostringstream out, err;
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "system/wctgvDict holds the scene of this case; scene flags");
+  std::filesystem::remove(dir + "/system/wctgvDict");
+  expectError<UsageError>([&] { runErrors(options({dir}), out, err); },
+                          "no system/wctgvDict; give the scene with --mach and --reynolds");
+  o.mach = "0.1";
+  o.reynolds = "inf";
+  o.cellValue = "average";
+  runErrors(o, out, err);
+  EXPECT_NE(readFile(dir + "/postProcessing/wctgv/errors.csv").find("\n0.5,0,0,0,"),
+            std::string::npos);
+}
+
+TEST(ErrorsCommand, ConvergenceTableAndOrderCheck) {
+  TempDir tmp;
+  const std::string a = makeCase(tmp, "a", 8), b = makeCase(tmp, "b", 16);
+  ErrorsOptions o = options({a, b});
+  o.requireOrder = {"omega_L2=1.8"};
+  std::ostringstream out, err;
+  runErrors(o, out, err);
+  EXPECT_NE(out.str().find("convergence at t = 0.5"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("check: order of omega_L2 "), std::string::npos) << out.str();
+  o.requireOrder = {"omega_L2=3"};
+  expectError<CheckFailed>([&] { runErrors(o, out, err); }, "observed order of omega_L2 is 1.9");
+  o.requireOrder = {"bogus=1"};
+  expectError<UsageError>([&] { runErrors(o, out, err); }, "--require-order: expected NORM=MIN");
+  o.requireOrder = {};
+  std::filesystem::remove_all(b + "/0.5");
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "convergence needs one time in every case");
+}
+
+}  // namespace
+}  // namespace wctgv::cli
