@@ -100,14 +100,11 @@ CaseReader::CaseReader(std::string casePath) : path_(std::move(casePath)) {
     FoamFile f = FoamFile::open(path_ + "/processor" + std::to_string(p) +
                                 "/constant/polyMesh/cellProcAddressing");
     const auto labels = f.readLabels("cellProcAddressing");
-    std::vector<label> map(labels.size());
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      if (labels[i] < 0 || labels[i] >= mesh_.cells)
-        throw InputError(f.path() + ": cell " + std::to_string(labels[i]) + " is not one of the " +
+    for (label c : labels)
+      if (c >= mesh_.cells)
+        throw InputError(f.path() + ": cell " + std::to_string(c) + " is not one of the " +
                          std::to_string(mesh_.cells) + " cells of the case's mesh");
-      map[i] = static_cast<label>(labels[i]);
-    }
-    cellAddressing_.push_back(std::move(map));
+    cellAddressing_.push_back(labels);
   }
   times_ = listTimes(processors_ > 0 ? path_ + "/processor0" : path_);
 }

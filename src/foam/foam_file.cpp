@@ -1,6 +1,12 @@
 #include "foam/foam_file.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
+
+#include <cerrno>
 
 #include <charconv>
 #include <cstring>
@@ -48,6 +54,33 @@ Arch parseArch(const Dictionary& header) {
   return a;
 }
 
+// The file mapped read-only: its bytes come straight from the page cache, with no copy and no
+// zero-filled buffer to fault in (which dominated reading a 1024^2 binary case).
+std::shared_ptr<const void> mapFile(const std::string& path, std::size_t& size) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw IoError(path + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    ::close(fd);
+    throw IoError(path + ": cannot stat: " + std::strerror(errno));
+  }
+  size = static_cast<std::size_t>(st.st_size);
+  if (size == 0) {
+    ::close(fd);
+    return std::make_shared<std::string>();
+  }
+  void* addr = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  ::close(fd);
+  if (addr == MAP_FAILED) throw IoError(path + ": cannot map: " + std::strerror(errno));
+  return std::shared_ptr<const void>(addr, [size](const void* a) { ::munmap(const_cast<void*>(a), size); });
+}
+
+std::shared_ptr<const void> own(std::string text, std::string_view& view) {
+  auto s = std::make_shared<const std::string>(std::move(text));
+  view = *s;
+  return s;
+}
+
 }  // namespace
 
 int componentsOf(const std::string& type) {
@@ -60,19 +93,27 @@ int componentsOf(const std::string& type) {
 
 FoamFile FoamFile::open(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec) && std::filesystem::exists(path + ".gz", ec))
-    return FoamFile(gunzip(path + ".gz"), path + ".gz");
+  std::string_view view;
+  if (!std::filesystem::exists(path, ec) && std::filesystem::exists(path + ".gz", ec)) {
+    auto storage = own(gunzip(path + ".gz"), view);
+    return FoamFile(std::move(storage), view, path + ".gz");
+  }
   if (!std::filesystem::exists(path, ec)) throw IoError(path + ": no such file");
-  return FoamFile(readFile(path), path);
+  std::size_t size = 0;
+  auto storage = mapFile(path, size);
+  view = size ? std::string_view(static_cast<const char*>(storage.get()), size) : std::string_view();
+  return FoamFile(std::move(storage), view, path);
 }
 
 FoamFile FoamFile::fromText(std::string text, const std::string& path) {
-  return FoamFile(std::move(text), path);
+  std::string_view view;
+  auto storage = own(std::move(text), view);
+  return FoamFile(std::move(storage), view, path);
 }
 
-FoamFile::FoamFile(std::string text, std::string path)
-    : text_(std::make_shared<const std::string>(std::move(text))),
-      t_(*text_),
+FoamFile::FoamFile(std::shared_ptr<const void> storage, std::string_view text, std::string path)
+    : storage_(std::move(storage)),
+      t_(text),
       path_(std::move(path)),
       tokens_(t_, path_) {
   Token t;
@@ -167,31 +208,34 @@ std::vector<double> FoamFile::readScalars(int components, const std::string& wha
     return v;
   }
   expect('(', what);
-  v.resize(count);
+  // Filled by push_back or a range copy, never zero-filled first: for large lists the first
+  // touch of each page is the cost that matters.
+  v.reserve(count);
   if (binary_) {
     const std::size_t bytes = count * static_cast<std::size_t>(arch_.scalarBytes);
     const std::size_t p = tokens_.offset();
     if (t_.size() - p < bytes + 1)
       throw error(what + ": binary list of " + std::to_string(n) + " elements is truncated");
-    if (arch_.scalarBytes == 8) {
-      std::memcpy(v.data(), t_.data() + p, bytes);
-    } else {
-      for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
+      if (arch_.scalarBytes == 8) {
+        double x;
+        std::memcpy(&x, t_.data() + p + 8 * i, 8);
+        v.push_back(x);
+      } else {
         float x;
         std::memcpy(&x, t_.data() + p + 4 * i, 4);
-        v[i] = x;
+        v.push_back(x);
       }
     }
     tokens_.seek(p + bytes, tokens_.line());
   } else {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
       if (components == 1) {
-        v[i] = number(what, i);
+        v.push_back(number(what, i));
         continue;
       }
       expect('(', what + " element " + std::to_string(i));
-      for (int c = 0; c < components; ++c)
-        v[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(c)] = number(what, i);
+      for (int c = 0; c < components; ++c) v.push_back(number(what, i));
       expect(')', what + " element " + std::to_string(i));
     }
   }
@@ -199,31 +243,41 @@ std::vector<double> FoamFile::readScalars(int components, const std::string& wha
   return v;
 }
 
-std::vector<std::int64_t> FoamFile::readLabels(const std::string& what) {
+std::vector<std::int32_t> FoamFile::readLabels(const std::string& what) {
   const long n = listSize(what);
-  std::vector<std::int64_t> v(static_cast<std::size_t>(n));
+  const auto count = static_cast<std::size_t>(n);
+  std::vector<std::int32_t> v;
+  v.reserve(count);
   expect('(', what);
+  auto push = [&](std::int64_t x, std::size_t i) {
+    if (x < 0 || x > 2147483647)
+      throw error(what + ": label " + std::to_string(x) + " at index " + std::to_string(i) +
+                  " is out of range");
+    v.push_back(static_cast<std::int32_t>(x));
+  };
   if (binary_) {
-    const std::size_t bytes = v.size() * static_cast<std::size_t>(arch_.labelBytes);
+    const std::size_t bytes = count * static_cast<std::size_t>(arch_.labelBytes);
     const std::size_t p = tokens_.offset();
     if (t_.size() - p < bytes + 1)
       throw error(what + ": binary list of " + std::to_string(n) + " labels is truncated");
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       if (arch_.labelBytes == 4) {
         std::int32_t x;
         std::memcpy(&x, t_.data() + p + 4 * i, 4);
-        v[i] = x;
+        push(x, i);
       } else {
-        std::memcpy(&v[i], t_.data() + p + 8 * i, 8);
+        std::int64_t x;
+        std::memcpy(&x, t_.data() + p + 8 * i, 8);
+        push(x, i);
       }
     }
     tokens_.seek(p + bytes, tokens_.line());
   } else {
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       const double x = number(what, i);
       if (x != static_cast<double>(static_cast<std::int64_t>(x)))
         throw error(what + ": expected a whole number for element " + std::to_string(i));
-      v[i] = static_cast<std::int64_t>(x);
+      push(static_cast<std::int64_t>(x), i);
     }
   }
   expect(')', what + " (" + std::to_string(n) + " labels)");

@@ -38,7 +38,8 @@ class FoamFile {
   // A list at the current position: "N ( ... )" or "N{value}", ascii or binary. `components`
   // values per element (vectors in ascii are "(x y z)"). `what` names it in messages.
   std::vector<double> readScalars(int components, const std::string& what);
-  std::vector<std::int64_t> readLabels(const std::string& what);
+  // Non-negative labels (mesh addressing); InputError for one outside [0, 2^31).
+  std::vector<std::int32_t> readLabels(const std::string& what);
   // A faceList "N ( k(a b ...) ... )" (ascii) into offsets and flat labels.
   void readFaces(std::vector<std::int32_t>& offsets, std::vector<std::int32_t>& labels,
                  const std::string& what);
@@ -48,13 +49,13 @@ class FoamFile {
   InputError error(const std::string& message) const;  // "FILE:LINE: message" at the position
 
  private:
-  FoamFile(std::string text, std::string path);
+  FoamFile(std::shared_ptr<const void> storage, std::string_view text, std::string path);
   long listSize(const std::string& what);
   void expect(char c, const std::string& what);
   void skipSpace();
   double number(const std::string& what, std::size_t index);
 
-  std::shared_ptr<const std::string> text_;  // stable storage for the tokenizer's view
+  std::shared_ptr<const void> storage_;  // owns the bytes t_ views: a mapping or a string
   std::string_view t_;
   std::string path_;
   Tokenizer tokens_;

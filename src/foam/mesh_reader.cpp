@@ -9,17 +9,6 @@
 namespace wctgv::foam {
 namespace {
 
-std::vector<label> toLabels(const std::vector<std::int64_t>& v, const std::string& file) {
-  std::vector<label> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (v[i] < 0 || v[i] > 2147483647)
-      throw InputError(file + ": label " + std::to_string(v[i]) + " at index " + std::to_string(i) +
-                       " is out of range");
-    out[i] = static_cast<label>(v[i]);
-  }
-  return out;
-}
-
 std::vector<Patch> readBoundary(const std::string& path) {
   FoamFile f = FoamFile::open(path);
   Tokenizer& tokens = f.tokens();
@@ -57,8 +46,8 @@ PolyMesh readPolyMesh(const std::string& dir) {
   {
     FoamFile f = FoamFile::open(dir + "/faces");
     if (f.foamClass() == "faceCompactList") {
-      m.faceOffsets = toLabels(f.readLabels("faces offsets"), f.path());
-      m.faceLabels = toLabels(f.readLabels("faces labels"), f.path());
+      m.faceOffsets = f.readLabels("faces offsets");
+      m.faceLabels = f.readLabels("faces labels");
       if (m.faceOffsets.empty() || m.faceOffsets.back() != static_cast<label>(m.faceLabels.size()))
         throw InputError(f.path() + ": faceCompactList offsets do not match its " +
                          std::to_string(m.faceLabels.size()) + " labels");
@@ -71,11 +60,11 @@ PolyMesh readPolyMesh(const std::string& dir) {
   }
   {
     FoamFile f = FoamFile::open(dir + "/owner");
-    m.owner = toLabels(f.readLabels("owner"), f.path());
+    m.owner = f.readLabels("owner");
   }
   {
     FoamFile f = FoamFile::open(dir + "/neighbour");
-    m.neighbour = toLabels(f.readLabels("neighbour"), f.path());
+    m.neighbour = f.readLabels("neighbour");
   }
   m.patches = readBoundary(dir + "/boundary");
 

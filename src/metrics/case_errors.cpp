@@ -113,16 +113,9 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
   t.pMeanFree = errorNorms(pFree, eFree, volumes, 1);
   if (t.hasRho) t.rho = errorNorms(rho, erho, volumes, 1);
 
-  // Vorticity from the solver's own Gauss gradient of the velocity.
-  std::vector<double> U3(3 * n);
-  for (std::size_t c = 0; c < n; ++c) {
-    U3[3 * c] = U[2 * c];
-    U3[3 * c + 1] = U[2 * c + 1];
-  }
-  const auto gradU = fv.gradient(U3, 3);  // in 1/m: scale to dimensionless lengths
-  std::vector<double> omega(n);
-  for (std::size_t c = 0; c < n; ++c)
-    omega[c] = (gradU[3 * (3 * c + 1) + 0] - gradU[3 * (3 * c + 0) + 1]) * s.length;
+  // Vorticity from the solver's own Gauss gradient of the velocity, in 1/m: scaled by L.
+  std::vector<double> omega = fv.vorticity(U);
+  for (double& w : omega) w *= s.length;
   t.omega = errorNorms(omega, eomega, volumes, 1);
 
   t.ke = ke / mass;

@@ -56,30 +56,24 @@ FvMesh::FvMesh(const foam::PolyMesh& mesh) : mesh_(mesh), geometry_(foam::comput
   for (double v : g.cellVolumes) totalVolume_ += v;
 }
 
-std::vector<double> FvMesh::gradient(const std::vector<double>& field, int components) const {
-  const auto k = static_cast<std::size_t>(components);
-  std::vector<double> grad(cells() * k * 3, 0.0);
-  const auto& g = geometry_;
+std::vector<double> FvMesh::vorticity(const std::vector<double>& uv) const {
+  std::vector<double> omega(cells(), 0.0);
+  const auto& area = geometry_.faceAreas;
   const std::size_t nInternal = mesh_.neighbour.size();
   for (std::size_t f = 0; f < static_cast<std::size_t>(mesh_.nFaces()); ++f) {
     if (empty_[f]) continue;
     const auto o = static_cast<std::size_t>(mesh_.owner[f]);
     const foam::label other = other_[f];
     const double w = weight_[f];
-    for (std::size_t c = 0; c < k; ++c) {
-      const double own = field[o * k + c];
-      const double face =
-          other < 0 ? own : w * own + (1.0 - w) * field[static_cast<std::size_t>(other) * k + c];
-      for (std::size_t j = 0; j < 3; ++j) {
-        const double flux = g.faceAreas[3 * f + j] * face;
-        grad[3 * (o * k + c) + j] += flux;
-        if (f < nInternal) grad[3 * (static_cast<std::size_t>(other) * k + c) + j] -= flux;
-      }
-    }
+    const auto n = static_cast<std::size_t>(other < 0 ? mesh_.owner[f] : other);
+    const double uf = w * uv[2 * o] + (1.0 - w) * uv[2 * n];
+    const double vf = w * uv[2 * o + 1] + (1.0 - w) * uv[2 * n + 1];
+    const double flux = area[3 * f] * vf - area[3 * f + 1] * uf;  // (S x U_f)_z
+    omega[o] += flux;
+    if (f < nInternal) omega[n] -= flux;
   }
-  for (std::size_t cell = 0; cell < cells(); ++cell)
-    for (std::size_t i = 0; i < 3 * k; ++i) grad[3 * k * cell + i] /= g.cellVolumes[cell];
-  return grad;
+  for (std::size_t c = 0; c < cells(); ++c) omega[c] /= geometry_.cellVolumes[c];
+  return omega;
 }
 
 std::vector<std::size_t> FvMesh::nearestCells(double x, double y, std::size_t k) const {

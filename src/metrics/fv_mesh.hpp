@@ -20,10 +20,10 @@ class FvMesh {
   double volume(std::size_t c) const { return geometry_.cellVolumes[c]; }
   double totalVolume() const { return totalVolume_; }
 
-  // Gauss gradient of a cell field with `components` values per cell: 3 * components values per
-  // cell, d(component k)/dx_j at [3 * (c * components + k) + j]. Faces on empty patches carry no
-  // flux, as in OpenFOAM; faces of non-coupled patches take the cell value (zero gradient).
-  std::vector<double> gradient(const std::vector<double>& field, int components) const;
+  // The vorticity dv/dx - du/dy per cell from OpenFOAM's Gauss gradient of the velocity (u, v
+  // interleaved, two per cell): sum over faces of S x U_f / V with linearly interpolated U_f.
+  // Empty faces carry no flux; faces of non-coupled patches take the cell value.
+  std::vector<double> vorticity(const std::vector<double>& uv) const;
 
   // The k cells whose centres are nearest to (x, y), nearest first, ignoring z.
   std::vector<std::size_t> nearestCells(double x, double y, std::size_t k) const;
