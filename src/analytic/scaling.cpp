@@ -1,22 +1,16 @@
 #include "analytic/scaling.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace wctgv::analytic {
 namespace {
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 void require(bool ok, const char* key, const char* flag, const char* expected, double value) {
   if (!ok)
-    throw InvalidParameter(key,
-                           std::string(flag) + ": expected " + expected + ", got " + show(value));
+    throw InvalidParameter(
+        key, std::string(flag) + ": expected " + expected + ", got " + shortestText(value));
 }
 }  // namespace
 

@@ -2,20 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace wctgv {
-namespace {
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-}  // namespace
-
 const char* toString(FoamSolver solver) {
   return solver == FoamSolver::RhoPimpleFoam ? "rhoPimpleFoam" : "sonicLiquidFoam";
 }
@@ -52,12 +43,15 @@ void Scene::validate() const {
     throw InvalidParameter("cells",
                            "cells: expected N in [4, 65536], got " + std::to_string(cells));
   if (!(endTime > 0.0 && std::isfinite(endTime)))
-    throw InvalidParameter("endTime", "end-time: expected a finite time > 0, got " + show(endTime));
+    throw InvalidParameter("endTime",
+                           "end-time: expected a finite time > 0, got " + shortestText(endTime));
   if (!(writeInterval > 0.0 && writeInterval <= endTime))
     throw InvalidParameter("writeInterval", "write-interval: expected a value in (0, end-time = " +
-                                                show(endTime) + "], got " + show(writeInterval));
+                                                shortestText(endTime) + "], got " +
+                                                shortestText(writeInterval));
   if (!(courant > 0.0 && courant <= 10.0))
-    throw InvalidParameter("courant", "courant: expected a value in (0, 10], got " + show(courant));
+    throw InvalidParameter("courant",
+                           "courant: expected a value in (0, 10], got " + shortestText(courant));
 }
 
 analytic::Parameters Scene::solutionParameters() const {

@@ -7,7 +7,6 @@
 #include <zlib.h>
 
 #include <cerrno>
-
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -72,7 +71,8 @@ std::shared_ptr<const void> mapFile(const std::string& path, std::size_t& size) 
   void* addr = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   ::close(fd);
   if (addr == MAP_FAILED) throw IoError(path + ": cannot map: " + std::strerror(errno));
-  return std::shared_ptr<const void>(addr, [size](const void* a) { ::munmap(const_cast<void*>(a), size); });
+  return std::shared_ptr<const void>(
+      addr, [size](const void* a) { ::munmap(const_cast<void*>(a), size); });
 }
 
 std::shared_ptr<const void> own(std::string text, std::string_view& view) {
@@ -101,7 +101,8 @@ FoamFile FoamFile::open(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw IoError(path + ": no such file");
   std::size_t size = 0;
   auto storage = mapFile(path, size);
-  view = size ? std::string_view(static_cast<const char*>(storage.get()), size) : std::string_view();
+  view =
+      size ? std::string_view(static_cast<const char*>(storage.get()), size) : std::string_view();
   return FoamFile(std::move(storage), view, path);
 }
 
@@ -112,10 +113,7 @@ FoamFile FoamFile::fromText(std::string text, const std::string& path) {
 }
 
 FoamFile::FoamFile(std::shared_ptr<const void> storage, std::string_view text, std::string path)
-    : storage_(std::move(storage)),
-      t_(text),
-      path_(std::move(path)),
-      tokens_(t_, path_) {
+    : storage_(std::move(storage)), t_(text), path_(std::move(path)), tokens_(t_, path_) {
   Token t;
   if (!tokens_.next(t) || t.text != "FoamFile")
     throw InputError(path_, t.line, "expected a FoamFile header");

@@ -1,10 +1,11 @@
 #include "foam/format.hpp"
 
+#include "core/text.hpp"
+
 namespace wctgv::foam {
 
 std::string number(double value) {
-  char buffer[32];
-  return std::string(buffer, appendNumber(buffer, value));
+  return shortestText(value);
 }
 
 std::string header(const std::string& foamClass, const std::string& location,

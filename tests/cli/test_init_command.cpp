@@ -70,7 +70,7 @@ TEST(InitCommand, BadInputIsRejectedAndLeavesNothing) {
       {"format", [](InitOptions& o) { o.format = "hdf5"; },
        "--format: expected ascii or binary, got 'hdf5'"},
       {"write interval", [](InitOptions& o) { o.writeInterval = 1.0; },
-       "write-interval: expected a value in (0, end-time = 0.10000000000000001], got 1"},
+       "write-interval: expected a value in (0, end-time = 0.1], got 1"},
       {"courant", [](InitOptions& o) { o.courant = -1; },
        "courant: expected a value in (0, 10], got -1"},
       {"density", [](InitOptions& o) { o.density = 0; },
