@@ -20,6 +20,9 @@ add_library(wctgv_core
   metrics/error_table.cpp
   metrics/fv_mesh.cpp
   metrics/norms.cpp
+  sph/cell_list.cpp
+  sph/params.cpp
+  sph/solver.cpp
 )
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)

@@ -7,6 +7,7 @@
 
 #include "analytic/scaling.hpp"
 #include "analytic/wctgv_solution.hpp"
+#include "sph/params.hpp"
 
 namespace wctgv {
 
@@ -41,6 +42,8 @@ struct Scene {
   // Acoustic Courant number (c0 + U0) dt / dx. 0.2: at 0.5 the time error of backward (BDF2) in
   // sonicLiquidFoam reaches 7e-5 in U on 64^2, the size of the spatial error being measured.
   double courant = 0.2;
+
+  SphParams sph;  // the particle solver's numerics, same scene
 
   // UsageError naming the first parameter out of range. Mach above 0.3 is valid but warned of by
   // the CLI (the expansion in Ma^2 loses accuracy there).

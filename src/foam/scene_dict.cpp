@@ -41,13 +41,28 @@ std::string sceneDictText(const Scene& s) {
   line("endTime", number(s.endTime), "dimensionless");
   line("writeInterval", number(s.writeInterval), "dimensionless");
   line("courant", number(s.courant), "acoustic Courant number (c0 + U0) dt/dx");
+  const SphParams& p = s.sph;
+  t += "\n// The delta-SPH solver (`wctgv sph`) on the same scene; see src/sph/params.hpp.\nsph\n{\n";
+  auto sub = [&line, &t](const char* key, const std::string& value, const char* comment) {
+    t += "    ";
+    line(key, value, comment);
+  };
+  sub("delta", number(p.delta), "density diffusion coefficient, 0: none");
+  sub("diffusion", toString(p.diffusion), "none, molteniColagrossi or antuono");
+  sub("hOverDx", number(p.hOverDx), "smoothing length / particle spacing");
+  sub("courant", number(p.courant), "RK4 acoustic Courant number h-based");
+  sub("shifting", p.shifting ? "true" : "false", "particle shifting (delta-plus-SPH)");
+  sub("shiftR", number(p.shiftR), "shifting: R of 1 + R (W/W(dx))^n");
+  sub("shiftN", number(p.shiftN), "shifting: n");
+  sub("densityBand", number(p.densityBand), "stop when |rho - 1| exceeds it");
+  t += "}\n";
   return t;
 }
 
 Scene sceneFromDict(const Dictionary& d) {
   d.rejectUnknown({"FoamFile", "length", "velocity", "density", "pRef", "mach", "reynolds",
                    "viscousForm", "initialState", "cells", "cellValue", "solver", "format",
-                   "endTime", "writeInterval", "courant"});
+                   "endTime", "writeInterval", "courant", "sph"});
   Scene s;
   auto& c = s.scales;
   c.length = d.scalar("length");
@@ -83,6 +98,31 @@ Scene sceneFromDict(const Dictionary& d) {
   s.endTime = d.scalar("endTime");
   s.writeInterval = d.scalar("writeInterval");
   s.courant = d.scalar("courant");
+  const Dictionary* sph = d.find("sph") ? &d.subDict("sph") : nullptr;  // absent: the defaults
+  if (sph) {
+    sph->rejectUnknown({"delta", "diffusion", "hOverDx", "courant", "shifting", "shiftR",
+                        "shiftN", "densityBand"});
+    SphParams& p = s.sph;
+    p.delta = sph->scalar("delta");
+    p.diffusion = entryCheck("diffusion", [&] {
+      return parseDensityDiffusion(sph->word("diffusion"), "sph.diffusion");
+    });
+    p.hOverDx = sph->scalar("hOverDx");
+    p.courant = sph->scalar("courant");
+    const std::string shifting = sph->word("shifting");
+    if (shifting != "true" && shifting != "false")
+      throw InputError(where(*sph, sph->require("shifting")) + "expected true or false, got '" +
+                       shifting + "'");
+    p.shifting = shifting == "true";
+    p.shiftR = sph->scalar("shiftR");
+    p.shiftN = sph->scalar("shiftN");
+    p.densityBand = sph->scalar("densityBand");
+    try {
+      p.validate();
+    } catch (const InvalidParameter& e) {
+      throw InputError(where(*sph, sph->require(e.key())) + e.what());
+    }
+  }
   try {
     s.validate();
   } catch (const InvalidParameter& e) {

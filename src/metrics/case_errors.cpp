@@ -1,10 +1,12 @@
 #include "metrics/case_errors.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
+#include "sph/kernel.hpp"
 
 namespace wctgv::metrics {
 namespace {
@@ -38,6 +40,55 @@ double centreValue(const FvMesh& fv, const std::vector<double>& p, double length
 
 }  // namespace
 
+TimeErrors compare(const Samples& num, const Samples& ex, const std::vector<double>& volumes,
+                   double keExact) {
+  const std::size_t n = volumes.size();
+  std::vector<double> U(2 * n), exactU(2 * n);
+  double total = 0, pMean = 0, eMean = 0, mass = 0, ke = 0, maxSpeed = 0, maxSpeedExact = 0;
+  double speedL1 = 0, speedMean = 0, pMaxExact = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const double w = volumes[c];
+    U[2 * c] = num.u[c];
+    U[2 * c + 1] = num.v[c];
+    exactU[2 * c] = ex.u[c];
+    exactU[2 * c + 1] = ex.v[c];
+    total += w;
+    pMean += num.p[c] * w;
+    eMean += ex.p[c] * w;
+    mass += num.rho[c] * w;
+    ke += 0.5 * num.rho[c] * (num.u[c] * num.u[c] + num.v[c] * num.v[c]) * w;
+    const double speed = std::hypot(num.u[c], num.v[c]), exactSpeed = std::hypot(ex.u[c], ex.v[c]);
+    maxSpeed = std::max(maxSpeed, speed);
+    maxSpeedExact = std::max(maxSpeedExact, exactSpeed);
+    speedL1 += std::abs(speed - exactSpeed) * w;
+    speedMean += exactSpeed * w;
+    pMaxExact = std::max(pMaxExact, std::abs(ex.p[c]));
+  }
+  pMean /= total;
+  eMean /= total;
+  TimeErrors t;
+  t.U = errorNorms(U, exactU, volumes, 2);
+  t.p = errorNorms(num.p, ex.p, volumes, 1);
+  // The mean of p follows the total mass (rho = 1 + eps p), so it is reported apart: the
+  // mean-free norm measures the pressure's shape alone.
+  std::vector<double> pFree(n), eFree(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    pFree[c] = num.p[c] - pMean;
+    eFree[c] = ex.p[c] - eMean;
+  }
+  t.pMeanFree = errorNorms(pFree, eFree, volumes, 1);
+  t.rho = errorNorms(num.rho, ex.rho, volumes, 1);
+  t.ke = ke / mass;
+  t.keExact = keExact;
+  t.keRelError = (t.ke - keExact) / keExact;
+  t.massDrift = mass / total - 1.0;
+  t.maxSpeed = maxSpeed;
+  t.maxSpeedExact = maxSpeedExact;
+  t.speedL1RelMean = speedL1 / speedMean;
+  t.pL1RelMax = t.pMeanFree.l1 / pMaxExact;
+  return t;
+}
+
 TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, double time,
                       const std::string& timeName, const std::string& where) {
   const auto& s = scene.scales;
@@ -46,84 +97,90 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
   requireFinite(f.p, 1, where, "p");
   requireFinite(f.rho, 1, where, "rho");
 
-  // Dimensionless numeric fields.
-  std::vector<double> U(2 * n), p(n), rho(n);
+  Samples num{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+              std::vector<double>(n)};
   for (std::size_t c = 0; c < n; ++c) {
-    U[2 * c] = s.fromVelocity(f.U[3 * c]);
-    U[2 * c + 1] = s.fromVelocity(f.U[3 * c + 1]);
-    p[c] = s.fromPressure(f.p[c]);
-    rho[c] = f.rho.empty() ? 1.0 + s.eps() * p[c] : s.fromDensity(f.rho[c]);
+    num.u[c] = s.fromVelocity(f.U[3 * c]);
+    num.v[c] = s.fromVelocity(f.U[3 * c + 1]);
+    num.p[c] = s.fromPressure(f.p[c]);
+    num.rho[c] = f.rho.empty() ? 1.0 + s.eps() * num.p[c] : s.fromDensity(f.rho[c]);
   }
 
   // Exact values at the cell centres, averaged over the cells when the case was initialised so
   // and the mesh is the scene's N x N lattice.
   const analytic::Solution exact(scene.solutionParameters());
   const auto& g = fv.geometry();
-  std::vector<double> x(n), y(n), volumes(n);
+  std::vector<double> x(n), y(n), volumes(g.cellVolumes), eomega(n);
   for (std::size_t c = 0; c < n; ++c) {
     x[c] = s.fromLength(g.cellCentres[3 * c]);
     y[c] = s.fromLength(g.cellCentres[3 * c + 1]);
-    volumes[c] = g.cellVolumes[c];
   }
-  const bool average =
-      scene.cellValue == CellValue::Average &&
-      n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
-  std::vector<double> eu(n), ev(n), ep(n), erho(n), eomega(n);
+  const bool average = scene.cellValue == CellValue::Average &&
+                       n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
+  Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+             std::vector<double>(n)};
   if (average) {
     for (std::size_t c = 0; c < n; ++c) {
       const auto r = exact.cellAverage(x[c], y[c], scene.cellSize(), scene.cellSize(), time);
-      eu[c] = r.u;
-      ev[c] = r.v;
-      ep[c] = r.p;
-      erho[c] = r.rho;
+      ex.u[c] = r.u;
+      ex.v[c] = r.v;
+      ex.p[c] = r.p;
+      ex.rho[c] = r.rho;
       eomega[c] = r.omega;
     }
   } else {
     exact.evaluate(time, x.data(), y.data(), n,
-                   {eu.data(), ev.data(), ep.data(), erho.data(), eomega.data()});
-  }
-  std::vector<double> exactU(2 * n);
-  for (std::size_t c = 0; c < n; ++c) {
-    exactU[2 * c] = eu[c];
-    exactU[2 * c + 1] = ev[c];
+                   {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
   }
 
-  TimeErrors t;
+  TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));
   t.timeName = timeName;
   t.time = time;
   t.hasRho = !f.rho.empty();
-  t.U = errorNorms(U, exactU, volumes, 2);
-  t.p = errorNorms(p, ep, volumes, 1);
-  // The mean of p follows the total mass (rho = 1 + eps p), so it is reported apart: the
-  // mean-free norm measures the pressure's shape alone.
-  double pMean = 0, eMean = 0, mass = 0, ke = 0;
-  for (std::size_t c = 0; c < n; ++c) {
-    pMean += p[c] * volumes[c];
-    eMean += ep[c] * volumes[c];
-    mass += rho[c] * volumes[c];
-    ke += 0.5 * rho[c] * (U[2 * c] * U[2 * c] + U[2 * c + 1] * U[2 * c + 1]) * volumes[c];
-  }
-  pMean /= fv.totalVolume();
-  eMean /= fv.totalVolume();
-  std::vector<double> pFree(n), eFree(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    pFree[c] = p[c] - pMean;
-    eFree[c] = ep[c] - eMean;
-  }
-  t.pMeanFree = errorNorms(pFree, eFree, volumes, 1);
-  if (t.hasRho) t.rho = errorNorms(rho, erho, volumes, 1);
 
   // Vorticity from the solver's own Gauss gradient of the velocity, in 1/m: scaled by L.
-  std::vector<double> omega = fv.vorticity(U);
+  std::vector<double> uv(2 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    uv[2 * c] = num.u[c];
+    uv[2 * c + 1] = num.v[c];
+  }
+  std::vector<double> omega = fv.vorticity(uv);
   for (double& w : omega) w *= s.length;
   t.omega = errorNorms(omega, eomega, volumes, 1);
+  t.hasOmega = true;
 
-  t.ke = ke / mass;
-  t.keExact = exact.kineticEnergy(time);
-  t.keRelError = (t.ke - t.keExact) / t.keExact;
-  t.massDrift = mass / fv.totalVolume() - 1.0;
+  t.pCentre = centreValue(fv, num.p, s.length, average ? scene.cellSize() : 0.0);
+  t.pCentreExact = exact.centrePressure(time);
+  t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
+  return t;
+}
 
-  t.pCentre = centreValue(fv, p, s.length, average ? scene.cellSize() : 0.0);
+TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
+                          const std::vector<double>& y, const Samples& num,
+                          const std::vector<double>& mass, double time, const std::string& timeName) {
+  const std::size_t n = x.size();
+  // The particle solver solves viscous form D whatever the scene's mesh solver does.
+  const analytic::Solution exact(analytic::Parameters{scene.scales.eps(), scene.scales.nu(),
+                                                      analytic::ViscousForm::D, scene.initialState});
+  Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+             std::vector<double>(n)};
+  exact.evaluate(time, x.data(), y.data(), n, {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), nullptr});
+  std::vector<double> volumes(n);
+  for (std::size_t i = 0; i < n; ++i) volumes[i] = mass[i] / num.rho[i];
+  TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));
+  t.timeName = timeName;
+  t.time = time;
+  t.hasRho = true;
+  // p at the centre by Shepard interpolation over the kernel support of the lattice spacing.
+  const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
+  double sumW = 0, sumPW = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::hypot(x[i] - 0.5, y[i] - 0.5);
+    const double w = kernel.value(r) * volumes[i];
+    sumW += w;
+    sumPW += w * num.p[i];
+  }
+  t.pCentre = sumPW / sumW;
   t.pCentreExact = exact.centrePressure(time);
   t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
   return t;

@@ -1,7 +1,7 @@
-// The errors of what a solver wrote against the analytic WC-TGV of the case's Scene (same viscous
-// form and initial state), per written time. Fields are made dimensionless through the Scene's
-// Scales first. The exact values are taken as the case's initial state was (cell averages or
-// centre samples), so the initial state itself has zero error.
+// The errors of what a solver computed against the analytic WC-TGV of the Scene (same viscous
+// form and initial state), per time: the same metrics for the mesh solver (cells, weighted by
+// volume) and the particle solver (particles, weighted by m / rho), so the two are judged alike.
+// Numeric fields are dimensionless here.
 //
 // Viscous runs carry the solution's own O(eps nu) model error (see analytic/wctgv_solution.hpp).
 #pragma once
@@ -19,20 +19,39 @@ struct TimeErrors {
   std::string timeName;  // the directory
   double time = 0;       // dimensionless
   Norms U, p, pMeanFree, rho, omega;
-  bool hasRho = false;  // rho written by the solver (else rho, KE and mass use the state equation)
-  double ke = 0, keExact = 0, keRelError = 0;                 // kinetic energy per unit mass
+  bool hasRho = false;    // rho computed by the solver (else rho, KE and mass use the state equation)
+  bool hasOmega = false;  // vorticity measured (the mesh solver's Gauss gradient)
+  double ke = 0, keExact = 0, keRelError = 0;  // kinetic energy per unit mass
   double pCentre = 0, pCentreExact = 0, pCentreRelError = 0;  // at (0.5, 0.5)
   double massDrift = 0;  // sum(rho V) / sum(V) - 1: relative change of the total mass
+  // As SPH papers (and PySPH) report them: the peak speed against F, the L1 speed error relative
+  // to the mean exact speed, the L1 error of p with the means removed relative to max |p_exact|.
+  double maxSpeed = 0, maxSpeedExact = 0, speedL1RelMean = 0, pL1RelMax = 0;
 };
+
+// Samples of the flow at n points: u, v, p, rho (dimensionless), with weights (volumes).
+struct Samples {
+  std::vector<double> u, v, p, rho;
+};
+
+// The metrics common to both solvers; pCentre and omega are the caller's.
+TimeErrors compare(const Samples& numeric, const Samples& exact, const std::vector<double>& volumes,
+                   double keExact);
 
 // Fields of one time, dimensional, as read: U (3 per cell), p, and rho (may be empty).
 struct FieldSet {
   std::vector<double> U, p, rho;
 };
 
-// InputError naming `where` when a field holds NaN or Inf (cell and component named).
+// The mesh solver's time. NumericalError naming `where`, the field, cell and component when a
+// field holds NaN or Inf.
 TimeErrors timeErrors(const Scene& scene, const FvMesh& mesh, const FieldSet& fields, double time,
                       const std::string& timeName, const std::string& where);
+
+// The particle solver's time: positions x, y and u, v, rho, m per particle (dimensionless).
+TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
+                          const std::vector<double>& y, const Samples& numeric,
+                          const std::vector<double>& mass, double time, const std::string& timeName);
 
 // RMS over the times of the centre-pressure error relative to F^2/2: the acoustic-noise measure.
 double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times);

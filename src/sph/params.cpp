@@ -1,0 +1,42 @@
+#include "sph/params.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/text.hpp"
+
+namespace wctgv {
+
+const char* toString(DensityDiffusion d) {
+  switch (d) {
+    case DensityDiffusion::None: return "none";
+    case DensityDiffusion::MolteniColagrossi: return "molteniColagrossi";
+    case DensityDiffusion::Antuono: return "antuono";
+  }
+  return "?";
+}
+
+DensityDiffusion parseDensityDiffusion(const std::string& text, const std::string& what) {
+  if (text == "none") return DensityDiffusion::None;
+  if (text == "molteniColagrossi") return DensityDiffusion::MolteniColagrossi;
+  if (text == "antuono") return DensityDiffusion::Antuono;
+  throw UsageError(what + ": expected none, molteniColagrossi or antuono, got '" + text + "'");
+}
+
+void SphParams::validate() const {
+  auto require = [](bool ok, const char* key, const std::string& message) {
+    if (!ok) throw InvalidParameter(key, message);
+  };
+  require(delta >= 0.0 && delta <= 1.0, "delta",
+          "sph.delta: expected a value in [0, 1], got " + shortestText(delta));
+  require(hOverDx >= 1.0 && hOverDx <= 4.0, "hOverDx",
+          "sph.hOverDx: expected a value in [1, 4], got " + shortestText(hOverDx));
+  require(courant > 0.0 && courant <= 2.0, "courant",
+          "sph.courant: expected a value in (0, 2], got " + shortestText(courant));
+  require(shiftR >= 0.0 && shiftN > 0.0, "shiftR",
+          "sph.shiftR, sph.shiftN: expected R >= 0 and n > 0");
+  require(densityBand > 0.0 && densityBand < 1.0, "densityBand",
+          "sph.densityBand: expected a value in (0, 1), got " + shortestText(densityBand));
+}
+
+}  // namespace wctgv
