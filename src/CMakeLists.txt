@@ -22,6 +22,7 @@ add_library(wctgv_core
   metrics/norms.cpp
   sph/cell_list.cpp
   sph/params.cpp
+  sph/output.cpp
   sph/solver.cpp
 )
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,6 +36,7 @@ add_library(wctgv_cli
   cli/errors.cpp
   cli/init.cpp
   cli/solution.cpp
+  cli/sph.cpp
 )
 target_link_libraries(wctgv_cli PUBLIC wctgv_core CLI11::CLI11)
 

@@ -16,6 +16,7 @@ add_executable(wctgv_tests
   foam/test_mesh_reader.cpp
   foam/test_scene_dict.cpp
   metrics/test_case_errors.cpp
+  sph/test_sph.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)

@@ -6,6 +6,7 @@
 #include "cli/errors.hpp"
 #include "cli/init.hpp"
 #include "cli/solution.hpp"
+#include "cli/sph.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   wctgv::cli::setupSolution(app);
   wctgv::cli::setupInit(app);
   wctgv::cli::setupErrors(app);
+  wctgv::cli::setupSph(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -42,7 +42,8 @@ std::string sceneDictText(const Scene& s) {
   line("writeInterval", number(s.writeInterval), "dimensionless");
   line("courant", number(s.courant), "acoustic Courant number (c0 + U0) dt/dx");
   const SphParams& p = s.sph;
-  t += "\n// The delta-SPH solver (`wctgv sph`) on the same scene; see src/sph/params.hpp.\nsph\n{\n";
+  t += "\n// The delta-SPH solver (`wctgv sph`) on the same scene; see "
+       "src/sph/params.hpp.\nsph\n{\n";
   auto sub = [&line, &t](const char* key, const std::string& value, const char* comment) {
     t += "    ";
     line(key, value, comment);
@@ -100,8 +101,8 @@ Scene sceneFromDict(const Dictionary& d) {
   s.courant = d.scalar("courant");
   const Dictionary* sph = d.find("sph") ? &d.subDict("sph") : nullptr;  // absent: the defaults
   if (sph) {
-    sph->rejectUnknown({"delta", "diffusion", "hOverDx", "courant", "shifting", "shiftR",
-                        "shiftN", "densityBand"});
+    sph->rejectUnknown({"delta", "diffusion", "hOverDx", "courant", "shifting", "shiftR", "shiftN",
+                        "densityBand"});
     SphParams& p = s.sph;
     p.delta = sph->scalar("delta");
     p.diffusion = entryCheck("diffusion", [&] {

@@ -115,8 +115,9 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
     x[c] = s.fromLength(g.cellCentres[3 * c]);
     y[c] = s.fromLength(g.cellCentres[3 * c + 1]);
   }
-  const bool average = scene.cellValue == CellValue::Average &&
-                       n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
+  const bool average =
+      scene.cellValue == CellValue::Average &&
+      n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
   Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
   if (average) {
@@ -157,14 +158,16 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
 
 TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
                           const std::vector<double>& y, const Samples& num,
-                          const std::vector<double>& mass, double time, const std::string& timeName) {
+                          const std::vector<double>& mass, double time,
+                          const std::string& timeName) {
   const std::size_t n = x.size();
   // The particle solver solves viscous form D whatever the scene's mesh solver does.
-  const analytic::Solution exact(analytic::Parameters{scene.scales.eps(), scene.scales.nu(),
-                                                      analytic::ViscousForm::D, scene.initialState});
+  const analytic::Solution exact(analytic::Parameters{
+      scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
   Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
-  exact.evaluate(time, x.data(), y.data(), n, {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), nullptr});
+  exact.evaluate(time, x.data(), y.data(), n,
+                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), nullptr});
   std::vector<double> volumes(n);
   for (std::size_t i = 0; i < n; ++i) volumes[i] = mass[i] / num.rho[i];
   TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));

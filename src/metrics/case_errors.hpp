@@ -19,9 +19,9 @@ struct TimeErrors {
   std::string timeName;  // the directory
   double time = 0;       // dimensionless
   Norms U, p, pMeanFree, rho, omega;
-  bool hasRho = false;    // rho computed by the solver (else rho, KE and mass use the state equation)
+  bool hasRho = false;  // rho computed by the solver (else rho, KE and mass use the state equation)
   bool hasOmega = false;  // vorticity measured (the mesh solver's Gauss gradient)
-  double ke = 0, keExact = 0, keRelError = 0;  // kinetic energy per unit mass
+  double ke = 0, keExact = 0, keRelError = 0;                 // kinetic energy per unit mass
   double pCentre = 0, pCentreExact = 0, pCentreRelError = 0;  // at (0.5, 0.5)
   double massDrift = 0;  // sum(rho V) / sum(V) - 1: relative change of the total mass
   // As SPH papers (and PySPH) report them: the peak speed against F, the L1 speed error relative
@@ -51,7 +51,8 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& mesh, const FieldSet& fi
 // The particle solver's time: positions x, y and u, v, rho, m per particle (dimensionless).
 TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
                           const std::vector<double>& y, const Samples& numeric,
-                          const std::vector<double>& mass, double time, const std::string& timeName);
+                          const std::vector<double>& mass, double time,
+                          const std::string& timeName);
 
 // RMS over the times of the centre-pressure error relative to F^2/2: the acoustic-noise measure.
 double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times);

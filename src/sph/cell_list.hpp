@@ -29,7 +29,8 @@ class CellList {
 
  private:
   int nc_;
-  std::vector<std::int32_t> start_, order_, cellOfParticle_, cursor_;  // reused: no allocation per build
+  std::vector<std::int32_t> start_, order_, cellOfParticle_,
+      cursor_;  // reused: no allocation per build
 };
 
 // x_i - x_j on the unit torus (the nearest image).

@@ -9,9 +9,12 @@ namespace wctgv {
 
 const char* toString(DensityDiffusion d) {
   switch (d) {
-    case DensityDiffusion::None: return "none";
-    case DensityDiffusion::MolteniColagrossi: return "molteniColagrossi";
-    case DensityDiffusion::Antuono: return "antuono";
+    case DensityDiffusion::None:
+      return "none";
+    case DensityDiffusion::MolteniColagrossi:
+      return "molteniColagrossi";
+    case DensityDiffusion::Antuono:
+      return "antuono";
   }
   return "?";
 }

@@ -8,9 +8,9 @@
 namespace wctgv {
 
 enum class DensityDiffusion {
-  None,                // delta = 0: plain weakly-compressible SPH
-  MolteniColagrossi,   // psi_ij = 2 (rho_j - rho_i) r_ji / |r_ji|^2 (Molteni & Colagrossi 2009)
-  Antuono,             // ... minus (<grad rho>_i^L + <grad rho>_j^L) . r_ji (Antuono et al. 2010)
+  None,               // delta = 0: plain weakly-compressible SPH
+  MolteniColagrossi,  // psi_ij = 2 (rho_j - rho_i) r_ji / |r_ji|^2 (Molteni & Colagrossi 2009)
+  Antuono,            // ... minus (<grad rho>_i^L + <grad rho>_j^L) . r_ji (Antuono et al. 2010)
 };
 
 const char* toString(DensityDiffusion d);

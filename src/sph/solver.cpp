@@ -22,9 +22,7 @@ void resize(std::size_t n, std::vector<double>& a, std::vector<double>& b, std::
 }  // namespace
 
 Solver::Solver(const Scene& scene)
-    : scene_(scene),
-      kernel_(scene.sph.hOverDx / scene.cells),
-      cells_(kernel_.radius()) {
+    : scene_(scene), kernel_(scene.sph.hOverDx / scene.cells), cells_(kernel_.radius()) {
   scene_.validate();
   const auto n = static_cast<std::size_t>(scene.cells);
   const double dx = 1.0 / scene.cells;
@@ -136,8 +134,8 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
           if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
             diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
           } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
-            diff -= 2.0 * (s.rho[j] - rhoi) * f +
-                    (gradRhoX_[i] + gradRhoX_[j]) * gx + (gradRhoY_[i] + gradRhoY_[j]) * gy;
+            diff -= 2.0 * (s.rho[j] - rhoi) * f + (gradRhoX_[i] + gradRhoX_[j]) * gx +
+                    (gradRhoY_[i] + gradRhoY_[j]) * gy;
           }
         }
       r.rho[i] = -rhoi * div + diffusion * diff;
@@ -182,8 +180,8 @@ void Solver::check(const Particles& s, double t) const {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const bool finite = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.u[i]) &&
                         std::isfinite(s.v[i]) && std::isfinite(s.rho[i]);
-    const std::string at = "sph: t = " + shortestText(t) + ", step " +
-                           std::to_string(steps_ + 1) + ", particle " + std::to_string(i);
+    const std::string at = "sph: t = " + shortestText(t) + ", step " + std::to_string(steps_ + 1) +
+                           ", particle " + std::to_string(i);
     if (!finite)
       throw NumericalError(at + ": NaN or Inf (x " + shortestText(s.x[i]) + ", y " +
                            shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +

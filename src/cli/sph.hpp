@@ -1,0 +1,23 @@
+// `wctgv sph CASE`: the delta-SPH solver on the Scene `wctgv init` wrote (same domain, Mach,
+// Reynolds, initial state, end and write times), judged by the same metrics as the mesh solver.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace wctgv::cli {
+
+struct SphOptions {
+  std::string casePath;
+  int threads = 0;        // 0: OpenMP's default
+  bool progress = false;  // force the progress line even when stderr is not a terminal
+};
+
+void setupSph(CLI::App& app);
+void runSph(const SphOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace wctgv::cli

@@ -1,0 +1,243 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "cli/sph.hpp"
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "foam/case_writer.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/output.hpp"
+#include "sph/solver.hpp"
+#include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace wctgv::sph {
+namespace {
+
+using wctgv::testing::expectError;
+using wctgv::testing::TempDir;
+
+TEST(WendlandC2, IntegratesToOneAndItsGradientIsItsDerivative) {
+  const WendlandC2 w(0.1);
+  // Radial quadrature of 2 pi r W(r) over [0, 2h] (midpoint rule, 20000 intervals).
+  double integral = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double r = (k + 0.5) * w.radius() / n;
+    integral += 2.0 * M_PI * r * w.value(r) * w.radius() / n;
+  }
+  EXPECT_NEAR(integral, 1.0, 1e-8);
+  EXPECT_EQ(w.value(0.2), 0.0);
+  EXPECT_EQ(w.gradientOverR(0.25), 0.0);
+  for (double r : {0.01, 0.05, 0.13, 0.19}) {
+    const double e = 1e-7;
+    EXPECT_NEAR(w.gradientOverR(r) * r, (w.value(r + e) - w.value(r - e)) / (2 * e),
+                1e-5 * w.value(0));
+  }
+}
+
+TEST(WendlandC2, LatticeSumsAreConsistent) {
+  // On the N x N lattice with h = 2 dx: sum W V = 1 and sum r_ji (x) grad W V = I to 0.1%,
+  // sum grad W V = 0 to round-off.
+  const int N = 40;
+  const double dx = 1.0 / N;
+  const WendlandC2 w(2 * dx);
+  double sum = 0, bxx = 0, bxy = 0, gx = 0;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) {
+      const double ddx = periodicDelta(0.5 * dx - (i + 0.5) * dx);
+      const double ddy = periodicDelta(0.5 * dx - (j + 0.5) * dx);
+      const double r = std::hypot(ddx, ddy);
+      sum += w.value(r) * dx * dx;
+      const double f = w.gradientOverR(r) * dx * dx;
+      bxx -= ddx * ddx * f;
+      bxy -= ddx * ddy * f;
+      gx += ddx * f;
+    }
+  EXPECT_NEAR(sum, 1.0, 2e-3);
+  EXPECT_NEAR(bxx, 1.0, 2e-3);
+  EXPECT_NEAR(bxy, 0.0, 1e-14);
+  EXPECT_NEAR(gx, 0.0, 1e-12);
+}
+
+TEST(CellList, NeighboursOnTheTorusEqualBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const std::size_t n = 600;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = uni(rng);
+    y[i] = uni(rng);
+  }
+  const double radius = 0.09;
+  CellList cells(radius);
+  cells.build(x, y);
+  for (std::size_t i = 0; i < n; i += 7) {
+    std::set<std::size_t> brute, listed;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && std::hypot(periodicDelta(x[i] - x[j]), periodicDelta(y[i] - y[j])) < radius)
+        brute.insert(j);
+    int around[9];
+    cells.neighbourCells(cells.cellOf(x[i], y[i]), around);
+    for (int k = 0; k < 9; ++k)
+      for (auto b = cells.start(around[k]); b < cells.start(around[k] + 1); ++b) {
+        const auto j = static_cast<std::size_t>(cells.order()[static_cast<std::size_t>(b)]);
+        if (j != i && std::hypot(periodicDelta(x[i] - x[j]), periodicDelta(y[i] - y[j])) < radius)
+          listed.insert(j);
+      }
+    EXPECT_EQ(listed, brute) << "particle " << i;
+  }
+}
+
+Scene scene(int n, double reynolds) {
+  Scene s;
+  s.cells = n;
+  s.scales.mach = 0.1;
+  s.scales.reynolds = reynolds;
+  s.endTime = 0.5;
+  s.writeInterval = 0.1;
+  return s;
+}
+
+// RMS error of du/dt at t = 0 against the inviscid Lagrangian acceleration -grad p / rho.
+double accelerationError(int n) {
+  Scene s = scene(n, std::numeric_limits<double>::infinity());
+  s.sph.delta = 0.0;
+  Solver solver(s);
+  std::vector<double> drho, du, dv;
+  solver.derivatives(drho, du, dv);
+  const analytic::Solution exact(s.solutionParameters());
+  const auto& p = solver.particles();
+  double e2 = 0, n2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double h = 1e-6;
+    const double px =
+        (exact.at(p.x[i] + h, p.y[i], 0).p - exact.at(p.x[i] - h, p.y[i], 0).p) / (2 * h);
+    const double ax = -px / exact.at(p.x[i], p.y[i], 0).rho;
+    e2 += (du[i] - ax) * (du[i] - ax);
+    n2 += ax * ax;
+  }
+  return std::sqrt(e2 / n2);
+}
+
+TEST(Solver, AccelerationConvergesAtSecondOrderOnTheLattice) {
+  const double coarse = accelerationError(32), fine = accelerationError(64);
+  EXPECT_LT(fine, 0.03);
+  EXPECT_GT(std::log(coarse / fine) / std::log(2.0), 1.8) << coarse << " -> " << fine;
+}
+
+TEST(Solver, MassIsExactAndMomentumConservedToRoundOff) {
+  Scene s = scene(24, 100);
+  s.writeInterval = 0.02;
+  Solver solver(s);
+  const auto& p = solver.particles();
+  double mass0 = 0;
+  for (double m : p.m) mass0 += m;
+  solver.advance(0.02);
+  EXPECT_GT(solver.steps(), 5);
+  double mass = 0, mx = 0, my = 0, scale = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mass += p.m[i];
+    mx += p.m[i] * p.u[i];
+    my += p.m[i] * p.v[i];
+    scale += p.m[i] * std::abs(p.u[i]);
+  }
+  EXPECT_EQ(mass, mass0);
+  EXPECT_LT(std::abs(mx) / scale, 1e-13);
+  EXPECT_LT(std::abs(my) / scale, 1e-13);
+}
+
+TEST(Solver, KineticEnergyDecayWithShiftingAtRe100) {
+  Scene s = scene(50, 100);
+  s.sph.shifting = true;
+  Solver solver(s);
+  solver.advance(0.5);
+  const auto& p = solver.particles();
+  double ke = 0, mass = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ke += 0.5 * p.m[i] * (p.u[i] * p.u[i] + p.v[i] * p.v[i]);
+    mass += p.m[i];
+  }
+  const double exact = 0.25 * std::exp(-16.0 * M_PI * M_PI * 0.01 * 0.5);
+  // Measured -2.3% at 50 x 50 and -1.1% at 100 x 100 (README).
+  EXPECT_NEAR(ke / mass / exact - 1.0, 0.0, 0.03);
+}
+
+TEST(Solver, ADensityOutsideTheBandStopsWithTimeStepAndParticle) {
+  Scene s = scene(16, 100);
+  s.sph.densityBand = 1e-4;  // the initial state alone has |rho - 1| ~ 5e-3
+  Solver solver(s);
+  const double u0 = solver.particles().u[3];
+  expectError<NumericalError>([&] { solver.advance(0.1); }, "sph: t = ");
+  try {
+    Solver again(s);
+    again.advance(0.1);
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find(", step 1, particle "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is outside [0.9999, 1.0001]"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(solver.particles().u[3], u0) << "the last good state is kept";
+  EXPECT_EQ(solver.steps(), 0);
+}
+
+TEST(Output, ParticlesRoundTripAndVtpIsWellFormed) {
+  TempDir tmp;
+  Scene s = scene(8, 100);
+  s.scales.length = 2.0;
+  s.scales.velocity = 3.0;
+  s.scales.density = 1000.0;
+  const Solver solver(s);
+  writeParticles(tmp / "0", solver.particles(), s.scales, 0.0);
+  double t = -1;
+  const Particles back = readParticles(tmp / "0/particles", s.scales, t);
+  EXPECT_EQ(t, 0.0);
+  ASSERT_EQ(back.size(), 64u);
+  for (std::size_t i = 0; i < 64; ++i) {
+    EXPECT_NEAR(back.x[i], solver.particles().x[i], 1e-15);
+    EXPECT_NEAR(back.u[i], solver.particles().u[i], 1e-15);
+    EXPECT_NEAR(back.rho[i], solver.particles().rho[i], 1e-15);
+    EXPECT_NEAR(back.m[i] / solver.particles().m[i], 1.0, 1e-15);
+  }
+  const std::string vtp = readFile(tmp / "0/particles.vtp");
+  EXPECT_EQ(vtp.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"", 0), 0u);
+  EXPECT_NE(vtp.find("NumberOfPoints=\"64\""), std::string::npos);
+  EXPECT_NE(vtp.find("</VTKFile>\n"), std::string::npos);
+  expectError<InputError>(
+      [&] {
+        writeFileAtomic(tmp / "bad", "wctgv-sph 1 particles 64 time 0 fields\nshort");
+        readParticles(tmp / "bad", s.scales, t);
+      },
+      "bad:1: expected 3584 bytes of data after the header, got 5");
+}
+
+TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
+  TempDir tmp;
+  Scene s = scene(16, 100);
+  s.endTime = 0.02;
+  s.writeInterval = 0.01;
+  foam::writeCase(tmp / "c", s, false);
+  cli::SphOptions o;
+  o.casePath = tmp / "c";
+  std::ostringstream out, err;
+  cli::runSph(o, out, err);
+  EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2, delta 0.1 (molteniColagrossi)"),
+            std::string::npos)
+      << out.str();
+  for (const char* f :
+       {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
+        "postProcessing/wctgv-sph/errors.csv", "postProcessing/wctgv-sph/summary.json"})
+    EXPECT_TRUE(std::filesystem::exists(tmp / ("c/" + std::string(f)))) << f;
+  const std::string csv = readFile(tmp / "c/postProcessing/wctgv-sph/errors.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+}  // namespace
+}  // namespace wctgv::sph
