@@ -49,6 +49,7 @@ Solver::Solver(const Scene& scene)
 
   stage_ = p_;
   next_ = p_;
+  pairsPerParticle_.assign(count, 0);
   resize(count, k_.x, k_.y, k_.u, k_.v, k_.rho);
   resize(count, acc_.x, acc_.y, acc_.u, acc_.v, acc_.rho);
   if (scene.sph.diffusion == DensityDiffusion::Antuono && scene.sph.delta > 0) {
@@ -58,94 +59,68 @@ Solver::Solver(const Scene& scene)
 }
 
 void Solver::densityGradients(const Particles& s) {
-  const int ncell = cells_.cellsPerSide() * cells_.cellsPerSide();
   const double R2 = kernel_.radius() * kernel_.radius();
-  const auto& order = cells_.order();
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int c = 0; c < ncell; ++c) {
-    int around[9];
-    cells_.neighbourCells(c, around);
-    for (std::int32_t a = cells_.start(c); a < cells_.start(c + 1); ++a) {
-      const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(a)]);
-      double bxx = 0, bxy = 0, byx = 0, byy = 0, gx = 0, gy = 0;
-      for (int k = 0; k < 9; ++k)
-        for (std::int32_t b = cells_.start(around[k]); b < cells_.start(around[k] + 1); ++b) {
-          const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(b)]);
-          if (j == i) continue;
-          const double dx = periodicDelta(s.x[i] - s.x[j]), dy = periodicDelta(s.y[i] - s.y[j]);
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= R2) continue;
-          const double f = kernel_.gradientOverR(std::sqrt(r2)) * s.m[j] / s.rho[j];
-          const double wx = dx * f, wy = dy * f;  // grad_i W_ij V_j
-          // B = sum grad W (x) r_ji with r_ji = -(dx, dy)
-          bxx -= wx * dx;
-          bxy -= wx * dy;
-          byx -= wy * dx;
-          byy -= wy * dy;
-          gx += (s.rho[j] - s.rho[i]) * wx;
-          gy += (s.rho[j] - s.rho[i]) * wy;
-        }
-      // <grad rho>^L = B^-1 sum (rho_j - rho_i) grad W V_j: exact for linear fields.
-      const double det = bxx * byy - bxy * byx;
-      gradRhoX_[i] = (byy * gx - bxy * gy) / det;
-      gradRhoY_[i] = (-byx * gx + bxx * gy) / det;
-    }
-  }
+  cells_.forEachParticle([&](std::size_t i) {
+    double bxx = 0, bxy = 0, byx = 0, byy = 0, gx = 0, gy = 0;
+    cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
+      const double f = kernel_.gradientOverR(std::sqrt(r2)) * s.m[j] / s.rho[j];
+      const double wx = dx * f, wy = dy * f;  // grad_i W_ij V_j
+      // B = sum grad W (x) r_ji with r_ji = -(dx, dy)
+      bxx -= wx * dx;
+      bxy -= wx * dy;
+      byx -= wy * dx;
+      byy -= wy * dy;
+      gx += (s.rho[j] - s.rho[i]) * wx;
+      gy += (s.rho[j] - s.rho[i]) * wy;
+    });
+    // <grad rho>^L = B^-1 sum (rho_j - rho_i) grad W V_j: exact for linear fields.
+    const double det = bxx * byy - bxy * byx;
+    gradRhoX_[i] = (byy * gx - bxy * gy) / det;
+    gradRhoY_[i] = (-byx * gx + bxx * gy) / det;
+  });
 }
 
 template <bool Viscous, DensityDiffusion Diffusion>
 void Solver::pairLoop(const Particles& s, Rate& r) {
-  const int ncell = cells_.cellsPerSide() * cells_.cellsPerSide();
   const double R2 = kernel_.radius() * kernel_.radius();
   const double c2 = c0_ * c0_;
   const double K = 8.0 * nu_;  // 2 (d + 2) nu
   const double diffusion = scene_.sph.delta * kernel_.h() * c0_;
-  const auto& order = cells_.order();
-  std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : pairs)
-  for (int c = 0; c < ncell; ++c) {
-    int around[9];
-    cells_.neighbourCells(c, around);
-    for (std::int32_t a = cells_.start(c); a < cells_.start(c + 1); ++a) {
-      const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(a)]);
-      const double xi = s.x[i], yi = s.y[i], ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
-      const double pi = c2 * (rhoi - 1.0);
-      double div = 0, ax = 0, ay = 0, vx = 0, vy = 0, diff = 0;
-      for (int k = 0; k < 9; ++k)
-        for (std::int32_t b = cells_.start(around[k]); b < cells_.start(around[k] + 1); ++b) {
-          const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(b)]);
-          const double dx = periodicDelta(xi - s.x[j]), dy = periodicDelta(yi - s.y[j]);
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= R2 || j == i) continue;
-          ++pairs;
-          const double vj = s.m[j] / s.rho[j];
-          const double f = kernel_.gradientOverR(std::sqrt(r2)) * vj;
-          const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
-          const double du = s.u[j] - ui, dv = s.v[j] - vi;
-          div += du * gx + dv * gy;
-          const double pij = pi + c2 * (s.rho[j] - 1.0);
-          ax -= pij * gx;
-          ay -= pij * gy;
-          if constexpr (Viscous) {
-            const double piij = -(du * dx + dv * dy) / r2;  // u_ji . r_ji / |r_ji|^2
-            vx += piij * gx;
-            vy += piij * gy;
-          }
-          if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
-            diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
-          } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
-            diff -= 2.0 * (s.rho[j] - rhoi) * f + (gradRhoX_[i] + gradRhoX_[j]) * gx +
-                    (gradRhoY_[i] + gradRhoY_[j]) * gy;
-          }
-        }
-      r.rho[i] = -rhoi * div + diffusion * diff;
-      r.u[i] = (ax + K * vx) / rhoi;
-      r.v[i] = (ay + K * vy) / rhoi;
-      r.x[i] = ui;
-      r.y[i] = vi;
-    }
-  }
-  pairs_ += pairs;
+  std::vector<std::uint64_t>& pairs = pairsPerParticle_;
+  cells_.forEachParticle([&](std::size_t i) {
+    const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
+    const double pi = c2 * (rhoi - 1.0);
+    double div = 0, ax = 0, ay = 0, vx = 0, vy = 0, diff = 0;
+    std::uint64_t count = 0;
+    cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
+      ++count;
+      const double f = kernel_.gradientOverR(std::sqrt(r2)) * s.m[j] / s.rho[j];
+      const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
+      const double du = s.u[j] - ui, dv = s.v[j] - vi;
+      div += du * gx + dv * gy;
+      const double pij = pi + c2 * (s.rho[j] - 1.0);
+      ax -= pij * gx;
+      ay -= pij * gy;
+      if constexpr (Viscous) {
+        const double piij = -(du * dx + dv * dy) / r2;  // u_ji . r_ji / |r_ji|^2
+        vx += piij * gx;
+        vy += piij * gy;
+      }
+      if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
+        diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
+      } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
+        diff -= 2.0 * (s.rho[j] - rhoi) * f + (gradRhoX_[i] + gradRhoX_[j]) * gx +
+                (gradRhoY_[i] + gradRhoY_[j]) * gy;
+      }
+    });
+    pairs[i] = count;
+    r.rho[i] = -rhoi * div + diffusion * diff;
+    r.u[i] = (ax + K * vx) / rhoi;
+    r.v[i] = (ay + K * vy) / rhoi;
+    r.x[i] = ui;
+    r.y[i] = vi;
+  });
+  for (std::uint64_t c : pairs) pairs_ += c;
 }
 
 void Solver::rates(const Particles& s, Rate& r) {
@@ -197,41 +172,28 @@ void Solver::shift() {
   // delta-plus-SPH shifting: dr_i = -C h^2 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j,
   // C = 4 courant Ma (Sun et al. 2017, (2h)^2 CFL Ma), bounded by 0.1 dx per step.
   cells_.build(p_.x, p_.y);
-  const int ncell = cells_.cellsPerSide() * cells_.cellsPerSide();
   const double R2 = kernel_.radius() * kernel_.radius(), h = kernel_.h();
   const double dx0 = 1.0 / scene_.cells, w0 = kernel_.value(dx0);
   const double C = 4.0 * h * h * scene_.sph.courant * scene_.scales.mach;
   const double bound = 0.1 * dx0, R = scene_.sph.shiftR, n = scene_.sph.shiftN;
-  const auto& order = cells_.order();
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int c = 0; c < ncell; ++c) {
-    int around[9];
-    cells_.neighbourCells(c, around);
-    for (std::int32_t a = cells_.start(c); a < cells_.start(c + 1); ++a) {
-      const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(a)]);
-      double sx = 0, sy = 0;
-      for (int k = 0; k < 9; ++k)
-        for (std::int32_t b = cells_.start(around[k]); b < cells_.start(around[k] + 1); ++b) {
-          const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(b)]);
-          const double dx = periodicDelta(p_.x[i] - p_.x[j]), dy = periodicDelta(p_.y[i] - p_.y[j]);
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= R2 || j == i) continue;
-          const double r = std::sqrt(r2);
-          const double f = (1.0 + R * std::pow(kernel_.value(r) / w0, n)) *
-                           kernel_.gradientOverR(r) * p_.m[j] / p_.rho[j];
-          sx += dx * f;
-          sy += dy * f;
-        }
-      double ddx = -C * sx, ddy = -C * sy;
-      const double len = std::sqrt(ddx * ddx + ddy * ddy);
-      if (len > bound) {
-        ddx *= bound / len;
-        ddy *= bound / len;
-      }
-      next_.x[i] = p_.x[i] + ddx;
-      next_.y[i] = p_.y[i] + ddy;
+  cells_.forEachParticle([&](std::size_t i) {
+    double sx = 0, sy = 0;
+    cells_.forNeighbours(i, p_.x, p_.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
+      const double r = std::sqrt(r2);
+      const double f = (1.0 + R * std::pow(kernel_.value(r) / w0, n)) * kernel_.gradientOverR(r) *
+                       p_.m[j] / p_.rho[j];
+      sx += dx * f;
+      sy += dy * f;
+    });
+    double ddx = -C * sx, ddy = -C * sy;
+    const double len = std::sqrt(ddx * ddx + ddy * ddy);
+    if (len > bound) {
+      ddx *= bound / len;
+      ddy *= bound / len;
     }
-  }
+    next_.x[i] = p_.x[i] + ddx;
+    next_.y[i] = p_.y[i] + ddy;
+  });
   for (std::size_t i = 0; i < p_.size(); ++i) {
     p_.x[i] = next_.x[i] - std::floor(next_.x[i]);
     p_.y[i] = next_.y[i] - std::floor(next_.y[i]);

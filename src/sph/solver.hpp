@@ -73,7 +73,8 @@ class Solver {
   std::uint64_t pairs_ = 0;
   Particles stage_, next_;
   Rate k_, acc_;
-  std::vector<double> gradRhoX_, gradRhoY_;  // Antuono's renormalised density gradients
+  std::vector<double> gradRhoX_, gradRhoY_;      // Antuono's renormalised density gradients
+  std::vector<std::uint64_t> pairsPerParticle_;  // counted per particle: no reduction races
 };
 
 }  // namespace wctgv::sph
