@@ -49,3 +49,7 @@ add_test(NAME verification.sonicLiquidFoam.re100
 set_tests_properties(verification.sonicLiquidFoam.inviscid verification.sonicLiquidFoam.re100
   PROPERTIES LABELS "verification;openfoam" TIMEOUT 900
   ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
+add_test(NAME verification.sonicLiquidFoam.noise COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-noise
+  --cells 64 --max-ratio 0.5)
+set_tests_properties(verification.sonicLiquidFoam.noise PROPERTIES LABELS "verification;openfoam"
+  TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")

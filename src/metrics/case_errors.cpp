@@ -67,6 +67,8 @@ TimeErrors compare(const Samples& num, const Samples& ex, const std::vector<doub
   pMean /= total;
   eMean /= total;
   TimeErrors t;
+  t.pMean = pMean;
+  t.pMeanExact = eMean;
   t.U = errorNorms(U, exactU, volumes, 2);
   t.p = errorNorms(num.p, ex.p, volumes, 1);
   // The mean of p follows the total mass (rho = 1 + eps p), so it is reported apart: the
@@ -189,13 +191,15 @@ TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
   return t;
 }
 
-double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times) {
+double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times, bool meanFree) {
   if (times.empty()) return NAN;
   const analytic::Solution exact(scene.solutionParameters());
   double sum = 0;
   for (const auto& t : times) {
     const double F = exact.decay(t.time);
-    const double e = (t.pCentre - t.pCentreExact) / (0.5 * F * F);
+    const double e = (meanFree ? t.pCentreMeanFreeRelError() * t.pCentreExact
+                               : t.pCentre - t.pCentreExact) /
+                     (0.5 * F * F);
     sum += e * e;
   }
   return std::sqrt(sum / static_cast<double>(times.size()));

@@ -23,6 +23,12 @@ struct TimeErrors {
   bool hasOmega = false;  // vorticity measured (the mesh solver's Gauss gradient)
   double ke = 0, keExact = 0, keRelError = 0;                 // kinetic energy per unit mass
   double pCentre = 0, pCentreExact = 0, pCentreRelError = 0;  // at (0.5, 0.5)
+  // The domain means of p (numeric, exact): a drift of the mean is a mass (mesh) or volume
+  // (particles) error, not an acoustic one, so the centre error is also given without it.
+  double pMean = 0, pMeanExact = 0;
+  double pCentreMeanFreeRelError() const {
+    return (pCentre - pMean - (pCentreExact - pMeanExact)) / pCentreExact;
+  }
   double massDrift = 0;  // sum(rho V) / sum(V) - 1: relative change of the total mass
   // As SPH papers (and PySPH) report them: the peak speed against F, the L1 speed error relative
   // to the mean exact speed, the L1 error of p with the means removed relative to max |p_exact|.
@@ -54,7 +60,8 @@ TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
                           const std::vector<double>& mass, double time,
                           const std::string& timeName);
 
-// RMS over the times of the centre-pressure error relative to F^2/2: the acoustic-noise measure.
-double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times);
+// RMS over the times of the centre-pressure error relative to F^2/2: the acoustic-noise measure;
+// with `meanFree`, of the error with each field's domain mean removed.
+double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times, bool meanFree = false);
 
 }  // namespace wctgv::metrics

@@ -84,6 +84,7 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
        ", \"cellValue\": " + quote(toString(scene.cellValue)) + "},\n";
   s += "  \"times\": " + std::to_string(times.size()) + ",\n";
   s += "  \"acousticNoise\": " + jsonNum(noise) + ",\n";
+  s += "  \"acousticNoiseMeanFree\": " + jsonNum(acousticNoise(scene, times, true)) + ",\n";
   const auto cols = errorColumns();
   auto object = [&](const std::vector<double>& row) {
     std::string o = "{";

@@ -50,6 +50,8 @@ Solver::Solver(const Scene& scene)
   stage_ = p_;
   next_ = p_;
   pairsPerParticle_.assign(count, 0);
+  volume_.assign(count, 0.0);
+  pressure_.assign(count, 0.0);
   resize(count, k_.x, k_.y, k_.u, k_.v, k_.rho);
   resize(count, acc_.x, acc_.y, acc_.u, acc_.v, acc_.rho);
   if (scene.sph.diffusion == DensityDiffusion::Antuono && scene.sph.delta > 0) {
@@ -83,22 +85,25 @@ void Solver::densityGradients(const Particles& s) {
 template <bool Viscous, DensityDiffusion Diffusion>
 void Solver::pairLoop(const Particles& s, Rate& r) {
   const double R2 = kernel_.radius() * kernel_.radius();
-  const double c2 = c0_ * c0_;
   const double K = 8.0 * nu_;  // 2 (d + 2) nu
   const double diffusion = scene_.sph.delta * kernel_.h() * c0_;
   std::vector<std::uint64_t>& pairs = pairsPerParticle_;
+  // Per-particle volume and pressure once per evaluation, not once per pair: the division and
+  // the state equation leave the inner loop.
+  const double* V = volume_.data();
+  const double* P = pressure_.data();
   cells_.forEachParticle([&](std::size_t i) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
-    const double pi = c2 * (rhoi - 1.0);
+    const double pi = P[i];
     double div = 0, ax = 0, ay = 0, vx = 0, vy = 0, diff = 0;
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
-      const double f = kernel_.gradientOverR(std::sqrt(r2)) * s.m[j] / s.rho[j];
+      const double f = kernel_.gradientOverR(std::sqrt(r2)) * V[j];
       const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
       const double du = s.u[j] - ui, dv = s.v[j] - vi;
       div += du * gx + dv * gy;
-      const double pij = pi + c2 * (s.rho[j] - 1.0);
+      const double pij = pi + P[j];
       ax -= pij * gx;
       ay -= pij * gy;
       if constexpr (Viscous) {
@@ -125,6 +130,14 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
 
 void Solver::rates(const Particles& s, Rate& r) {
   cells_.build(s.x, s.y);
+  const double c2 = c0_ * c0_;
+  const auto n = static_cast<long>(s.size());
+#pragma omp parallel for schedule(static)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    volume_[i] = s.m[i] / s.rho[i];
+    pressure_[i] = c2 * (s.rho[i] - 1.0);
+  }
   const bool viscous = nu_ > 0;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   if (d == DensityDiffusion::Antuono) densityGradients(s);

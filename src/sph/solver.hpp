@@ -75,6 +75,7 @@ class Solver {
   Rate k_, acc_;
   std::vector<double> gradRhoX_, gradRhoY_;      // Antuono's renormalised density gradients
   std::vector<std::uint64_t> pairsPerParticle_;  // counted per particle: no reduction races
+  std::vector<double> volume_, pressure_;        // m/rho and c0^2 (rho - 1) of the stage
 };
 
 }  // namespace wctgv::sph
