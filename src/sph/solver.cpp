@@ -168,16 +168,17 @@ void Solver::check(const Particles& s, double t) const {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const bool finite = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.u[i]) &&
                         std::isfinite(s.v[i]) && std::isfinite(s.rho[i]);
+    if (finite && std::abs(s.rho[i] - 1.0) <= band) continue;
+    // Only a failing particle pays for its message.
     const std::string at = "sph: t = " + shortestText(t) + ", step " + std::to_string(steps_ + 1) +
                            ", particle " + std::to_string(i);
     if (!finite)
       throw NumericalError(at + ": NaN or Inf (x " + shortestText(s.x[i]) + ", y " +
                            shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +
                            shortestText(s.v[i]) + ", rho " + shortestText(s.rho[i]) + ")");
-    if (std::abs(s.rho[i] - 1.0) > band)
-      throw NumericalError(at + " at (" + shortestText(s.x[i]) + ", " + shortestText(s.y[i]) +
-                           "): rho = " + shortestText(s.rho[i]) + " is outside [" +
-                           shortestText(1 - band) + ", " + shortestText(1 + band) + "]");
+    throw NumericalError(at + " at (" + shortestText(s.x[i]) + ", " + shortestText(s.y[i]) +
+                         "): rho = " + shortestText(s.rho[i]) + " is outside [" +
+                         shortestText(1 - band) + ", " + shortestText(1 + band) + "]");
   }
 }
 
