@@ -165,10 +165,20 @@ void Solver::derivatives(std::vector<double>& drho, std::vector<double>& du,
 
 void Solver::check(const Particles& s, double t) const {
   const double band = scene_.sph.densityBand;
+  auto good = [&s, band](std::size_t i) {
+    return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.u[i]) &&
+           std::isfinite(s.v[i]) && std::abs(s.rho[i] - 1.0) <= band;  // false for NaN rho too
+  };
+  // The scan runs on all threads; only a failure is looked at again, serially.
+  const auto n = static_cast<long>(s.size());
+  long bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad)
+  for (long i = 0; i < n; ++i) bad += good(static_cast<std::size_t>(i)) ? 0 : 1;
+  if (bad == 0) return;
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (good(i)) continue;
     const bool finite = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.u[i]) &&
                         std::isfinite(s.v[i]) && std::isfinite(s.rho[i]);
-    if (finite && std::abs(s.rho[i] - 1.0) <= band) continue;
     // Only a failing particle pays for its message.
     const std::string at = "sph: t = " + shortestText(t) + ", step " + std::to_string(steps_ + 1) +
                            ", particle " + std::to_string(i);
@@ -257,7 +267,9 @@ void Solver::advance(double tEnd, const std::function<void()>& onStep) {
     rates(stage_, k_);
     accumulate(acc_, k_, 1.0, false);
     axpy(next_, p_, dt / 6.0, acc_);
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < static_cast<long>(n); ++li) {
+      const auto i = static_cast<std::size_t>(li);
       next_.x[i] -= std::floor(next_.x[i]);
       next_.y[i] -= std::floor(next_.y[i]);
     }
