@@ -9,6 +9,14 @@
 
 namespace wctgv::cli {
 
+double parseNumber(const std::string& text, const std::string& flag) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+    throw UsageError(flag + ": expected a number, got '" + text + "'");
+  return value;
+}
+
 double parseReynolds(const std::string& text) {
   if (text == "inf" || text == "infinity") return std::numeric_limits<double>::infinity();
   char* end = nullptr;

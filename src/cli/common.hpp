@@ -5,6 +5,8 @@
 
 namespace wctgv::cli {
 
+// The whole text as a number; UsageError naming `flag` otherwise.
+double parseNumber(const std::string& text, const std::string& flag);
 // "inf" (inviscid) or a number > 0; UsageError naming --reynolds otherwise.
 double parseReynolds(const std::string& text);
 // printf("%.15g"): the precision every CSV the toolkit prints uses.

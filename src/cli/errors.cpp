@@ -43,7 +43,7 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::P
   s.scales.velocity = o.velocity;
   s.scales.density = o.density;
   s.scales.pRef = o.pRef;
-  s.scales.mach = std::stod(o.mach);
+  s.scales.mach = parseNumber(o.mach, "--mach");
   s.scales.reynolds = parseReynolds(o.reynolds);
   s.viscousForm =
       analytic::parseViscousForm(o.viscous.empty() ? "D" : o.viscous.c_str(), "--viscous");
@@ -114,11 +114,15 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
         if (!firstCode) firstCode = e.code();
       }
     }
-    metrics::writeErrorFiles(path, "wctgv", toString(r.scene.solver), r.scene, r.times);
+    // A run where every time failed must not replace the results of an earlier, good one.
+    if (!r.times.empty())
+      metrics::writeErrorFiles(path, "wctgv", toString(r.scene.solver), r.scene, r.times);
     out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
         << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
-        << fmt(metrics::acousticNoise(r.scene, r.times)) << " -> " << path
-        << "/postProcessing/wctgv/errors.csv\n";
+        << fmt(metrics::acousticNoise(r.scene, r.times)) << " -> "
+        << (r.times.empty() ? std::string("nothing written")
+                            : path + "/postProcessing/wctgv/errors.csv")
+        << "\n";
     out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
            "pCentre_relerr\n";
     for (const auto& t : r.times)

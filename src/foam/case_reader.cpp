@@ -106,6 +106,23 @@ CaseReader::CaseReader(std::string casePath) : path_(std::move(casePath)) {
                          std::to_string(mesh_.cells) + " cells of the case's mesh");
     cellAddressing_.push_back(labels);
   }
+  if (processors_ > 0) {
+    // Every global cell on exactly one processor, or merged fields would hold stale zeros.
+    std::vector<int> owner(static_cast<std::size_t>(mesh_.cells), -1);
+    for (int p = 0; p < processors_; ++p)
+      for (label c : cellAddressing_[static_cast<std::size_t>(p)]) {
+        int& o = owner[static_cast<std::size_t>(c)];
+        if (o >= 0)
+          throw InputError(path_ + "/processor" + std::to_string(p) +
+                           "/constant/polyMesh/cellProcAddressing: cell " + std::to_string(c) +
+                           " is also on processor " + std::to_string(o));
+        o = p;
+      }
+    for (std::size_t c = 0; c < owner.size(); ++c)
+      if (owner[c] < 0)
+        throw InputError(path_ + "/processor*/constant/polyMesh/cellProcAddressing: cell " +
+                         std::to_string(c) + " of the case's mesh is on no processor");
+  }
   times_ = listTimes(processors_ > 0 ? path_ + "/processor0" : path_);
 }
 

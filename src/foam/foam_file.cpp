@@ -6,12 +6,14 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
 
 #include "core/fs.hpp"
+#include "core/text.hpp"
 
 namespace wctgv::foam {
 namespace {
@@ -30,7 +32,11 @@ std::string gunzip(const std::string& path) {
     if (n == 0) break;
     out.append(buffer, static_cast<std::size_t>(n));
   }
-  gzclose(f);
+  int code = Z_OK;
+  gzerror(f, &code);
+  // gzclose_r reports a missing or bad gzip trailer: a truncated file.
+  if (gzclose(f) != Z_OK || (code != Z_OK && code != Z_STREAM_END))
+    throw InputError(path + ": truncated or corrupt gzip data");
   return out;
 }
 
@@ -99,6 +105,8 @@ FoamFile FoamFile::open(const std::string& path) {
     return FoamFile(std::move(storage), view, path + ".gz");
   }
   if (!std::filesystem::exists(path, ec)) throw IoError(path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw IoError(path + ": is not a regular file (a directory?)");
   std::size_t size = 0;
   auto storage = mapFile(path, size);
   view =
@@ -183,18 +191,32 @@ double FoamFile::number(const std::string& what, std::size_t index) {
 long FoamFile::listSize(const std::string& what) {
   Token n;
   if (!tokens_.next(n)) throw error(what + ": expected the list size, got end of file");
-  if (n.kind != Token::Kind::Number || n.number < 0 ||
+  if (n.kind != Token::Kind::Number || n.number < 0 || n.number > 2147483647.0 ||
       n.number != static_cast<double>(static_cast<long>(n.number)))
-    throw InputError(path_, n.line, what + ": expected the list size, got '" + n.text + "'");
+    throw InputError(path_, n.line,
+                     what + ": expected a list size in [0, 2^31), got '" + n.text + "'");
   return static_cast<long>(n.number);
 }
 
-std::vector<double> FoamFile::readScalars(int components, const std::string& what) {
+void FoamFile::requireBytes(std::size_t elements, std::size_t bytesEach, const std::string& what) {
+  // Every element takes at least bytesEach bytes (binary) or one character (ascii): a size the
+  // rest of the file cannot hold is a corrupt or truncated file, found before any allocation.
+  const std::size_t left = t_.size() - std::min(t_.size(), tokens_.offset());
+  if (elements > left / bytesEach)
+    throw error(what + ": a list of " + std::to_string(elements) + " elements cannot fit in the " +
+                std::to_string(left) + " bytes left in the file (truncated?)");
+}
+
+std::vector<double> FoamFile::readScalars(int components, const std::string& what,
+                                          std::size_t maxUniform) {
   const long n = listSize(what);
   const auto count = static_cast<std::size_t>(n) * static_cast<std::size_t>(components);
   std::vector<double> v;
   skipSpace();
   if (tokens_.offset() < t_.size() && t_[tokens_.offset()] == '{') {  // N{value}: uniform list
+    if (static_cast<std::size_t>(n) > maxUniform)
+      throw error(what + ": uniform list of " + std::to_string(n) + " elements, more than the " +
+                  std::to_string(maxUniform) + " expected");
     expect('{', what);
     std::vector<double> one(static_cast<std::size_t>(components));
     if (components > 1) expect('(', what);
@@ -206,8 +228,9 @@ std::vector<double> FoamFile::readScalars(int components, const std::string& wha
     return v;
   }
   expect('(', what);
-  // Filled by push_back or a range copy, never zero-filled first: for large lists the first
-  // touch of each page is the cost that matters.
+  requireBytes(count, binary_ ? static_cast<std::size_t>(arch_.scalarBytes) : 1, what);
+  // Filled by push_back, never zero-filled first: for large lists the first touch of each page
+  // is the cost that matters.
   v.reserve(count);
   if (binary_) {
     const std::size_t bytes = count * static_cast<std::size_t>(arch_.scalarBytes);
@@ -245,8 +268,9 @@ std::vector<std::int32_t> FoamFile::readLabels(const std::string& what) {
   const long n = listSize(what);
   const auto count = static_cast<std::size_t>(n);
   std::vector<std::int32_t> v;
-  v.reserve(count);
   expect('(', what);
+  requireBytes(count, binary_ ? static_cast<std::size_t>(arch_.labelBytes) : 1, what);
+  v.reserve(count);
   auto push = [&](std::int64_t x, std::size_t i) {
     if (x < 0 || x > 2147483647)
       throw error(what + ": label " + std::to_string(x) + " at index " + std::to_string(i) +
@@ -286,18 +310,24 @@ void FoamFile::readFaces(std::vector<std::int32_t>& offsets, std::vector<std::in
                          const std::string& what) {
   const long n = listSize(what);
   offsets.assign(1, 0);
-  offsets.reserve(static_cast<std::size_t>(n) + 1);
   labels.clear();
-  labels.reserve(static_cast<std::size_t>(n) * 4);
   expect('(', what);
+  requireBytes(static_cast<std::size_t>(n), 8, what);  // "3(a b c)" at the least
+  offsets.reserve(static_cast<std::size_t>(n) + 1);
+  labels.reserve(static_cast<std::size_t>(n) * 4);
   for (long f = 0; f < n; ++f) {
     const double k = number(what + " face size", static_cast<std::size_t>(f));
-    if (k < 3 || k != static_cast<double>(static_cast<long>(k)))
-      throw error(what + ": face " + std::to_string(f) + " has " + std::to_string(k) +
-                  " vertices, expected at least 3");
+    if (k < 3 || k > 1e6 || k != static_cast<double>(static_cast<long>(k)))
+      throw error(what + ": face " + std::to_string(f) + " has " + shortestText(k) +
+                  " vertices, expected a whole number >= 3");
     expect('(', what + " face " + std::to_string(f));
-    for (long i = 0; i < static_cast<long>(k); ++i)
-      labels.push_back(static_cast<std::int32_t>(number(what, static_cast<std::size_t>(f))));
+    for (long i = 0; i < static_cast<long>(k); ++i) {
+      const double x = number(what, static_cast<std::size_t>(f));
+      if (x < 0 || x > 2147483647.0 || x != static_cast<double>(static_cast<long>(x)))
+        throw error(what + ": face " + std::to_string(f) + " has the point label " +
+                    shortestText(x) + ", expected a whole number in [0, 2^31)");
+      labels.push_back(static_cast<std::int32_t>(x));
+    }
     expect(')', what + " face " + std::to_string(f));
     offsets.push_back(static_cast<std::int32_t>(labels.size()));
   }

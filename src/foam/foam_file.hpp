@@ -37,7 +37,9 @@ class FoamFile {
 
   // A list at the current position: "N ( ... )" or "N{value}", ascii or binary. `components`
   // values per element (vectors in ascii are "(x y z)"). `what` names it in messages.
-  std::vector<double> readScalars(int components, const std::string& what);
+  // An N{value} list larger than maxUniform elements is rejected.
+  std::vector<double> readScalars(int components, const std::string& what,
+                                  std::size_t maxUniform = std::size_t(1) << 27);
   // Non-negative labels (mesh addressing); InputError for one outside [0, 2^31).
   std::vector<std::int32_t> readLabels(const std::string& what);
   // A faceList "N ( k(a b ...) ... )" (ascii) into offsets and flat labels.
@@ -51,6 +53,7 @@ class FoamFile {
  private:
   FoamFile(std::shared_ptr<const void> storage, std::string_view text, std::string path);
   long listSize(const std::string& what);
+  void requireBytes(std::size_t elements, std::size_t bytesEach, const std::string& what);
   void expect(char c, const std::string& what);
   void skipSpace();
   double number(const std::string& what, std::size_t index);

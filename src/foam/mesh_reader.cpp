@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 #include "foam/foam_file.hpp"
@@ -13,8 +14,9 @@ std::vector<Patch> readBoundary(const std::string& path) {
   FoamFile f = FoamFile::open(path);
   Tokenizer& tokens = f.tokens();
   Token t;
-  if (!tokens.next(t) || t.kind != Token::Kind::Number)
-    throw InputError(f.path(), t.line, "expected the number of patches");
+  if (!tokens.next(t) || t.kind != Token::Kind::Number || t.number < 0 || t.number > 1e6 ||
+      t.number != std::floor(t.number))
+    throw InputError(f.path(), t.line, "expected the number of patches, got '" + t.text + "'");
   const long n = static_cast<long>(t.number);
   if (!tokens.next(t) || t.text != "(") throw InputError(f.path(), t.line, "expected '('");
   std::vector<Patch> patches;
@@ -26,12 +28,20 @@ std::vector<Patch> readBoundary(const std::string& path) {
     Patch p;
     p.name = name.text;
     p.type = d.word("type");
-    p.start = static_cast<label>(d.integer("startFace"));
-    p.size = static_cast<label>(d.integer("nFaces"));
+    const long start = d.integer("startFace"), size = d.integer("nFaces");
+    if (start < 0 || start > 2147483647L)
+      throw InputError(where(d, d.require("startFace")) + "expected a face index in [0, 2^31)");
+    if (size < 0 || size > 2147483647L - start)
+      throw InputError(where(d, d.require("nFaces")) + "expected a face count >= 0 within 2^31");
+    p.start = static_cast<label>(start);
+    p.size = static_cast<label>(size);
     if (const auto* e = d.find("neighbourPatch"); e && !e->value.empty())
       p.neighbourPatch = e->value[0].text;
     patches.push_back(std::move(p));
   }
+  if (!tokens.next(t) || t.text != ")")
+    throw InputError(f.path(), t.line,
+                     "expected ')' after " + std::to_string(n) + " patches, got '" + t.text + "'");
   return patches;
 }
 
@@ -48,9 +58,15 @@ PolyMesh readPolyMesh(const std::string& dir) {
     if (f.foamClass() == "faceCompactList") {
       m.faceOffsets = f.readLabels("faces offsets");
       m.faceLabels = f.readLabels("faces labels");
-      if (m.faceOffsets.empty() || m.faceOffsets.back() != static_cast<label>(m.faceLabels.size()))
-        throw InputError(f.path() + ": faceCompactList offsets do not match its " +
+      if (m.faceOffsets.empty() || m.faceOffsets.front() != 0 ||
+          m.faceOffsets.back() != static_cast<label>(m.faceLabels.size()))
+        throw InputError(f.path() + ": faceCompactList offsets must run from 0 to its " +
                          std::to_string(m.faceLabels.size()) + " labels");
+      for (std::size_t i = 1; i < m.faceOffsets.size(); ++i)
+        if (m.faceOffsets[i] - m.faceOffsets[i - 1] < 3)
+          throw InputError(f.path() + ": face " + std::to_string(i - 1) + " has " +
+                           std::to_string(m.faceOffsets[i] - m.faceOffsets[i - 1]) +
+                           " vertices in the faceCompactList offsets, expected at least 3");
     } else if (f.foamClass() == "faceList") {
       f.readFaces(m.faceOffsets, m.faceLabels, "faces");
     } else {
@@ -77,12 +93,28 @@ PolyMesh readPolyMesh(const std::string& dir) {
     if (x >= m.nPoints())
       throw InputError(dir + "/faces: point label " + std::to_string(x) + " beyond the " +
                        std::to_string(m.nPoints()) + " points");
-  label cells = 0;
-  for (label c : m.owner) cells = std::max(cells, c + 1);
-  for (label c : m.neighbour) cells = std::max(cells, c + 1);
-  m.cells = cells;
+  // Cell count in 64 bits (a label of 2^31 - 1 must not wrap), then every cell must own or
+  // neighbour at least four faces: a gap in the labels is a corrupt mesh, not an empty cell.
+  std::int64_t cells = 0;
+  for (label c : m.owner) cells = std::max<std::int64_t>(cells, std::int64_t(c) + 1);
+  for (label c : m.neighbour) cells = std::max<std::int64_t>(cells, std::int64_t(c) + 1);
+  if (cells > static_cast<std::int64_t>(nFaces))
+    throw InputError(dir + "/owner: cell label " + std::to_string(cells - 1) +
+                     " implies more cells than the " + std::to_string(nFaces) + " faces can bound");
+  std::vector<std::uint8_t> faceCount(static_cast<std::size_t>(cells), 0);
+  auto count = [&faceCount](label c) {
+    auto& k = faceCount[static_cast<std::size_t>(c)];
+    if (k < 255) ++k;
+  };
+  for (label c : m.owner) count(c);
+  for (label c : m.neighbour) count(c);
+  for (std::size_t c = 0; c < faceCount.size(); ++c)
+    if (faceCount[c] < 4)
+      throw InputError(dir + "/owner: cell " + std::to_string(c) + " has " +
+                       std::to_string(faceCount[c]) + " faces, expected at least 4");
+  m.cells = static_cast<label>(cells);
   for (const Patch& p : m.patches)
-    if (p.start < m.nInternalFaces() || p.start + p.size > m.nFaces())
+    if (p.start < m.nInternalFaces() || std::int64_t(p.start) + p.size > m.nFaces())
       throw InputError(dir + "/boundary: patch '" + p.name + "' faces [" + std::to_string(p.start) +
                        ", " + std::to_string(p.start + p.size) +
                        ") are outside the boundary faces");

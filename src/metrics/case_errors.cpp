@@ -197,9 +197,9 @@ double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times, b
   double sum = 0;
   for (const auto& t : times) {
     const double F = exact.decay(t.time);
-    const double e = (meanFree ? t.pCentreMeanFreeRelError() * t.pCentreExact
-                               : t.pCentre - t.pCentreExact) /
-                     (0.5 * F * F);
+    const double e =
+        (meanFree ? t.pCentreMeanFreeRelError() * t.pCentreExact : t.pCentre - t.pCentreExact) /
+        (0.5 * F * F);
     sum += e * e;
   }
   return std::sqrt(sum / static_cast<double>(times.size()));

@@ -62,6 +62,7 @@ TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
 
 // RMS over the times of the centre-pressure error relative to F^2/2: the acoustic-noise measure;
 // with `meanFree`, of the error with each field's domain mean removed.
-double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times, bool meanFree = false);
+double acousticNoise(const Scene& scene, const std::vector<TimeErrors>& times,
+                     bool meanFree = false);
 
 }  // namespace wctgv::metrics

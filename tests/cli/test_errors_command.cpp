@@ -63,6 +63,18 @@ TEST(ErrorsCommand, ABadTimeIsReportedAndTheOthersStillMeasured) {
   EXPECT_NE(out.str().find(": 2 times"), std::string::npos) << out.str();
 }
 
+TEST(ErrorsCommand, AllTimesFailingKeepsTheEarlierResults) {
+  TempDir tmp;
+  const std::string dir = makeCase(tmp, "c", 8);
+  std::ostringstream out, err;
+  runErrors(options({dir}), out, err);
+  const std::string good = readFile(dir + "/postProcessing/wctgv/errors.csv");
+  for (const char* t : {"0", "0.5"}) writeFileAtomic(dir + "/" + t + "/p", "garbage");
+  expectError<Error>([&] { runErrors(options({dir}), out, err); },
+                     "2 time(s) could not be measured");
+  EXPECT_EQ(readFile(dir + "/postProcessing/wctgv/errors.csv"), good);
+}
+
 TEST(ErrorsCommand, SceneComesFromTheDictOrFromFlagsNeverBoth) {
   TempDir tmp;
   const std::string dir = makeCase(tmp, "c", 8);
@@ -74,8 +86,10 @@ TEST(ErrorsCommand, SceneComesFromTheDictOrFromFlagsNeverBoth) {
   std::filesystem::remove(dir + "/system/wctgvDict");
   expectError<UsageError>([&] { runErrors(options({dir}), out, err); },
                           "no system/wctgvDict; give the scene with --mach and --reynolds");
-  o.mach = "0.1";
+  o.mach = "abc";
   o.reynolds = "inf";
+  expectError<UsageError>([&] { runErrors(o, out, err); }, "--mach: expected a number, got 'abc'");
+  o.mach = "0.1";
   o.cellValue = "average";
   runErrors(o, out, err);
   EXPECT_NE(readFile(dir + "/postProcessing/wctgv/errors.csv").find("\n0.5,0,0,0,"),

@@ -90,6 +90,27 @@ TEST(CaseReader, DecomposedFieldsAreScatteredThroughCellProcAddressing) {
   for (int c = 0; c < 16; ++c) EXPECT_EQ(p.values[static_cast<std::size_t>(c)], 100.0 + c);
 }
 
+TEST(CaseReader, DecomposedCellsMustCoverTheMeshOnce) {
+  TempDir tmp;
+  Scene s;
+  s.cells = 4;
+  writeCase(tmp / "c", s, false);
+  const std::string dir = tmp / "c/processor0/constant/polyMesh";
+  std::filesystem::create_directories(dir);
+  std::string addressing =
+      "FoamFile { version 2.0; format ascii; class labelList; object a; }\n16\n(";
+  for (int c = 0; c < 15; ++c) addressing += " " + std::to_string(c);
+  writeFileAtomic(dir + "/cellProcAddressing", addressing + " 3 )\n");
+  expectError<InputError>(
+      [&] { CaseReader r(tmp / "c"); },
+      "processor0/constant/polyMesh/cellProcAddressing: cell 3 is also on processor 0");
+  std::string fifteen = "FoamFile { version 2.0; format ascii; class labelList; object a; }\n15\n(";
+  for (int c = 0; c < 15; ++c) fifteen += " " + std::to_string(c);
+  writeFileAtomic(dir + "/cellProcAddressing", fifteen + " )\n");
+  expectError<InputError>([&] { CaseReader r(tmp / "c"); },
+                          "cellProcAddressing: cell 15 of the case's mesh is on no processor");
+}
+
 TEST(CaseReader, MissingCaseOrMesh) {
   expectError<IoError>([] { CaseReader("/nonexistent/case"); },
                        "/nonexistent/case: no such case directory");

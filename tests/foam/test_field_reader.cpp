@@ -113,7 +113,8 @@ TEST(FieldReader, BadFilesNameFileLineAndProblem) {
                        "internalField nonuniform List<scalar> 100\n(" + std::string(40, 'x'),
                    "p");
       },
-      "p:12: internalField: binary list of 100 elements is truncated");
+      "p:12: internalField: a list of 100 elements cannot fit in the 40 bytes left in the file "
+      "(truncated?)");
   expectError<InputError>(
       [] { parseField(header("volTensorField") + "internalField uniform 0;", "T"); },
       "entry 'class': expected volScalarField or volVectorField, got 'volTensorField'");
@@ -122,6 +123,26 @@ TEST(FieldReader, BadFilesNameFileLineAndProblem) {
       "p:11: missing entry 'internalField'");
   expectError<InputError>([] { parseField("internalField uniform 0;", "p"); },
                           "p:1: expected a FoamFile header");
+  // Sizes no file could hold fail before any allocation.
+  expectError<InputError>(
+      [] {
+        parseField(
+            header("volScalarField") + "internalField nonuniform List<scalar> 99999999999(1);",
+            "p");
+      },
+      "internalField: expected a list size in [0, 2^31), got '99999999999'");
+  expectError<InputError>(
+      [] {
+        parseField(
+            header("volScalarField") + "internalField nonuniform List<scalar> 2000000000(1);", "p");
+      },
+      "internalField: a list of 2000000000 elements cannot fit in the");
+  expectError<InputError>(
+      [] {
+        parseField(
+            header("volScalarField") + "internalField nonuniform List<scalar> 2000000000{0};", "p");
+      },
+      "internalField: uniform list of 2000000000 elements, more than the 134217728 expected");
 }
 
 }  // namespace

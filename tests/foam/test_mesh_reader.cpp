@@ -72,6 +72,24 @@ TEST(MeshReader, BadFilesAreNamed) {
   expectError<InputError>([&] { readPolyMesh(tmp.path()); },
                           "owner (71 labels): expected ')', got '");
   writeFileAtomic(tmp / "owner", owner);
+  const std::string faces = readFile(tmp / "faces");
+  writeFileAtomic(tmp / "faces", std::regex_replace(faces, std::regex("\n4\\(1 "), "\n4(1e12 ",
+                                                    std::regex_constants::format_first_only));
+  expectError<InputError>(
+      [&] { readPolyMesh(tmp.path()); },
+      "faces: face 0 has the point label 1e+12, expected a whole number in [0, 2^31)");
+  writeFileAtomic(tmp / "faces", faces);
+  writeFileAtomic(tmp / "owner",
+                  std::regex_replace(owner, std::regex("\n72\n\\(\n0\n"), "\n72\n(\n2147483647\n"));
+  expectError<InputError>(
+      [&] { readPolyMesh(tmp.path()); },
+      "owner: cell label 2147483647 implies more cells than the 72 faces can bound");
+  writeFileAtomic(tmp / "owner", owner);
+  const std::string boundary = readFile(tmp / "boundary");
+  writeFileAtomic(tmp / "boundary", std::regex_replace(boundary, std::regex("\n5\n"), "\n1\n"));
+  expectError<InputError>([&] { readPolyMesh(tmp.path()); },
+                          "expected ')' after 1 patches, got 'right'");
+  writeFileAtomic(tmp / "boundary", boundary);
   std::filesystem::remove(tmp / "neighbour");
   expectError<IoError>([&] { readPolyMesh(tmp.path()); }, "neighbour: no such file");
 }
