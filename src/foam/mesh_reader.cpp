@@ -134,6 +134,15 @@ void requirePeriodic2D(const PolyMesh& m, const std::string& dir) {
                        " lies between the front and back planes");
   bool empty = false;
   for (const Patch& p : m.patches) {
+    if (p.type == "cyclic") {
+      const auto partner = std::find_if(m.patches.begin(), m.patches.end(), [&p](const Patch& q) {
+        return q.name == p.neighbourPatch;
+      });
+      if (partner == m.patches.end() || partner->size != p.size)
+        throw InputError(dir + "/boundary: cyclic patch '" + p.name + "' (" +
+                         std::to_string(p.size) + " faces) has no neighbourPatch '" +
+                         p.neighbourPatch + "' of as many faces");
+    }
     if (p.type == "empty") {
       empty = true;
     } else if (p.type != "cyclic" && p.type != "processor" && p.type != "processorCyclic" &&

@@ -15,18 +15,23 @@ FvMesh::FvMesh(const foam::PolyMesh& mesh) : mesh_(mesh), geometry_(foam::comput
   other_.assign(nFaces, -1);
   weight_.assign(nFaces, 1.0);
   empty_.assign(nFaces, false);
-  auto normalDistance = [&g](std::size_t f, const double* a, const double* b) {
-    double d = 0.0;
-    for (int k = 0; k < 3; ++k) d += g.faceAreas[3 * f + k] * (a[k] - b[k]);
-    return std::abs(d);
+  // OpenFOAM's linear weight of the owner value on face f: the normal distance from the other
+  // cell n to its face fn (fn = f inside, the cyclic partner on a periodic face) over the sum.
+  auto weight = [&g](std::size_t f, std::size_t o, std::size_t fn, std::size_t n) {
+    auto distance = [&g](std::size_t face, std::size_t cell) {
+      double d = 0.0;
+      for (int k = 0; k < 3; ++k)
+        d +=
+            g.faceAreas[3 * face + k] * (g.faceCentres[3 * face + k] - g.cellCentres[3 * cell + k]);
+      return std::abs(d);
+    };
+    const double dOwn = distance(f, o), dNei = distance(fn, n);
+    return dNei / (dOwn + dNei);
   };
   for (std::size_t f = 0; f < mesh.neighbour.size(); ++f) {
-    const auto o = static_cast<std::size_t>(mesh.owner[f]);
-    const auto n = static_cast<std::size_t>(mesh.neighbour[f]);
     other_[f] = mesh.neighbour[f];
-    const double dOwn = normalDistance(f, &g.faceCentres[3 * f], &g.cellCentres[3 * o]);
-    const double dNei = normalDistance(f, &g.cellCentres[3 * n], &g.faceCentres[3 * f]);
-    weight_[f] = dNei / (dOwn + dNei);
+    weight_[f] = weight(f, static_cast<std::size_t>(mesh.owner[f]), f,
+                        static_cast<std::size_t>(mesh.neighbour[f]));
   }
   std::map<std::string, const foam::Patch*> byName;
   for (const auto& p : mesh.patches) byName[p.name] = &p;
@@ -37,20 +42,15 @@ FvMesh::FvMesh(const foam::PolyMesh& mesh) : mesh_(mesh), geometry_(foam::comput
     }
     if (p.type != "cyclic") continue;
     const auto it = byName.find(p.neighbourPatch);
-    if (it == byName.end() || it->second->size != p.size)
-      throw InputError("boundary: cyclic patch '" + p.name + "' has no matching neighbourPatch '" +
-                       p.neighbourPatch + "'");
+    WCTGV_ASSERT(it != byName.end() && it->second->size == p.size,
+                 "cyclic pairs are checked by foam::requirePeriodic2D");
     const foam::Patch& q = *it->second;
     for (foam::label i = 0; i < p.size; ++i) {
       const auto f = static_cast<std::size_t>(p.start + i);
       const auto fq = static_cast<std::size_t>(q.start + i);
-      const auto o = static_cast<std::size_t>(mesh.owner[f]);
-      const auto n = static_cast<std::size_t>(mesh.owner[fq]);
       other_[f] = mesh.owner[fq];
-      // Distances on each side of the periodic face, each measured on its own side.
-      const double dOwn = normalDistance(f, &g.faceCentres[3 * f], &g.cellCentres[3 * o]);
-      const double dNei = normalDistance(fq, &g.faceCentres[3 * fq], &g.cellCentres[3 * n]);
-      weight_[f] = dNei / (dOwn + dNei);
+      weight_[f] = weight(f, static_cast<std::size_t>(mesh.owner[f]), fq,
+                          static_cast<std::size_t>(mesh.owner[fq]));
     }
   }
   for (double v : g.cellVolumes) totalVolume_ += v;

@@ -59,6 +59,12 @@ TEST(MeshReader, RejectsMeshesThatAreNotThePeriodicSquare) {
   expectError<InputError>(
       [&] { requirePeriodic2D(thick, "c"); },
       "c/points: the mesh is not 2D: point 30 lies between the front and back planes");
+  PolyMesh unpaired = m;
+  unpaired.patches[0].neighbourPatch = "nowhere";
+  expectError<InputError>(
+      [&] { requirePeriodic2D(unpaired, "c"); },
+      "c/boundary: cyclic patch 'left' (4 faces) has no neighbourPatch 'nowhere' of "
+      "as many faces");
   PolyMesh noEmpty = m;
   noEmpty.patches.pop_back();
   expectError<InputError>([&] { requirePeriodic2D(noEmpty, "c"); }, "c/boundary: no empty patch");
