@@ -1,16 +1,11 @@
 // Text pieces every OpenFOAM file the toolkit writes shares.
 #pragma once
 
-#include <charconv>
 #include <string>
 
 namespace wctgv::foam {
 
-// The shortest text that reads back to exactly `value` (std::to_chars): exact, and shorter than
-// %.17g. "inf" for infinity (the Reynolds number of an inviscid scene).
-inline char* appendNumber(char* out, double value) {
-  return std::to_chars(out, out + 32, value).ptr;
-}
+// The shortest text that reads back to exactly `value` (std::to_chars); "inf" for infinity.
 std::string number(double value);
 
 // The banner and FoamFile header. `format` is "ascii" or "binary"; binary adds the arch line

@@ -11,7 +11,7 @@
 namespace wctgv::sph {
 namespace {
 
-// The six dimensional arrays in kFields order.
+// The six dimensional arrays: x, y, u, v, p, rho.
 std::vector<std::vector<double>> dimensional(const Particles& p, const analytic::Scales& s) {
   const std::size_t n = p.size();
   std::vector<std::vector<double>> a(6, std::vector<double>(n));
