@@ -50,6 +50,7 @@ std::string sceneDictText(const Scene& s) {
   };
   sub("delta", number(p.delta), "density diffusion coefficient, 0: none");
   sub("diffusion", toString(p.diffusion), "none, molteniColagrossi or antuono");
+  sub("continuity", toString(p.continuity), "standard or renormalised divergence");
   sub("hOverDx", number(p.hOverDx), "smoothing length / particle spacing");
   sub("courant", number(p.courant), "RK4 acoustic Courant number h-based");
   sub("shifting", p.shifting ? "true" : "false", "particle shifting (delta-plus-SPH)");
@@ -77,13 +78,14 @@ Scene sceneFromDict(const Dictionary& d) {
   else
     c.reynolds = d.scalar("reynolds");
   // Choices and ranges: the same checks as for flags, reported at the entry's line.
-  auto entryCheck = [&d](const char* key, auto&& fn) {
+  auto check = [](const Dictionary& dict, const char* key, auto&& fn) {
     try {
       return fn();
     } catch (const UsageError& e) {
-      throw InputError(where(d, d.require(key)) + e.what());
+      throw InputError(where(dict, dict.require(key)) + e.what());
     }
   };
+  auto entryCheck = [&](const char* key, auto&& fn) { return check(d, key, fn); };
   s.viscousForm = entryCheck("viscousForm", [&] {
     return analytic::parseViscousForm(d.word("viscousForm").c_str(), "viscousForm");
   });
@@ -101,12 +103,15 @@ Scene sceneFromDict(const Dictionary& d) {
   s.courant = d.scalar("courant");
   const Dictionary* sph = d.find("sph") ? &d.subDict("sph") : nullptr;  // absent: the defaults
   if (sph) {
-    sph->rejectUnknown({"delta", "diffusion", "hOverDx", "courant", "shifting", "shiftR", "shiftN",
-                        "densityBand"});
+    sph->rejectUnknown({"delta", "diffusion", "continuity", "hOverDx", "courant", "shifting",
+                        "shiftR", "shiftN", "densityBand"});
     SphParams& p = s.sph;
     p.delta = sph->scalar("delta");
-    p.diffusion = entryCheck("diffusion", [&] {
+    p.diffusion = check(*sph, "diffusion", [&] {
       return parseDensityDiffusion(sph->word("diffusion"), "sph.diffusion");
+    });
+    p.continuity = check(*sph, "continuity", [&] {
+      return parseContinuity(sph->word("continuity"), "sph.continuity");
     });
     p.hOverDx = sph->scalar("hOverDx");
     p.courant = sph->scalar("courant");

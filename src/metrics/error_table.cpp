@@ -38,8 +38,9 @@ std::string quote(const std::string& s) {
 std::vector<std::string> errorColumns() {
   std::vector<std::string> c = {"time"};
   for (const char* f : {"U", "p", "pMeanFree", "rho", "omega"}) addNorms(c, f);
-  for (const char* k :
-       {"ke", "ke_exact", "ke_relerr", "pCentre", "pCentre_exact", "pCentre_relerr", "mass_drift"})
+  for (const char* k : {"ke", "ke_exact", "ke_relerr", "pCentre", "pCentre_exact", "pCentre_relerr",
+                        "mass_drift", "speed_max", "speed_max_exact", "speed_L1rel_mean",
+                        "pMeanFree_L1rel_max", "pCentre_meanfree_relerr"})
     c.push_back(k);
   return c;
 }
@@ -52,7 +53,8 @@ std::vector<double> errorRow(const TimeErrors& t) {
   addNorms(v, t.rho, t.hasRho);
   addNorms(v, t.omega);
   for (double x :
-       {t.ke, t.keExact, t.keRelError, t.pCentre, t.pCentreExact, t.pCentreRelError, t.massDrift})
+       {t.ke, t.keExact, t.keRelError, t.pCentre, t.pCentreExact, t.pCentreRelError, t.massDrift,
+        t.maxSpeed, t.maxSpeedExact, t.speedL1RelMean, t.pL1RelMax, t.pCentreMeanFreeRelError()})
     v.push_back(x);
   return v;
 }

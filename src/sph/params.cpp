@@ -26,6 +26,16 @@ DensityDiffusion parseDensityDiffusion(const std::string& text, const std::strin
   throw UsageError(what + ": expected none, molteniColagrossi or antuono, got '" + text + "'");
 }
 
+const char* toString(Continuity c) {
+  return c == Continuity::Standard ? "standard" : "renormalised";
+}
+
+Continuity parseContinuity(const std::string& text, const std::string& what) {
+  if (text == "standard") return Continuity::Standard;
+  if (text == "renormalised") return Continuity::Renormalised;
+  throw UsageError(what + ": expected standard or renormalised, got '" + text + "'");
+}
+
 void SphParams::validate() const {
   auto require = [](bool ok, const char* key, const std::string& message) {
     if (!ok) throw InvalidParameter(key, message);

@@ -13,7 +13,15 @@ enum class DensityDiffusion {
   Antuono,            // ... minus (<grad rho>_i^L + <grad rho>_j^L) . r_ji (Antuono et al. 2010)
 };
 
+// The velocity divergence of the continuity equation.
+enum class Continuity {
+  Standard,      // sum_j (u_j - u_i) . grad_i W_ij V_j (Monaghan 1992)
+  Renormalised,  // trace(B_i^-1 sum_j (u_j - u_i) (x) grad_i W_ij V_j), exact for linear u
+};
+
 const char* toString(DensityDiffusion d);
+const char* toString(Continuity c);
+Continuity parseContinuity(const std::string& text, const std::string& what);
 DensityDiffusion parseDensityDiffusion(const std::string& text, const std::string& what);
 
 struct SphParams {
@@ -22,6 +30,13 @@ struct SphParams {
   // O(h^2) dissipation stays below the viscous one at Re = 100.
   double delta = 0.1;
   DensityDiffusion diffusion = DensityDiffusion::MolteniColagrossi;
+  // Renormalised by default: on the lattice that the vortex shears, the standard divergence is
+  // not zero for the (linear, divergence-free) local strain, so the particles' total volume
+  // sum(m/rho) shrinks (0.17% by t = 0.1 on 50^2, then the run degrades: -18% kinetic energy at
+  // t = 0.5, Re 100) and the mean pressure rises by c0^2 times that; renormalised, the volume
+  // holds to 4e-5 and the acoustic noise falls 35x. The matrix B_i is summed in the same pair
+  // loop, so it costs a few flops a pair, not another pass (README, `wctgv sph`).
+  Continuity continuity = Continuity::Renormalised;
   // Smoothing length over particle spacing; the kernel reaches 2h. 2 gives ~50 neighbours.
   double hOverDx = 2.0;
   // Acoustic Courant number of RK4, dt = courant h / (c0 + U0); the viscous limit

@@ -82,7 +82,7 @@ void Solver::densityGradients(const Particles& s) {
   });
 }
 
-template <bool Viscous, DensityDiffusion Diffusion>
+template <bool Viscous, DensityDiffusion Diffusion, bool Renormalised>
 void Solver::pairLoop(const Particles& s, Rate& r) {
   const double R2 = kernel_.radius() * kernel_.radius();
   const double K = 8.0 * nu_;  // 2 (d + 2) nu
@@ -96,13 +96,26 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
     const double pi = P[i];
     double div = 0, ax = 0, ay = 0, vx = 0, vy = 0, diff = 0;
+    // Renormalised: G = sum u_ji (x) grad W V_j and B = sum grad W (x) r_ji, div = tr(B^-1 G).
+    double gux = 0, guy = 0, gvx = 0, gvy = 0, bxx = 0, bxy = 0, byx = 0, byy = 0;
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
       const double f = kernel_.gradientOverR(std::sqrt(r2)) * V[j];
       const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
       const double du = s.u[j] - ui, dv = s.v[j] - vi;
-      div += du * gx + dv * gy;
+      if constexpr (Renormalised) {
+        gux += du * gx;
+        guy += du * gy;
+        gvx += dv * gx;
+        gvy += dv * gy;
+        bxx -= gx * dx;
+        bxy -= gx * dy;
+        byx -= gy * dx;
+        byy -= gy * dy;
+      } else {
+        div += du * gx + dv * gy;
+      }
       const double pij = pi + P[j];
       ax -= pij * gx;
       ay -= pij * gy;
@@ -119,6 +132,11 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
       }
     });
     pairs[i] = count;
+    if constexpr (Renormalised) {
+      // B^-1 = [byy -bxy; -byx bxx] / det, and tr(B^-1 G) with G rows (gux guy), (gvx gvy).
+      const double det = bxx * byy - bxy * byx;
+      div = (byy * gux - bxy * guy - byx * gvx + bxx * gvy) / det;
+    }
     r.rho[i] = -rhoi * div + diffusion * diff;
     r.u[i] = (ax + K * vx) / rhoi;
     r.v[i] = (ay + K * vy) / rhoi;
@@ -142,16 +160,23 @@ void Solver::rates(const Particles& s, Rate& r) {
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   if (d == DensityDiffusion::Antuono) densityGradients(s);
   // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
+  if (scene_.sph.continuity == Continuity::Renormalised)
+    dispatch<true>(viscous, d, s, r);
+  else
+    dispatch<false>(viscous, d, s, r);
+}
+
+template <bool Renormalised>
+void Solver::dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r) {
+  using D = DensityDiffusion;
   if (viscous) {
-    if (d == DensityDiffusion::None) pairLoop<true, DensityDiffusion::None>(s, r);
-    if (d == DensityDiffusion::MolteniColagrossi)
-      pairLoop<true, DensityDiffusion::MolteniColagrossi>(s, r);
-    if (d == DensityDiffusion::Antuono) pairLoop<true, DensityDiffusion::Antuono>(s, r);
+    if (d == D::None) pairLoop<true, D::None, Renormalised>(s, r);
+    if (d == D::MolteniColagrossi) pairLoop<true, D::MolteniColagrossi, Renormalised>(s, r);
+    if (d == D::Antuono) pairLoop<true, D::Antuono, Renormalised>(s, r);
   } else {
-    if (d == DensityDiffusion::None) pairLoop<false, DensityDiffusion::None>(s, r);
-    if (d == DensityDiffusion::MolteniColagrossi)
-      pairLoop<false, DensityDiffusion::MolteniColagrossi>(s, r);
-    if (d == DensityDiffusion::Antuono) pairLoop<false, DensityDiffusion::Antuono>(s, r);
+    if (d == D::None) pairLoop<false, D::None, Renormalised>(s, r);
+    if (d == D::MolteniColagrossi) pairLoop<false, D::MolteniColagrossi, Renormalised>(s, r);
+    if (d == D::Antuono) pairLoop<false, D::Antuono, Renormalised>(s, r);
   }
 }
 

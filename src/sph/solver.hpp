@@ -1,8 +1,9 @@
 // A delta-SPH solver for the weakly-compressible Taylor–Green vortex, dimensionless, on the
 // periodic unit square (rho0 = 1, c0 = 1/Ma, nu = 1/Re).
 //
-//   continuity  d rho_i/dt = -rho_i sum_j (u_j - u_i) . grad_i W_ij V_j
-//                            + delta h c0 sum_j psi_ij . grad_i W_ij V_j
+//   continuity  d rho_i/dt = -rho_i <div u>_i + delta h c0 sum_j psi_ij . grad_i W_ij V_j,
+//               <div u>_i  = tr(B_i^-1 sum_j u_ji (x) grad_i W_ij V_j),  B_i = sum_j grad_i W_ij
+//               (x) r_ji (renormalised, the default; standard: sum_j u_ji . grad_i W_ij V_j)
 //   momentum    d u_i/dt  = -(1/rho_i) sum_j (p_i + p_j) grad_i W_ij V_j
 //                            + K (rho0/rho_i) sum_j pi_ij grad_i W_ij V_j,  K = 2 (d + 2) nu
 //   state       p = c0^2 (rho - rho0),   V_j = m_j / rho_j,   pi_ij = u_ji . r_ji / |r_ji|^2
@@ -14,7 +15,9 @@
 // term is Monaghan's (Rep. Prog. Phys. 68 (2005) 1703), whose coefficient K = 8 nu in 2D gives
 // (mu/rho) lap u: the viscous form D of the WC-TGV. Wendland C2 kernel, RK4 in time. Optional
 // particle shifting after each step after Sun, Colagrossi, Marrone, Zhang, J. Comput. Phys. 340
-// (2017) 439 (delta-plus-SPH), without the ALE correction of the fields.
+// (2017) 439 (delta-plus-SPH), without the ALE correction of the fields. The renormalisation
+// matrix B is that of Randles & Libersky (1996) and Bonet & Lok (1999); used only in the
+// divergence, the momentum equation keeps its exact conservation.
 #pragma once
 
 #include <cstdint>
@@ -58,7 +61,9 @@ class Solver {
     std::vector<double> x, y, u, v, rho;
   };
   void rates(const Particles& s, Rate& r);
-  template <bool Viscous, DensityDiffusion Diffusion>
+  template <bool Renormalised>
+  void dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r);
+  template <bool Viscous, DensityDiffusion Diffusion, bool Renormalised>
   void pairLoop(const Particles& s, Rate& r);
   void densityGradients(const Particles& s);
   void shift();

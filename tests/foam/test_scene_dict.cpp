@@ -30,6 +30,15 @@ Scene sample() {
   s.endTime = 2.5;
   s.writeInterval = 0.125;
   s.courant = 0.3;
+  s.sph.delta = 0.05;
+  s.sph.diffusion = DensityDiffusion::Antuono;
+  s.sph.continuity = Continuity::Standard;
+  s.sph.hOverDx = 1.5;
+  s.sph.courant = 0.4;
+  s.sph.shifting = true;
+  s.sph.shiftR = 0.3;
+  s.sph.shiftN = 3;
+  s.sph.densityBand = 0.25;
   return s;
 }
 
@@ -52,6 +61,15 @@ TEST(SceneDict, RoundTripIsExact) {
   EXPECT_EQ(a.writeInterval, b.writeInterval);
   EXPECT_EQ(a.courant, b.courant);
   EXPECT_EQ(a.timeStep(), b.timeStep());
+  EXPECT_EQ(a.sph.delta, b.sph.delta);
+  EXPECT_EQ(a.sph.diffusion, b.sph.diffusion);
+  EXPECT_EQ(a.sph.continuity, b.sph.continuity);
+  EXPECT_EQ(a.sph.hOverDx, b.sph.hOverDx);
+  EXPECT_EQ(a.sph.courant, b.sph.courant);
+  EXPECT_EQ(a.sph.shifting, b.sph.shifting);
+  EXPECT_EQ(a.sph.shiftR, b.sph.shiftR);
+  EXPECT_EQ(a.sph.shiftN, b.sph.shiftN);
+  EXPECT_EQ(a.sph.densityBand, b.sph.densityBand);
 }
 
 TEST(SceneDict, InviscidIsWrittenAsInf) {
@@ -98,6 +116,14 @@ TEST(SceneDict, RejectsTyposAndBadValuesAtTheirLine) {
       std::regex_replace(good, std::regex("cells           48;"), "cells           2;");
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(cells, "w")); },
                           "entry 'cells': cells: expected N in [4, 65536], got 2");
+
+  const int continuityLine = lineOf(good, "    continuity");
+  const std::string continuity =
+      std::regex_replace(good, std::regex("continuity      standard;"), "continuity renormalized;");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(continuity, "w")); },
+                          "w:" + std::to_string(continuityLine) +
+                              ": entry 'continuity': sph.continuity: expected standard or "
+                              "renormalised, got 'renormalized'");
 
   const std::string missing = std::regex_replace(good, std::regex("\ncourant [^\n]*"), "");
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(missing, "w")); },

@@ -166,8 +166,30 @@ TEST(Solver, KineticEnergyDecayWithShiftingAtRe100) {
     mass += p.m[i];
   }
   const double exact = 0.25 * std::exp(-16.0 * M_PI * M_PI * 0.01 * 0.5);
-  // Measured -2.3% at 50 x 50 and -1.1% at 100 x 100 (README).
+  // Measured -2.6% at 50 x 50 and -1.7% at 100 x 100 (README).
   EXPECT_NEAR(ke / mass / exact - 1.0, 0.0, 0.03);
+}
+
+// sum(m/rho) is the particles' volume, 1 on the unit torus: the renormalised divergence keeps
+// it where the standard one lets it shrink as the vortex shears the lattice.
+double volumeDriftAt(Continuity continuity, double t) {
+  Scene s = scene(32, 100);
+  s.writeInterval = t;
+  s.sph.continuity = continuity;
+  Solver solver(s);
+  solver.advance(t);
+  const auto& p = solver.particles();
+  double volume = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) volume += p.m[i] / p.rho[i];
+  return volume - 1.0;
+}
+
+TEST(Solver, RenormalisedContinuityHoldsTheParticleVolume) {
+  const double standard = volumeDriftAt(Continuity::Standard, 0.1);
+  const double renormalised = volumeDriftAt(Continuity::Renormalised, 0.1);
+  // Measured (32^2, t = 0.1): -1.7e-3 standard, about -4e-5 renormalised.
+  EXPECT_LT(standard, -1e-3);
+  EXPECT_LT(std::abs(renormalised), 2e-4) << "standard: " << standard;
 }
 
 TEST(Solver, ADensityOutsideTheBandStopsWithTimeStepAndParticle) {
