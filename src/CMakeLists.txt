@@ -37,8 +37,18 @@ add_library(wctgv_cli
   cli/init.cpp
   cli/solution.cpp
   cli/sph.cpp
+  cli/report.cpp
+  cli/study.cpp
+  study/builtin.cpp
+  study/process.cpp
+  study/report.cpp
+  study/run.cpp
+  study/spec.cpp
+  study/study.cpp
 )
 target_link_libraries(wctgv_cli PUBLIC wctgv_core CLI11::CLI11)
+# `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
+target_compile_definitions(wctgv_cli PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(wctgv cli/main.cpp)
 target_link_libraries(wctgv PRIVATE wctgv_cli)

@@ -55,12 +55,6 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::P
   return s;
 }
 
-struct CaseResult {
-  std::string path;
-  Scene scene;
-  std::vector<metrics::TimeErrors> times;
-};
-
 std::string fmt(double v) {
   std::ostringstream s;
   s << std::setprecision(4) << std::scientific << v;
@@ -91,46 +85,53 @@ void setupErrors(CLI::App& app) {
   sub->callback([o]() { runErrors(*o, std::cout, std::cerr); });
 }
 
+MeasuredCase measureCase(const ErrorsOptions& o, const std::string& path, std::ostream& out,
+                         std::ostream& err) {
+  const foam::CaseReader reader(path);
+  MeasuredCase r{path, sceneOf(o, path, reader.mesh()), {}, 0, std::nullopt};
+  const metrics::FvMesh fv(reader.mesh());
+  const auto times = foam::selectTimes(reader.times(), o.time);
+  for (const auto& t : times) {
+    try {
+      metrics::FieldSet f;
+      f.U = reader.field(t, "U").values;
+      f.p = reader.field(t, "p").values;
+      if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
+      r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
+                                            t.name, path + "/" + t.name));
+    } catch (const Error& e) {
+      err << "wctgv: error: " << e.what() << '\n';
+      ++r.failures;
+      if (!r.firstCode) r.firstCode = e.code();
+    }
+  }
+  // A run where every time failed must not replace the results of an earlier, good one.
+  if (!r.times.empty())
+    metrics::writeErrorFiles(path, "wctgv", toString(r.scene.solver), r.scene, r.times);
+  out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
+      << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
+      << fmt(metrics::acousticNoise(r.scene, r.times)) << " -> "
+      << (r.times.empty() ? std::string("nothing written")
+                          : path + "/postProcessing/wctgv/errors.csv")
+      << "\n";
+  out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
+         "pCentre_relerr\n";
+  for (const auto& t : r.times)
+    out << "  " << std::left << std::setw(11) << t.timeName << ' ' << fmt(t.U.l2) << "  "
+        << fmt(t.p.l2) << "  " << fmt(t.pMeanFree.l2) << "   "
+        << (t.hasRho ? fmt(t.rho.l2) : std::string("-         ")) << "  " << fmt(t.omega.l2) << "  "
+        << fmt(t.keRelError) << "  " << fmt(t.pCentreRelError) << '\n';
+  return r;
+}
+
 void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
-  std::vector<CaseResult> results;
+  std::vector<MeasuredCase> results;
   int failures = 0;
   std::optional<ExitCode> firstCode;
   for (const std::string& path : o.cases) {
-    const foam::CaseReader reader(path);
-    CaseResult r{path, sceneOf(o, path, reader.mesh()), {}};
-    const metrics::FvMesh fv(reader.mesh());
-    const auto times = foam::selectTimes(reader.times(), o.time);
-    for (const auto& t : times) {
-      try {
-        metrics::FieldSet f;
-        f.U = reader.field(t, "U").values;
-        f.p = reader.field(t, "p").values;
-        if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
-        r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
-                                              t.name, path + "/" + t.name));
-      } catch (const Error& e) {
-        err << "wctgv: error: " << e.what() << '\n';
-        ++failures;
-        if (!firstCode) firstCode = e.code();
-      }
-    }
-    // A run where every time failed must not replace the results of an earlier, good one.
-    if (!r.times.empty())
-      metrics::writeErrorFiles(path, "wctgv", toString(r.scene.solver), r.scene, r.times);
-    out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
-        << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
-        << fmt(metrics::acousticNoise(r.scene, r.times)) << " -> "
-        << (r.times.empty() ? std::string("nothing written")
-                            : path + "/postProcessing/wctgv/errors.csv")
-        << "\n";
-    out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
-           "pCentre_relerr\n";
-    for (const auto& t : r.times)
-      out << "  " << std::left << std::setw(11) << t.timeName << ' ' << fmt(t.U.l2) << "  "
-          << fmt(t.p.l2) << "  " << fmt(t.pMeanFree.l2) << "   "
-          << (t.hasRho ? fmt(t.rho.l2) : std::string("-         ")) << "  " << fmt(t.omega.l2)
-          << "  " << fmt(t.keRelError) << "  " << fmt(t.pCentreRelError) << '\n';
-    results.push_back(std::move(r));
+    results.push_back(measureCase(o, path, out, err));
+    failures += results.back().failures;
+    if (!firstCode) firstCode = results.back().firstCode;
   }
 
   if (results.size() > 1) {

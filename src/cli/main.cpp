@@ -5,8 +5,10 @@
 
 #include "cli/errors.hpp"
 #include "cli/init.hpp"
+#include "cli/report.hpp"
 #include "cli/solution.hpp"
 #include "cli/sph.hpp"
+#include "cli/study.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +21,9 @@ int main(int argc, char** argv) {
   wctgv::cli::setupInit(app);
   wctgv::cli::setupErrors(app);
   wctgv::cli::setupSph(app);
+  wctgv::cli::setupStudy(app);
+  wctgv::cli::setupRunCase(app);
+  wctgv::cli::setupReport(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

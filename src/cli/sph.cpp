@@ -40,7 +40,8 @@ void setupSph(CLI::App& app) {
   sub->callback([o]() { runSph(*o, std::cout, std::cerr); });
 }
 
-void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
+void runSph(const SphOptions& o, std::ostream& out, std::ostream& err,
+            std::vector<metrics::TimeErrors>* measured) {
   const Scene scene = foam::readScene(o.casePath);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   sph::Solver solver(scene);
@@ -53,6 +54,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
     const std::string name = sph::timeName(s.toTime(t));
     sph::writeParticles(outDir + name, solver.particles(), s, t);
     times.push_back(measure(scene, solver.particles(), t, name));
+    if (measured) *measured = times;
   };
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&start] {
@@ -86,7 +88,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
     sph::writeParticles(outDir + name, solver.particles(), s, solver.time());
     metrics::writeErrorFiles(o.casePath, "wctgv-sph", "wctgv sph", scene, times);
     if (showProgress && lastShown > 0) err << '\n';
-    throw NumericalError(std::string(e.what()) + "; last good state in " + outDir + name);
+    throw NumericalError(std::string(e.what()) + "; last good state in " + outDir + name, e.time());
   }
   if (showProgress && lastShown > 0) err << '\n';
   metrics::writeErrorFiles(o.casePath, "wctgv-sph", "wctgv sph", scene, times);

@@ -4,6 +4,9 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "metrics/case_errors.hpp"
 
 namespace CLI {
 class App;
@@ -18,6 +21,8 @@ struct SphOptions {
 };
 
 void setupSph(CLI::App& app);
-void runSph(const SphOptions& options, std::ostream& out, std::ostream& err);
+// `measured`, when given, receives the errors of every written time (also when it throws).
+void runSph(const SphOptions& options, std::ostream& out, std::ostream& err,
+            std::vector<metrics::TimeErrors>* measured = nullptr);
 
 }  // namespace wctgv::cli

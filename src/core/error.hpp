@@ -3,6 +3,7 @@
 // script driving wctgv can tell a bad flag from a bad file from a numerical blow-up.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -62,9 +63,16 @@ class IoError : public Error {
   explicit IoError(const std::string& message) : Error(ExitCode::Io, message) {}
 };
 
+// A computed field blew up. `time` (dimensionless) is when, where the computing code knows it:
+// a stability study records it as the time of blow-up.
 class NumericalError : public Error {
  public:
-  explicit NumericalError(const std::string& message) : Error(ExitCode::Numerical, message) {}
+  explicit NumericalError(const std::string& message, double time = std::nan(""))
+      : Error(ExitCode::Numerical, message), time_(time) {}
+  double time() const noexcept { return time_; }
+
+ private:
+  double time_;
 };
 
 class ExternalError : public Error {

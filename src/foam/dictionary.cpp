@@ -1,5 +1,6 @@
 #include "foam/dictionary.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -207,6 +208,24 @@ const Dictionary& Dictionary::subDict(const std::string& key) const {
   const Entry& e = require(key);
   if (!e.dict) throw InputError(where(*this, e) + "expected a sub-dictionary { ... }");
   return *e.dict;
+}
+
+void Dictionary::set(Entry entry) {
+  // The last definition is the one find() sees, so it is the one to replace.
+  auto it = std::find_if(entries_.rbegin(), entries_.rend(),
+                         [&](const Entry& e) { return e.key == entry.key; });
+  if (it != entries_.rend())
+    *it = std::move(entry);
+  else
+    entries_.push_back(std::move(entry));
+}
+
+Dictionary& Dictionary::subDictToChange(const std::string& key) {
+  subDict(key);  // its checks and messages
+  auto it = std::find_if(entries_.rbegin(), entries_.rend(),
+                         [&](const Entry& e) { return e.key == key; });
+  it->dict = std::make_shared<Dictionary>(*it->dict);
+  return *it->dict;
 }
 
 void Dictionary::rejectUnknown(const std::vector<std::string>& allowed) const {

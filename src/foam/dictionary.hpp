@@ -71,6 +71,13 @@ class Dictionary {
   // InputError on the first key that is not in `allowed`, listing what is.
   void rejectUnknown(const std::vector<std::string>& allowed) const;
 
+  // Replaces the entry of the same key, or appends it: settings laid over defaults (a study's
+  // over a Scene's). The entry keeps its own line, so messages point at where it was written.
+  void set(Entry entry);
+  // The sub-dictionary `key` to change in place: copied first, since copies of a Dictionary
+  // share their sub-dictionaries. InputError as subDict when absent.
+  Dictionary& subDictToChange(const std::string& key);
+
  private:
   std::string file_;
   long line_ = 1;

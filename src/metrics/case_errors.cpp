@@ -12,12 +12,13 @@ namespace wctgv::metrics {
 namespace {
 
 void requireFinite(const std::vector<double>& v, int components, const std::string& where,
-                   const char* name) {
+                   const char* name, double time) {
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw NumericalError(where + "/" + name + ": " + (std::isnan(v[i]) ? "NaN" : "Inf") +
                            " in cell " + std::to_string(i / static_cast<std::size_t>(components)) +
-                           (components > 1 ? " component " + std::to_string(i % 3) : ""));
+                           (components > 1 ? " component " + std::to_string(i % 3) : ""),
+                           time);
 }
 
 // p at (0.5, 0.5) from the 16 nearest cells: a least-squares quadratic about the point. Cell
@@ -95,9 +96,9 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
                       const std::string& timeName, const std::string& where) {
   const auto& s = scene.scales;
   const std::size_t n = fv.cells();
-  requireFinite(f.U, 3, where, "U");
-  requireFinite(f.p, 1, where, "p");
-  requireFinite(f.rho, 1, where, "rho");
+  requireFinite(f.U, 3, where, "U", time);
+  requireFinite(f.p, 1, where, "p", time);
+  requireFinite(f.rho, 1, where, "rho", time);
 
   Samples num{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
               std::vector<double>(n)};

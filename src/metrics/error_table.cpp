@@ -6,6 +6,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/json.hpp"
 #include "foam/format.hpp"
 
 namespace wctgv::metrics {
@@ -21,16 +22,9 @@ void addNorms(std::vector<double>& v, const Norms& n, bool present = true) {
 std::string num(double v) {
   return std::isfinite(v) ? foam::number(v) : std::string("nan");
 }
+using json::quote;
 std::string jsonNum(double v) {
-  return std::isfinite(v) ? foam::number(v) : std::string("null");
-}
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+  return json::number(v);
 }
 
 }  // namespace
@@ -51,7 +45,7 @@ std::vector<double> errorRow(const TimeErrors& t) {
   addNorms(v, t.p);
   addNorms(v, t.pMeanFree);
   addNorms(v, t.rho, t.hasRho);
-  addNorms(v, t.omega);
+  addNorms(v, t.omega, t.hasOmega);
   for (double x :
        {t.ke, t.keExact, t.keRelError, t.pCentre, t.pCentreExact, t.pCentreRelError, t.massDrift,
         t.maxSpeed, t.maxSpeedExact, t.speedL1RelMean, t.pL1RelMax, t.pCentreMeanFreeRelError()})

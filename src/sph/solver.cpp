@@ -210,10 +210,12 @@ void Solver::check(const Particles& s, double t) const {
     if (!finite)
       throw NumericalError(at + ": NaN or Inf (x " + shortestText(s.x[i]) + ", y " +
                            shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +
-                           shortestText(s.v[i]) + ", rho " + shortestText(s.rho[i]) + ")");
+                           shortestText(s.v[i]) + ", rho " + shortestText(s.rho[i]) + ")",
+                         t);
     throw NumericalError(at + " at (" + shortestText(s.x[i]) + ", " + shortestText(s.y[i]) +
                          "): rho = " + shortestText(s.rho[i]) + " is outside [" +
-                         shortestText(1 - band) + ", " + shortestText(1 + band) + "]");
+                         shortestText(1 - band) + ", " + shortestText(1 + band) + "]",
+                         t);
   }
 }
 

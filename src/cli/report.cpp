@@ -1,0 +1,33 @@
+#include "cli/report.hpp"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "core/error.hpp"
+#include "study/report.hpp"
+
+namespace wctgv::cli {
+
+void setupReport(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "report", "Write a study's error report: report/index.html, report.md, summary.json, plots");
+  sub->add_option("STUDY", o->studyDir, "a directory `wctgv study` wrote")->required();
+  sub->add_option("--out", o->outDir, "where to write it (default STUDY/report)");
+  sub->callback([o]() { runReport(*o, std::cout); });
+}
+
+void runReport(const ReportOptions& o, std::ostream& out) {
+  if (!std::filesystem::exists(o.studyDir + "/summary.json"))
+    throw IoError(o.studyDir + "/summary.json: not found; run `wctgv study SPEC " + o.studyDir +
+                  "` first");
+  const std::string outDir = o.outDir.empty() ? o.studyDir + "/report" : o.outDir;
+  study::writeContourData(o.studyDir, outDir, out);
+  out.flush();
+  study::renderReport(o.studyDir, outDir);
+  out << "report: " << outDir << "/index.html (also report.md, summary.json)\n";
+}
+
+}  // namespace wctgv::cli

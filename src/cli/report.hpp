@@ -1,0 +1,22 @@
+// `wctgv report STUDY`: the study's automated error report, report/index.html (self-contained),
+// report/report.md and report/summary.json, with its plots.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace wctgv::cli {
+
+struct ReportOptions {
+  std::string studyDir;
+  std::string outDir;  // default STUDY/report
+};
+
+void setupReport(CLI::App& app);
+void runReport(const ReportOptions& options, std::ostream& out);
+
+}  // namespace wctgv::cli

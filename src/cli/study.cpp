@@ -1,0 +1,101 @@
+#include "cli/study.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "study/builtin.hpp"
+#include "study/run.hpp"
+#include "study/spec.hpp"
+#include "study/study.hpp"
+
+namespace wctgv::cli {
+
+void setupStudy(CLI::App& app) {
+  auto o = std::make_shared<StudyOptions>();
+  std::string builtins;
+  for (const auto& n : study::builtinNames()) builtins += (builtins.empty() ? "" : ", ") + n;
+  CLI::App* sub =
+      app.add_subcommand("study", "Run a study (a spec file or a built-in: " + builtins +
+                                      ") into DIR: cases, both solvers, metrics; a rerun resumes");
+  sub->add_option("SPEC", o->spec, "spec file or built-in study name");
+  sub->add_option("DIR", o->dir, "study directory");
+  sub->add_option("--cores", o->cores, "cores to fill with runs (default: all)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--sph-threads", o->sphThreads, "OpenMP threads of each SPH run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--force", o->force, "replace DIR when it holds another study or other files");
+  sub->add_flag("--emit-jobs", o->emitJobs,
+                "make the cases and write DIR/jobs.txt (a shell command a line) instead of "
+                "running them; a later `wctgv study SPEC DIR` collects");
+  sub->add_option("--print", o->print, "print a built-in study's spec and exit");
+  sub->callback([o]() { runStudy(*o, std::cout); });
+}
+
+void runStudy(const StudyOptions& o, std::ostream& out) {
+  if (!o.print.empty()) {
+    const char* text = study::builtinSpec(o.print);
+    if (!text) throw UsageError("--print: no built-in study '" + o.print + "'");
+    out << text;
+    return;
+  }
+  if (o.spec.empty() || o.dir.empty()) throw UsageError("study: expected SPEC and DIR");
+  const study::Spec spec = study::loadSpec(o.spec);
+  study::StudyOptions so;
+  so.cores = o.cores;
+  so.sphThreads = o.sphThreads;
+  so.force = o.force;
+  const auto cases = study::prepare(spec, o.dir, so);
+  const auto jobs = study::pendingJobs(spec, cases, o.dir, so);
+  if (o.emitJobs) {
+    std::string text;
+    for (const auto& j : jobs) text += j.command() + "\n";
+    writeFileAtomic(o.dir + "/jobs.txt", text);
+    out << o.dir << ": " << cases.size() << " cases, " << jobs.size() << " runs to make in "
+        << o.dir << "/jobs.txt (e.g. parallel -j 8 < " << o.dir
+        << "/jobs.txt, or one line per Slurm array task); then `wctgv study " << o.spec << " "
+        << o.dir << "` collects\n";
+    return;
+  }
+  out << o.dir << ": " << cases.size() << " cases, " << jobs.size() << " runs to make"
+      << (jobs.empty() ? " (all finished)" : "") << "\n";
+  out.flush();
+  const int failures = study::runJobs(jobs, so, out);
+  study::collect(spec, cases, o.dir,
+                 o.command.empty() ? "wctgv study " + o.spec + " " + o.dir : o.command, out);
+  out << "report: wctgv report " << o.dir << "\n";
+  if (failures > 0)
+    throw ExternalError(std::to_string(failures) +
+                        " run(s) ended without a result; see the logs named above");
+}
+
+void setupRunCase(CLI::App& app) {
+  auto o = std::make_shared<RunCaseOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run-case", "Run one solver on a case and measure it: one line of a study's job list");
+  sub->add_option("CASE", o->casePath, "a case written by `wctgv init` or a study")->required();
+  sub->add_option("--solver", o->solver, "openfoam (the scene's solver) or sph")->required();
+  sub->add_option("--processes", o->processes, "MPI ranks of an OpenFOAM run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--threads", o->threads, "OpenMP threads of an SPH run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->callback([o]() { runRunCase(*o, std::cout); });
+}
+
+void runRunCase(const RunCaseOptions& o, std::ostream& out) {
+  const auto kind = study::parseSolverKind(o.solver, "--solver");
+  study::RunOptions ro;
+  ro.processes = o.processes;
+  ro.threads = o.threads;
+  const auto r = study::runCase(o.casePath, kind, ro, out);
+  out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
+      << r.wallSeconds << " s wall, " << r.cpuSeconds << " s CPU -> "
+      << study::resultsDir(o.casePath, kind) << "/run\n";
+}
+
+}  // namespace wctgv::cli

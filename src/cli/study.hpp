@@ -1,0 +1,33 @@
+// `wctgv study SPEC DIR`: expands a study spec (a file or a built-in name) into cases, runs both
+// solvers on them in parallel up to the machine's cores, and collects the metrics; a rerun
+// resumes. `wctgv run-case CASE --solver S` is one run of it, the line of its job list.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace wctgv::cli {
+
+struct StudyOptions {
+  std::string spec, dir;
+  int cores = 0, sphThreads = 1;
+  bool force = false, emitJobs = false;
+  std::string print;    // --print NAME: the built-in spec's text
+  std::string command;  // the command line, recorded in summary.json
+};
+
+struct RunCaseOptions {
+  std::string casePath, solver;
+  int processes = 1, threads = 1;
+};
+
+void setupStudy(CLI::App& app);
+void runStudy(const StudyOptions& options, std::ostream& out);
+void setupRunCase(CLI::App& app);
+void runRunCase(const RunCaseOptions& options, std::ostream& out);
+
+}  // namespace wctgv::cli

@@ -1,0 +1,157 @@
+#include "study/builtin.hpp"
+
+#include <map>
+
+namespace wctgv::study {
+namespace {
+
+// Each spec says in its comments why its settings are what they are; the costs are measured on
+// 2 cores (README, `wctgv study`).
+const std::map<std::string, const char*>& specs() {
+  static const std::map<std::string, const char*> s = {
+      {"default",
+       R"(// The main job's study: both solvers at two resolutions, classic against wc initial
+// state, inviscid at Mach 0.1 to t = 1 (the benchmark's headline case, a few minutes on 2 cores).
+name    default;
+title   "WC-TGV at Mach 0.1, inviscid: OpenFOAM and SPH, classic and wc initial state";
+scene
+{
+    mach            0.1;
+    reynolds        inf;
+    endTime         1;
+    writeInterval   0.02;
+    // Without shifting the particles disorder by t ~ 0.2 in an inviscid run (README).
+    sph { shifting true; }
+}
+vary
+{
+    cells           (32 64);
+    initialState    (classic wc);
+}
+solvers (openfoam sph);
+figures (centrePressure ke convergence workPrecision contours);
+)"},
+      {"convergence",
+       R"(// Observed orders of both solvers at Re 100, Mach 0.1, t = 0.2. The viscous analytic
+// solution carries an O(Ma^2/Re) model error, which floors the velocity error near 2e-4.
+name    convergence;
+title   "Convergence of OpenFOAM and SPH, Re 100, Mach 0.1";
+scene
+{
+    mach            0.1;
+    reynolds        100;
+    endTime         0.2;
+    writeInterval   0.05;
+    sph { shifting true; }
+}
+vary
+{
+    cells           (32 64 128 256);
+}
+solvers (openfoam sph);
+figures (convergence ke workPrecision contours);
+)"},
+      {"mach",
+       R"(// The benchmark's headline figure with real solvers: the centre pressure's relative error
+// over time from the classic and the wc initial state, at three Mach numbers, inviscid and
+// at Re 1000.
+name    mach;
+title   "Classic against weakly-compressible initial state across Mach numbers";
+scene
+{
+    cells           64;
+    endTime         1;
+    writeInterval   0.02;
+    sph { shifting true; }
+}
+vary
+{
+    reynolds        (inf 1000);
+    mach            (0.05 0.1 0.2);
+    initialState    (classic wc);
+}
+solvers (openfoam sph);
+figures (centrePressure ke);
+)"},
+      {"reynolds", R"(// Kinetic-energy decay against exp(-16 pi^2 t / Re).
+name    reynolds;
+title   "Kinetic-energy decay across Reynolds numbers";
+scene
+{
+    mach            0.1;
+    cells           64;
+    endTime         1;
+    writeInterval   0.05;
+    sph { shifting true; }
+}
+vary
+{
+    reynolds        (10 100 1000 inf);
+}
+solvers (openfoam sph);
+figures (ke centrePressure);
+)"},
+      {"work-precision",
+       R"(// Error against run time over resolutions, for OpenFOAM and two SPH diffusion variants:
+// which solver reaches a given error first.
+name    work-precision;
+title   "Work against precision, Re 100, Mach 0.1, t = 0.5";
+scene
+{
+    mach            0.1;
+    reynolds        100;
+    endTime         0.5;
+    writeInterval   0.1;
+    sph { shifting true; }
+}
+vary
+{
+    cells           (16 32 64 128);
+    sph.diffusion   (molteniColagrossi antuono);
+}
+solvers (openfoam sph);
+figures (workPrecision convergence);
+)"},
+      {"stability",
+       R"(// Stress: acoustic Courant number, Mach up to 0.3, long inviscid runs to t = 20, SPH
+// shifting on and off. A run that blows up is a result: its time of blow-up is recorded.
+name    stability;
+title   "Stability under stress: Courant number, Mach number, shifting, t = 20";
+scene
+{
+    cells           32;
+    reynolds        inf;
+    endTime         20;
+    writeInterval   0.5;
+}
+vary
+{
+    mach            (0.1 0.3);
+    courant         (0.2 0.5 1 2);
+    sph.courant     (0.5 1 1.5);
+    sph.shifting    (false true);
+}
+solvers (openfoam sph);
+figures (stability ke centrePressure);
+)"},
+  };
+  return s;
+}
+
+}  // namespace
+
+const std::vector<std::string>& builtinNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, text] : specs()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+const char* builtinSpec(const std::string& name) {
+  const auto it = specs().find(name);
+  return it == specs().end() ? nullptr : it->second;
+}
+
+}  // namespace wctgv::study

@@ -1,0 +1,70 @@
+#include "study/process.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+
+#include "core/error.hpp"
+
+extern char** environ;
+
+namespace wctgv::study {
+
+pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
+            const std::string& cwd) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  if (!logPath.empty()) {
+    posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  }
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0)
+    throw ExternalError(argv[0] + ": cannot start: " + std::strerror(rc) +
+                        (rc == ENOENT ? " (not on PATH: scripts/setup installs OpenFOAM)" : ""));
+  return pid;
+}
+
+std::pair<pid_t, int> wait(pid_t pid) {
+  int status = 0;
+  pid_t done;
+  do {
+    done = ::waitpid(pid, &status, 0);
+  } while (done < 0 && errno == EINTR);
+  if (done < 0) throw ExternalError(std::string("waitpid: ") + std::strerror(errno));
+  return {done, status};
+}
+
+int run(const std::vector<std::string>& argv, const std::string& logPath, const std::string& cwd) {
+  return wait(spawn(argv, logPath, cwd)).second;
+}
+
+bool succeeded(int status) {
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+bool interrupted(int status) {
+  return (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) ||
+         (WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT);
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status))
+    return "killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
+  return "ended with wait status " + std::to_string(status);
+}
+
+}  // namespace wctgv::study

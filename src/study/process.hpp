@@ -1,0 +1,26 @@
+// Child processes for a study: the OpenFOAM binaries and the study's own jobs, each with its
+// output in a log file. POSIX only, as OpenFOAM is.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace wctgv::study {
+
+// Starts argv[0] (looked up on PATH) with stdout and stderr to `logPath` (truncated; empty:
+// ours), in `cwd` when not empty. ExternalError naming the program when it cannot be started.
+pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
+            const std::string& cwd = "");
+// Waits for `pid` (or for any child when -1); returns the pid and its wait status.
+std::pair<pid_t, int> wait(pid_t pid = -1);
+// Runs to completion; the wait status.
+int run(const std::vector<std::string>& argv, const std::string& logPath,
+        const std::string& cwd = "");
+
+bool succeeded(int status);
+bool interrupted(int status);      // ended by SIGINT or SIGTERM
+std::string describe(int status);  // "exited with status 1", "killed by signal 8 (...)"
+
+}  // namespace wctgv::study

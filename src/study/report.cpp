@@ -1,0 +1,272 @@
+#include "study/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <ostream>
+
+#include "analytic/wctgv_solution.hpp"
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "core/json.hpp"
+#include "core/text.hpp"
+#include "foam/case_reader.hpp"
+#include "foam/scene_dict.hpp"
+#include "metrics/fv_mesh.hpp"
+#include "sph/kernel.hpp"
+#include "sph/output.hpp"
+#include "study/process.hpp"
+#include "study/run.hpp"
+#include "study/spec.hpp"
+
+namespace wctgv::study {
+namespace {
+
+// Particles binned on the unit torus for kernel sums at arbitrary points.
+class PointIndex {
+ public:
+  PointIndex(const std::vector<double>& x, const std::vector<double>& y, double radius)
+      : x_(x), y_(y), n_(std::max(1, static_cast<int>(1.0 / radius))), bins_(n_ * n_) {
+    for (std::size_t i = 0; i < x.size(); ++i) bins_[bin(x[i], y[i])].push_back(i);
+  }
+  // fn(j, dx, dy, r2) with (dx, dy) = point - x_j, nearest periodic image, for every particle
+  // of the 3 x 3 bins around the point.
+  template <class F>
+  void forNear(double px, double py, F&& fn) const {
+    const int bi = cell(px), bj = cell(py);
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const auto& b = bins_[static_cast<std::size_t>(wrap(bj + dj) * n_ + wrap(bi + di))];
+        for (std::size_t j : b) {
+          const double dx = px - x_[j] - std::round(px - x_[j]);
+          const double dy = py - y_[j] - std::round(py - y_[j]);
+          fn(j, dx, dy, dx * dx + dy * dy);
+        }
+      }
+  }
+
+ private:
+  int cell(double v) const { return wrap(static_cast<int>(std::floor((v - std::floor(v)) * n_))); }
+  int wrap(int k) const { return ((k % n_) + n_) % n_; }
+  std::size_t bin(double x, double y) const {
+    return static_cast<std::size_t>(cell(y) * n_ + cell(x));
+  }
+  const std::vector<double>& x_;
+  const std::vector<double>& y_;
+  int n_;
+  std::vector<std::vector<std::size_t>> bins_;
+};
+
+struct Grid {
+  int n = 0;
+  std::vector<double> x, y, p, omega;  // cell centres, exact point values
+};
+
+Grid exactGrid(const Scene& scene, const analytic::Solution& exact, double t) {
+  Grid g;
+  g.n = scene.cells;
+  const std::size_t count = static_cast<std::size_t>(g.n) * static_cast<std::size_t>(g.n);
+  g.x.resize(count);
+  g.y.resize(count);
+  g.p.resize(count);
+  g.omega.resize(count);
+  for (int j = 0; j < g.n; ++j)
+    for (int i = 0; i < g.n; ++i) {
+      const auto k = static_cast<std::size_t>(j * g.n + i);
+      g.x[k] = (i + 0.5) / g.n;
+      g.y[k] = (j + 0.5) / g.n;
+    }
+  exact.evaluate(t, g.x.data(), g.y.data(), count,
+                 {nullptr, nullptr, g.p.data(), nullptr, g.omega.data()});
+  return g;
+}
+
+// The mesh solver's p and omega on the grid: exact point value + (cell value - exact cell value).
+bool openfoamFields(const std::string& path, const Scene& scene, double t, const Grid& g,
+                    std::vector<double>& p, std::vector<double>& omega) {
+  const foam::CaseReader reader(path);
+  const auto& s = scene.scales;
+  const auto times = reader.times();
+  const auto it = std::find_if(times.begin(), times.end(), [&](const foam::TimeDir& d) {
+    return std::abs(s.fromTime(d.value) - t) <= 1e-9 * std::max(1.0, t);
+  });
+  if (it == times.end()) return false;
+  const metrics::FvMesh fv(reader.mesh());
+  const auto U = reader.field(*it, "U").values;
+  const auto P = reader.field(*it, "p").values;
+  const std::size_t n = fv.cells();
+  if (n != g.x.size()) return false;
+  std::vector<double> uv(2 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    uv[2 * c] = s.fromVelocity(U[3 * c]);
+    uv[2 * c + 1] = s.fromVelocity(U[3 * c + 1]);
+  }
+  const auto w = fv.vorticity(uv);
+  const analytic::Solution exact(scene.solutionParameters());
+  const bool average = scene.cellValue == CellValue::Average;
+  p.assign(n, std::nan(""));
+  omega.assign(n, std::nan(""));
+  const auto& centres = fv.geometry().cellCentres;
+  for (std::size_t c = 0; c < n; ++c) {
+    const double x = s.fromLength(centres[3 * c]), y = s.fromLength(centres[3 * c + 1]);
+    const auto e = average ? exact.cellAverage(x, y, scene.cellSize(), scene.cellSize(), t)
+                           : exact.at(x, y, t);
+    const int i = std::clamp(static_cast<int>(x * g.n), 0, g.n - 1);
+    const int j = std::clamp(static_cast<int>(y * g.n), 0, g.n - 1);
+    const auto k = static_cast<std::size_t>(j * g.n + i);
+    p[k] = g.p[k] + s.fromPressure(P[c]) - e.p;
+    omega[k] = g.omega[k] + w[c] * s.length - e.omega;  // dimensionless u over metres: times L
+  }
+  return true;
+}
+
+// The particle solver's p and omega on the grid: exact point value + the Shepard interpolation
+// of the particles' errors (the vorticity by the renormalised SPH curl).
+bool sphFields(const std::string& path, const Scene& scene, double t, const Grid& g,
+               std::vector<double>& p, std::vector<double>& omega) {
+  const std::string file = path + "/sph/" + sph::timeName(scene.scales.toTime(t)) + "/particles";
+  if (!fs::exists(file)) return false;
+  double time = 0;
+  const sph::Particles q = sph::readParticles(file, scene.scales, time);
+  const std::size_t n = q.size();
+  const analytic::Solution exact(analytic::Parameters{
+      scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
+  std::vector<double> ep(n), ew(n), volume(n);
+  exact.evaluate(t, q.x.data(), q.y.data(), n, {nullptr, nullptr, ep.data(), nullptr, ew.data()});
+  const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
+  const double R2 = kernel.radius() * kernel.radius();
+  const PointIndex index(q.x, q.y, kernel.radius());
+  for (std::size_t i = 0; i < n; ++i) volume[i] = q.m[i] / q.rho[i];
+  std::vector<double> errP(n), errW(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double gux = 0, guy = 0, gvx = 0, gvy = 0, bxx = 0, bxy = 0, byx = 0, byy = 0;
+    index.forNear(q.x[i], q.y[i], [&](std::size_t j, double dx, double dy, double r2) {
+      if (r2 >= R2 || j == i) return;
+      const double f = kernel.gradientOverR(std::sqrt(r2)) * volume[j];
+      const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
+      const double du = q.u[j] - q.u[i], dv = q.v[j] - q.v[i];
+      gux += du * gx;
+      guy += du * gy;
+      gvx += dv * gx;
+      gvy += dv * gy;
+      bxx -= gx * dx;
+      bxy -= gx * dy;
+      byx -= gy * dx;
+      byy -= gy * dy;
+    });
+    // grad f = B^-1 G: omega = dv/dx - du/dy.
+    const double det = bxx * byy - bxy * byx;
+    const double dvdx = (byy * gvx - bxy * gvy) / det;
+    const double dudy = (-byx * gux + bxx * guy) / det;
+    errW[i] = dvdx - dudy - ew[i];
+    errP[i] = (q.rho[i] - 1.0) / scene.scales.eps() - ep[i];
+  }
+  p.assign(g.x.size(), std::nan(""));
+  omega.assign(g.x.size(), std::nan(""));
+  for (std::size_t k = 0; k < g.x.size(); ++k) {
+    double sw = 0, sp = 0, so = 0;
+    index.forNear(g.x[k], g.y[k], [&](std::size_t j, double, double, double r2) {
+      if (r2 >= R2) return;
+      const double w = kernel.value(std::sqrt(r2)) * volume[j];
+      sw += w;
+      sp += w * errP[j];
+      so += w * errW[j];
+    });
+    if (sw > 0) {
+      p[k] = g.p[k] + sp / sw;
+      omega[k] = g.omega[k] + so / sw;
+    }
+  }
+  return true;
+}
+
+std::string scriptsDir() {
+  if (const char* dir = std::getenv("WCTGV_SCRIPTS_DIR"); dir && *dir) return dir;
+  return WCTGV_SCRIPTS_DIR;
+}
+
+}  // namespace
+
+bool writeContourData(const std::string& studyDir, const std::string& outDir, std::ostream& out) {
+  const std::string specPath = studyDir + "/study.dict";
+  const Spec spec = parseSpec(readFile(specPath), specPath);
+  const Case* best = nullptr;
+  const auto cases = expand(spec);
+  auto finished = [&](const Case& c, SolverKind k) {
+    const auto r = readRunRecord(studyDir + "/cases/" + c.name, k);
+    return r && r->ok;
+  };
+  auto score = [](const Case& c) {
+    return 2 * c.scene.cells + (c.scene.initialState == analytic::InitialState::WeaklyCompressible);
+  };
+  for (const Case& c : cases) {
+    const bool any = (c.openfoam && finished(c, SolverKind::Openfoam)) ||
+                     (c.sph && finished(c, SolverKind::Sph));
+    const bool both =
+        c.openfoam && c.sph && finished(c, SolverKind::Openfoam) && finished(c, SolverKind::Sph);
+    if (!any) continue;
+    // Both solvers beat one; then finer, then wc.
+    const auto rank = [&](const Case& x, bool b) { return (b ? 1 << 30 : 0) + score(x); };
+    if (!best || rank(c, both) > rank(*best, best->openfoam && best->sph &&
+                                                 finished(*best, SolverKind::Openfoam) &&
+                                                 finished(*best, SolverKind::Sph)))
+      best = &c;
+  }
+  if (!best) return false;
+  const std::string path = studyDir + "/cases/" + best->name;
+  const Scene& scene = best->scene;
+  double t = scene.endTime;
+  for (SolverKind k : {SolverKind::Openfoam, SolverKind::Sph})
+    if (const auto r = readRunRecord(path, k); r && r->ok) t = std::min(t, r->reachedTime);
+  const analytic::Solution exact(scene.solutionParameters());
+  const Grid g = exactGrid(scene, exact, t);
+
+  std::vector<std::string> solvers;
+  std::vector<std::vector<double>> columns;
+  std::vector<double> p, w;
+  if (best->openfoam && finished(*best, SolverKind::Openfoam) &&
+      openfoamFields(path, scene, t, g, p, w)) {
+    solvers.push_back(solverName(scene, SolverKind::Openfoam));
+    columns.push_back(p);
+    columns.push_back(w);
+  }
+  if (best->sph && finished(*best, SolverKind::Sph) && sphFields(path, scene, t, g, p, w)) {
+    solvers.push_back("sph");
+    columns.push_back(p);
+    columns.push_back(w);
+  }
+  std::string csv = "x,y,p_exact,omega_exact";
+  for (const auto& s : solvers) csv += ",p_" + s + ",omega_" + s;
+  csv += "\n";
+  auto num = [](double v) { return std::isfinite(v) ? shortestText(v) : std::string("nan"); };
+  for (std::size_t k = 0; k < g.x.size(); ++k) {
+    csv += num(g.x[k]) + "," + num(g.y[k]) + "," + num(g.p[k]) + "," + num(g.omega[k]);
+    for (const auto& c : columns) csv += "," + num(c[k]);
+    csv += "\n";
+  }
+  fs::create_directories(outDir + "/data");
+  writeFileAtomic(outDir + "/data/contours.csv", csv);
+  std::string list;
+  for (const auto& s : solvers) list += (list.empty() ? "" : ", ") + json::quote(s);
+  writeFileAtomic(outDir + "/data/contours.json",
+                  "{\"case\": " + json::quote(best->name) + ", \"time\": " + json::number(t) +
+                      ", \"cells\": " + std::to_string(scene.cells) +
+                      ", \"file\": \"contours.csv\", \"solvers\": [" + list +
+                      "], \"note\": \"each solver's field is the exact point value plus its own "
+                      "error where it has its unknowns\"}\n");
+  out << "contours: " << best->name << " at t = " << shortestText(t) << " -> " << outDir
+      << "/data/contours.csv\n";
+  return true;
+}
+
+void renderReport(const std::string& studyDir, const std::string& outDir) {
+  const std::string script = scriptsDir() + "/report.py";
+  if (!fs::exists(script)) throw IoError(script + ": not found (set WCTGV_SCRIPTS_DIR)");
+  const int status = wait(spawn({"python3", script, studyDir, outDir}, "")).second;
+  if (!succeeded(status))
+    throw ExternalError(script + " " + describe(status) +
+                        " (python3 with matplotlib: scripts/setup installs it)");
+}
+
+}  // namespace wctgv::study

@@ -1,0 +1,186 @@
+#include "study/spec.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "foam/scene_dict.hpp"
+#include "study/builtin.hpp"
+
+namespace wctgv::study {
+namespace {
+
+using foam::Dictionary;
+using foam::Token;
+
+// The keys each solver ignores: varying one of them must not run the other solver again.
+const std::vector<std::string> openfoamOnly = {"courant", "cellValue", "solver", "format"};
+bool sphOnly(const std::string& key) {
+  return key.rfind("sph.", 0) == 0;
+}
+
+std::vector<std::string> keysOf(const Dictionary& d) {
+  std::vector<std::string> keys;
+  for (const auto& e : d.entries())
+    if (e.key != "FoamFile" && !e.dict) keys.push_back(e.key);
+  return keys;
+}
+
+std::string list(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// The tokens between '(' and ')' of a list entry, each a single word or number.
+std::vector<Token> listItems(const Dictionary& d, const Dictionary::Entry& e) {
+  const auto& v = e.value;
+  if (e.dict || v.size() < 2 || v.front().text != "(" || v.back().text != ")")
+    throw InputError(foam::where(d, e) + "expected a list ( ... )");
+  std::vector<Token> items(v.begin() + 1, v.end() - 1);
+  if (items.empty()) throw InputError(foam::where(d, e) + "expected at least one value in ( )");
+  for (const auto& t : items)
+    if (t.kind == Token::Kind::Punct)
+      throw InputError(foam::where(d, e) + "expected single values in ( ), got '" + t.text + "'");
+  return items;
+}
+
+// A directory-safe rendering of a value: what a case name is made of.
+std::string safe(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+') ? c : '_';
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& figureNames() {
+  static const std::vector<std::string> names = {
+      "ke", "centrePressure", "convergence", "workPrecision", "stability", "contours"};
+  return names;
+}
+
+Spec parseSpec(std::string_view text, const std::string& file) {
+  const Dictionary d = Dictionary::parse(text, file);
+  d.rejectUnknown(
+      {"FoamFile", "name", "title", "scene", "vary", "solvers", "processes", "figures"});
+  Spec s;
+  s.file = file;
+  s.text = std::string(text);
+  s.name = d.find("name") ? d.word("name") : std::filesystem::path(file).stem().string();
+  s.title = d.find("title") ? d.word("title") : s.name;
+
+  // The defaults as a wctgvDict, named after the spec so that messages point into it.
+  s.scene = Dictionary::parse(foam::sceneDictText(Scene{}), file);
+  const std::vector<std::string> topKeys = keysOf(s.scene);
+  const std::vector<std::string> sphKeys = keysOf(s.scene.subDict("sph"));
+  if (d.find("scene")) {
+    const Dictionary& given = d.subDict("scene");
+    for (const auto& e : given.entries()) {
+      if (e.key == "sph" && e.dict) {
+        Dictionary& sph = s.scene.subDictToChange("sph");
+        for (const auto& se : e.dict->entries()) sph.set(se);
+      } else {
+        s.scene.set(e);
+      }
+    }
+    foam::sceneFromDict(s.scene);  // a bad scene fails here, at its line, not in every case
+  }
+
+  if (d.find("vary")) {
+    const Dictionary& vary = d.subDict("vary");
+    for (const auto& e : vary.entries()) {
+      const bool known = sphOnly(e.key)
+                             ? std::count(sphKeys.begin(), sphKeys.end(), e.key.substr(4)) > 0
+                             : std::count(topKeys.begin(), topKeys.end(), e.key) > 0;
+      if (!known)
+        throw InputError(foam::where(vary, e) + "unknown scene key; expected one of: " +
+                         list(topKeys) + ", or sph.<key> with <key> one of: " + list(sphKeys));
+      s.vary.push_back(Axis{e.key, e.line, listItems(vary, e)});
+    }
+  }
+
+  if (d.find("solvers")) {
+    s.openfoam = s.sph = false;
+    for (const auto& t : listItems(d, d.require("solvers"))) {
+      if (t.text == "openfoam")
+        s.openfoam = true;
+      else if (t.text == "sph")
+        s.sph = true;
+      else
+        throw InputError(foam::where(d, d.require("solvers")) +
+                         "expected openfoam and/or sph, got '" + t.text + "'");
+    }
+  }
+  if (d.find("processes")) {
+    const long p = d.integer("processes");
+    if (p < 1 || p > 1024)
+      throw InputError(foam::where(d, d.require("processes")) +
+                       "expected a number of MPI ranks in [1, 1024], got " + std::to_string(p));
+    s.processes = static_cast<int>(p);
+  }
+  if (d.find("figures")) {
+    for (const auto& t : listItems(d, d.require("figures"))) {
+      const auto& names = figureNames();
+      if (std::find(names.begin(), names.end(), t.text) == names.end())
+        throw InputError(foam::where(d, d.require("figures")) + "unknown figure '" + t.text +
+                         "'; expected one of: " + list(names));
+      s.figures.push_back(t.text);
+    }
+  }
+  return s;
+}
+
+Spec loadSpec(const std::string& nameOrPath) {
+  if (const char* text = builtinSpec(nameOrPath)) return parseSpec(text, "builtin:" + nameOrPath);
+  if (!std::filesystem::exists(nameOrPath))
+    throw UsageError(nameOrPath +
+                     ": no such spec file or built-in study; built-in: " + list(builtinNames()));
+  return parseSpec(readFile(nameOrPath), nameOrPath);
+}
+
+std::vector<Case> expand(const Spec& spec) {
+  std::vector<Case> cases;
+  std::vector<std::size_t> index(spec.vary.size(), 0);
+  for (;;) {
+    Dictionary d = spec.scene;
+    Case c;
+    bool openfoamOnlyAtFirst = true, sphOnlyAtFirst = true;
+    for (std::size_t a = 0; a < spec.vary.size(); ++a) {
+      const Axis& axis = spec.vary[a];
+      const Token& value = axis.values[index[a]];
+      Dictionary::Entry e;
+      e.line = axis.line;
+      e.value = {value};
+      if (sphOnly(axis.key)) {
+        e.key = axis.key.substr(4);
+        d.subDictToChange("sph").set(e);
+        sphOnlyAtFirst = sphOnlyAtFirst && index[a] == 0;
+      } else {
+        e.key = axis.key;
+        d.set(e);
+        if (std::count(openfoamOnly.begin(), openfoamOnly.end(), axis.key))
+          openfoamOnlyAtFirst = openfoamOnlyAtFirst && index[a] == 0;
+      }
+      c.varied.emplace_back(axis.key, value.text);
+      c.name += (c.name.empty() ? "" : "_") + safe(axis.key) + "-" + safe(value.text);
+    }
+    c.openfoam = spec.openfoam && sphOnlyAtFirst;
+    c.sph = spec.sph && openfoamOnlyAtFirst;
+    if (c.name.empty()) c.name = "base";
+    if (c.openfoam || c.sph) {
+      c.scene = foam::sceneFromDict(d);
+      cases.push_back(std::move(c));
+    }
+    // The next combination, the last axis fastest.
+    std::size_t a = spec.vary.size();
+    while (a > 0 && ++index[a - 1] == spec.vary[a - 1].values.size()) index[--a] = 0;
+    if (a == 0) break;
+  }
+  return cases;
+}
+
+}  // namespace wctgv::study

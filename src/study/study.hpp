@@ -1,0 +1,51 @@
+// A study on disk and its runs:
+//
+//   DIR/study.dict          the spec as given (a rerun with another spec needs --force)
+//   DIR/cases/<case>/       one `wctgv init` case per combination; both solvers run in it
+//   DIR/jobs.txt            the runs still to make, one shell command a line (--emit-jobs)
+//   DIR/results.csv         a row per run and written time: parameters, times, every error
+//   DIR/summary.json        a record per run, observed orders; what `wctgv report` reads
+//
+// A run is finished when its record exists (study/run.hpp): a rerun of the study skips it, so an
+// interrupted study resumes where it stopped.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "study/run.hpp"
+#include "study/spec.hpp"
+
+namespace wctgv::study {
+
+struct Job {
+  std::string casePath;
+  SolverKind kind;
+  int slots = 1;                  // cores it occupies
+  std::vector<std::string> argv;  // `wctgv run-case ...`
+  std::string command() const;    // argv as one shell-quoted line
+};
+
+struct StudyOptions {
+  int cores = 0;           // cores to fill with jobs; 0: the machine's
+  int sphThreads = 1;      // OpenMP threads of each SPH run (one core each by default: runs in
+                           // parallel scale better than threads within one)
+  bool force = false;      // replace a study made from another spec
+  std::string executable;  // the wctgv that runs the jobs; empty: this process's executable
+};
+
+// Makes DIR (and the cases not made yet) for the spec; UsageError when DIR holds another
+// study or something else, unless force. The cases in expansion order.
+std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& options);
+// The runs of the cases without a record.
+std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
+                             const std::string& dir, const StudyOptions& options);
+// Runs the jobs, up to `cores` slots at a time, each one's output in CASE/log.run-<solver>;
+// prints a line as each ends. Returns how many failed to produce a record.
+int runJobs(const std::vector<Job>& jobs, const StudyOptions& options, std::ostream& out);
+// Writes results.csv and summary.json from the records and errors.csv files there are.
+void collect(const Spec& spec, const std::vector<Case>& cases, const std::string& dir,
+             const std::string& command, std::ostream& out);
+
+}  // namespace wctgv::study
