@@ -21,6 +21,7 @@ add_library(wctgv_core
   metrics/fv_mesh.cpp
   metrics/norms.cpp
   sph/cell_list.cpp
+  sph/operators.cpp
   sph/params.cpp
   sph/output.cpp
   sph/solver.cpp

@@ -7,6 +7,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "sph/kernel.hpp"
+#include "sph/operators.hpp"
 
 namespace wctgv::metrics {
 namespace {
@@ -16,8 +17,9 @@ void requireFinite(const std::vector<double>& v, int components, const std::stri
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw NumericalError(where + "/" + name + ": " + (std::isnan(v[i]) ? "NaN" : "Inf") +
-                           " in cell " + std::to_string(i / static_cast<std::size_t>(components)) +
-                           (components > 1 ? " component " + std::to_string(i % 3) : ""),
+                               " in cell " +
+                               std::to_string(i / static_cast<std::size_t>(components)) +
+                               (components > 1 ? " component " + std::to_string(i % 3) : ""),
                            time);
 }
 
@@ -169,25 +171,31 @@ TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
       scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
   Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
+  std::vector<double> eomega(n);
   exact.evaluate(time, x.data(), y.data(), n,
-                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), nullptr});
+                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
   std::vector<double> volumes(n);
   for (std::size_t i = 0; i < n; ++i) volumes[i] = mass[i] / num.rho[i];
   TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));
   t.timeName = timeName;
   t.time = time;
   t.hasRho = true;
-  // p at the centre by Shepard interpolation over the kernel support of the lattice spacing.
-  const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
-  double sumW = 0, sumPW = 0;
+  const double h = scene.sph.hOverDx / scene.cells;
+  t.omega = errorNorms(sph::vorticity(x, y, num.u, num.v, volumes, h), eomega, volumes, 1);
+  t.hasOmega = true;
+  // p at the centre: the exact value plus the Shepard interpolation of the particles' errors
+  // over the kernel support. Interpolating p itself would smooth the pressure peak there by
+  // O((kh)^2) (-3.5% at 50^2, already at t = 0) and read as noise; the error field has no peak.
+  const sph::WendlandC2 kernel(h);
+  double sumW = 0, sumEW = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::hypot(x[i] - 0.5, y[i] - 0.5);
     const double w = kernel.value(r) * volumes[i];
     sumW += w;
-    sumPW += w * num.p[i];
+    sumEW += w * (num.p[i] - ex.p[i]);
   }
-  t.pCentre = sumPW / sumW;
   t.pCentreExact = exact.centrePressure(time);
+  t.pCentre = t.pCentreExact + sumEW / sumW;
   t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
   return t;
 }

@@ -20,7 +20,7 @@ struct TimeErrors {
   double time = 0;       // dimensionless
   Norms U, p, pMeanFree, rho, omega;
   bool hasRho = false;  // rho computed by the solver (else rho, KE and mass use the state equation)
-  bool hasOmega = false;  // vorticity measured (the mesh solver's Gauss gradient)
+  bool hasOmega = false;  // vorticity measured (Gauss gradient / renormalised SPH curl)
   double ke = 0, keExact = 0, keRelError = 0;                 // kinetic energy per unit mass
   double pCentre = 0, pCentreExact = 0, pCentreRelError = 0;  // at (0.5, 0.5)
   // The domain means of p (numeric, exact): a drift of the mean is a mass (mesh) or volume

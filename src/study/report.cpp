@@ -15,6 +15,7 @@
 #include "foam/scene_dict.hpp"
 #include "metrics/fv_mesh.hpp"
 #include "sph/kernel.hpp"
+#include "sph/operators.hpp"
 #include "sph/output.hpp"
 #include "study/process.hpp"
 #include "study/run.hpp"
@@ -122,7 +123,7 @@ bool openfoamFields(const std::string& path, const Scene& scene, double t, const
 }
 
 // The particle solver's p and omega on the grid: exact point value + the Shepard interpolation
-// of the particles' errors (the vorticity by the renormalised SPH curl).
+// of the particles' errors (the vorticity by the renormalised SPH curl, as the metrics take it).
 bool sphFields(const std::string& path, const Scene& scene, double t, const Grid& g,
                std::vector<double>& p, std::vector<double>& omega) {
   const std::string file = path + "/sph/" + sph::timeName(scene.scales.toTime(t)) + "/particles";
@@ -138,28 +139,10 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Grid
   const double R2 = kernel.radius() * kernel.radius();
   const PointIndex index(q.x, q.y, kernel.radius());
   for (std::size_t i = 0; i < n; ++i) volume[i] = q.m[i] / q.rho[i];
+  const auto curl = sph::vorticity(q.x, q.y, q.u, q.v, volume, kernel.h());
   std::vector<double> errP(n), errW(n);
   for (std::size_t i = 0; i < n; ++i) {
-    double gux = 0, guy = 0, gvx = 0, gvy = 0, bxx = 0, bxy = 0, byx = 0, byy = 0;
-    index.forNear(q.x[i], q.y[i], [&](std::size_t j, double dx, double dy, double r2) {
-      if (r2 >= R2 || j == i) return;
-      const double f = kernel.gradientOverR(std::sqrt(r2)) * volume[j];
-      const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
-      const double du = q.u[j] - q.u[i], dv = q.v[j] - q.v[i];
-      gux += du * gx;
-      guy += du * gy;
-      gvx += dv * gx;
-      gvy += dv * gy;
-      bxx -= gx * dx;
-      bxy -= gx * dy;
-      byx -= gy * dx;
-      byy -= gy * dy;
-    });
-    // grad f = B^-1 G: omega = dv/dx - du/dy.
-    const double det = bxx * byy - bxy * byx;
-    const double dvdx = (byy * gvx - bxy * gvy) / det;
-    const double dudy = (-byx * gux + bxx * guy) / det;
-    errW[i] = dvdx - dudy - ew[i];
+    errW[i] = curl[i] - ew[i];
     errP[i] = (q.rho[i] - 1.0) / scene.scales.eps() - ep[i];
   }
   p.assign(g.x.size(), std::nan(""));
@@ -263,7 +246,11 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
 void renderReport(const std::string& studyDir, const std::string& outDir) {
   const std::string script = scriptsDir() + "/report.py";
   if (!fs::exists(script)) throw IoError(script + ": not found (set WCTGV_SCRIPTS_DIR)");
-  const int status = wait(spawn({"python3", script, studyDir, outDir}, "")).second;
+  // Debian's interpreter, where matplotlib is, before any other python3 on PATH (pyenv's here).
+  const char* env = std::getenv("WCTGV_PYTHON");
+  const std::string python =
+      env && *env ? env : fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const int status = wait(spawn({python, script, studyDir, outDir}, "")).second;
   if (!succeeded(status))
     throw ExternalError(script + " " + describe(status) +
                         " (python3 with matplotlib: scripts/setup installs it)");
