@@ -17,6 +17,7 @@ add_executable(wctgv_tests
   foam/test_scene_dict.cpp
   metrics/test_case_errors.cpp
   sph/test_sph.cpp
+  study/test_spec.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
@@ -53,3 +54,8 @@ add_test(NAME verification.sonicLiquidFoam.noise COMMAND ${PROJECT_SOURCE_DIR}/s
   --cells 64 --max-ratio 0.5)
 set_tests_properties(verification.sonicLiquidFoam.noise PROPERTIES LABELS "verification;openfoam"
   TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
+
+# A tiny study end to end: both solvers, the report, resume, the job list (issue 6).
+add_test(NAME study.end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_end_to_end.sh $<TARGET_FILE:wctgv>)
+set_tests_properties(study.end_to_end PROPERTIES LABELS "openfoam;study" TIMEOUT 600)

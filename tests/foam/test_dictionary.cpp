@@ -62,5 +62,28 @@ TEST(Dictionary, ErrorsNameFileLineAndEntry) {
       "f:3: entry 'y': unknown entry; expected one of: x, z");
 }
 
+TEST(Dictionary, SetReplacesTheLastDefinitionAndSubDictToChangeCopiesFirst) {
+  const Dictionary original = Dictionary::parse("a 1; a 2; sub { b 3; }", "d");
+  Dictionary d = original;
+  Dictionary::Entry e;
+  e.key = "a";
+  e.line = 7;
+  e.value = Dictionary::parse("x 5;", "e").entries()[0].value;
+  d.set(e);
+  EXPECT_DOUBLE_EQ(d.scalar("a"), 5.0);
+  EXPECT_EQ(d.require("a").line, 7);
+  e.key = "c";
+  d.set(e);
+  EXPECT_DOUBLE_EQ(d.scalar("c"), 5.0);
+  e.key = "b";
+  d.subDictToChange("sub").set(e);
+  EXPECT_DOUBLE_EQ(d.subDict("sub").scalar("b"), 5.0);
+  // Copies share sub-dictionaries: the original must not see the change.
+  EXPECT_DOUBLE_EQ(original.subDict("sub").scalar("b"), 3.0);
+  EXPECT_DOUBLE_EQ(original.scalar("a"), 2.0);
+  expectError<InputError>([&] { d.subDictToChange("a"); },
+                          "d:7: entry 'a': expected a sub-dictionary");
+}
+
 }  // namespace
 }  // namespace wctgv::foam

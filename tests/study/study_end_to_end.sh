@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# A tiny study end to end with the real solvers (issue 6's test): cases made, both solvers run,
+# the report written with every plot present and non-empty, the summary's numbers equal to the
+# errors.csv ones, a second run reusing the finished runs, and the --emit-jobs list run by
+# xargs giving the same results. Usage: study_end_to_end.sh WCTGV
+set -u
+wctgv=$1
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+cat >"$tmp/tiny.dict" <<'EOF'
+name    tiny;
+scene   { mach 0.1; reynolds 100; endTime 0.1; writeInterval 0.05; sph { shifting true; } }
+vary    { cells (16 32); initialState (classic wc); }
+solvers (openfoam sph);
+figures (ke centrePressure convergence workPrecision stability contours);
+EOF
+
+"$wctgv" study "$tmp/tiny.dict" "$tmp/s" --cores 2 >"$tmp/first.log" 2>&1 ||
+  fail "study: $(cat "$tmp/first.log")"
+grep -q "4 cases, 8 runs to make" "$tmp/first.log" || fail "first run: $(cat "$tmp/first.log")"
+[ "$(ls "$tmp/s/cases" | wc -l)" -eq 4 ] || fail "expected 4 case directories"
+for c in "$tmp"/s/cases/*; do
+  for r in wctgv wctgv-sph; do
+    grep -q "^status *ok;" "$c/postProcessing/$r/run" || fail "$c/postProcessing/$r/run: not ok"
+  done
+done
+
+"$wctgv" report "$tmp/s" >"$tmp/report.log" 2>&1 || fail "report: $(cat "$tmp/report.log")"
+for f in index.html report.md summary.json; do
+  [ -s "$tmp/s/report/$f" ] || fail "report/$f missing or empty"
+done
+
+# Every figure the spec asks for is there and non-empty, the html embeds them, and each
+# summary number is the errors.csv one.
+"$python" - "$tmp/s" <<'EOF' || fail "summary checks"
+import csv, json, math, os, sys
+d = sys.argv[1]
+summary = json.load(open(os.path.join(d, "summary.json")))
+report = json.load(open(os.path.join(d, "report", "summary.json")))
+html = open(os.path.join(d, "report", "index.html")).read()
+figures = {f["name"]: f for f in report["figures"]}
+for name in summary["figures"]:
+    f = figures.get(name)
+    assert f and f.get("file"), f"figure {name} not rendered: {f}"
+    path = os.path.join(d, "report", f["file"])
+    assert os.path.getsize(path) > 1000, f"{path} is empty"
+assert html.count("data:image/png;base64,") >= len(summary["figures"]), "html lacks embedded plots"
+rows = 0
+for run in summary["runs"]:
+    assert run["status"] == "ok", run
+    table = list(csv.DictReader(open(os.path.join(d, run["errorsCsv"]))))
+    rows += len(table)
+    for key, value in table[-1].items():
+        want = float(value)
+        got = run["latest"][key]
+        assert (got is None and not math.isfinite(want)) or got == want, (run["case"], key, got, want)
+results = list(csv.DictReader(open(os.path.join(d, "results.csv"))))
+assert len(results) == rows, (len(results), rows)
+assert any(o["solver"] == "sph" for o in summary["orders"]), "no SPH orders"
+assert any(o["solver"] == "sonicLiquidFoam" for o in summary["orders"]), "no OpenFOAM orders"
+print(f"{len(summary['runs'])} runs, {rows} rows, {len(summary['figures'])} figures checked")
+EOF
+
+before=$(stat -c %Y "$tmp"/s/cases/*/postProcessing/*/run | sort | md5sum)
+"$wctgv" study "$tmp/tiny.dict" "$tmp/s" >"$tmp/second.log" 2>&1 || fail "rerun: $(cat "$tmp/second.log")"
+grep -q "0 runs to make (all finished)" "$tmp/second.log" || fail "rerun ran again: $(cat "$tmp/second.log")"
+[ "$before" = "$(stat -c %Y "$tmp"/s/cases/*/postProcessing/*/run | sort | md5sum)" ] ||
+  fail "rerun rewrote finished runs"
+
+# A half-finished run (its record removed, as after an interrupt) is the only one made again.
+rm "$tmp/s/cases/cells-16_initialState-wc/postProcessing/wctgv-sph/run"
+"$wctgv" study "$tmp/tiny.dict" "$tmp/s" >"$tmp/third.log" 2>&1 || fail "resume: $(cat "$tmp/third.log")"
+grep -q "4 cases, 1 runs to make" "$tmp/third.log" || fail "resume: $(cat "$tmp/third.log")"
+
+# Another spec on the same directory is refused, and the study left as it was.
+sed 's/endTime 0.1/endTime 0.2/' "$tmp/tiny.dict" >"$tmp/other.dict"
+err=$("$wctgv" study "$tmp/other.dict" "$tmp/s" 2>&1 >/dev/null)
+[ $? -eq 2 ] && [[ "$err" == *"study.dict: this study was made from another spec; --force replaces"* ]] ||
+  fail "another spec: $err"
+[ -e "$tmp/s/results.csv" ] || fail "a refused spec removed the study"
+
+# The job list, as GNU parallel or a Slurm array would run it, then a collecting rerun.
+"$wctgv" study "$tmp/tiny.dict" "$tmp/j" --emit-jobs >"$tmp/emit.log" 2>&1 || fail "emit: $(cat "$tmp/emit.log")"
+[ "$(wc -l <"$tmp/j/jobs.txt")" -eq 8 ] || fail "expected 8 jobs: $(cat "$tmp/j/jobs.txt")"
+xargs -P 2 -I{} sh -c '{} >/dev/null' <"$tmp/j/jobs.txt" || fail "a job failed"
+"$wctgv" study "$tmp/tiny.dict" "$tmp/j" >"$tmp/collect.log" 2>&1 || fail "collect: $(cat "$tmp/collect.log")"
+grep -q "0 runs to make (all finished)" "$tmp/collect.log" || fail "collect ran jobs: $(cat "$tmp/collect.log")"
+# Same numbers as the study's own pool (the wall and CPU times aside): runs are reproducible.
+cut -d, -f1-3,6- "$tmp/s/results.csv" | sort >"$tmp/a.csv"
+cut -d, -f1-3,6- "$tmp/j/results.csv" | sort >"$tmp/b.csv"
+cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "job-list results differ from the pool's: $(diff "$tmp/a.csv" "$tmp/b.csv" | head -4)"
+echo "study end to end: ok"

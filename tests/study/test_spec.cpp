@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "study/builtin.hpp"
+#include "study/run.hpp"
+#include "study/spec.hpp"
+#include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace wctgv::study {
+namespace {
+
+using wctgv::testing::expectError;
+using wctgv::testing::TempDir;
+
+const char* spec = R"(name    s;
+scene   { mach 0.2; endTime 0.5; writeInterval 0.25; sph { shifting true; } }
+vary
+{
+    cells           (16 32);
+    courant         (0.2 0.4);
+    sph.diffusion   (molteniColagrossi antuono);
+}
+figures (ke convergence);
+)";
+
+TEST(Spec, ExpandsEveryCombinationAndRunsEachSolverOnlyOncePerDistinctScene) {
+  const Spec s = parseSpec(spec, "s.dict");
+  EXPECT_EQ(s.name, "s");
+  ASSERT_EQ(s.vary.size(), 3u);
+  const auto cases = expand(s);
+  // 8 combinations; courant 0.4 with antuono is run by neither solver (SPH ignores courant,
+  // OpenFOAM the sph block), so it is left out.
+  ASSERT_EQ(cases.size(), 6u);
+  int openfoam = 0, sph = 0;
+  for (const auto& c : cases) {
+    openfoam += c.openfoam;
+    sph += c.sph;
+    EXPECT_DOUBLE_EQ(c.scene.scales.mach, 0.2);
+    EXPECT_TRUE(c.scene.sph.shifting);
+  }
+  EXPECT_EQ(openfoam, 4);  // cells x courant
+  EXPECT_EQ(sph, 4);       // cells x diffusion
+  EXPECT_EQ(cases[0].name, "cells-16_courant-0.2_sph.diffusion-molteniColagrossi");
+  EXPECT_TRUE(cases[0].openfoam && cases[0].sph);
+  EXPECT_EQ(cases[1].name, "cells-16_courant-0.2_sph.diffusion-antuono");
+  EXPECT_TRUE(!cases[1].openfoam && cases[1].sph);
+  EXPECT_EQ(cases[1].scene.sph.diffusion, DensityDiffusion::Antuono);
+  EXPECT_EQ(cases[2].name, "cells-16_courant-0.4_sph.diffusion-molteniColagrossi");
+  EXPECT_TRUE(cases[2].openfoam && !cases[2].sph);
+  EXPECT_DOUBLE_EQ(cases[2].scene.courant, 0.4);
+  EXPECT_EQ(cases.back().scene.cells, 32);
+}
+
+TEST(Spec, WithoutVaryIsOneCaseOfTheDefaults) {
+  const auto cases = expand(parseSpec("solvers (sph);", "one.dict"));
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].name, "base");
+  EXPECT_FALSE(cases[0].openfoam);
+  EXPECT_TRUE(cases[0].sph);
+  EXPECT_EQ(cases[0].scene.cells, Scene{}.cells);
+}
+
+TEST(Spec, MistakesFailAtTheirLine) {
+  expectError<InputError>([] { parseSpec("name x;\nscene { mahc 0.1; }\n", "f.dict"); },
+                          "f.dict:2: entry 'mahc': unknown entry; expected one of: FoamFile");
+  expectError<InputError>([] { parseSpec("scene { mach 2; }", "f.dict"); },
+                          "f.dict:1: entry 'mach': mach: expected a value in (0, 1), got 2");
+  expectError<InputError>([] { parseSpec("\nvary { cels (8 16); }", "f.dict"); },
+                          "f.dict:2: entry 'cels': unknown scene key; expected one of: length");
+  expectError<InputError>([] { parseSpec("vary { sph.delt (0 1); }", "f.dict"); },
+                          "entry 'sph.delt': unknown scene key");
+  expectError<InputError>([] { parseSpec("vary { cells 8; }", "f.dict"); },
+                          "f.dict:1: entry 'cells': expected a list ( ... )");
+  expectError<InputError>([] { parseSpec("vary { cells (); }", "f.dict"); },
+                          "entry 'cells': expected at least one value in ( )");
+  expectError<InputError>([] { parseSpec("solvers (openfoam lbm);", "f.dict"); },
+                          "f.dict:1: entry 'solvers': expected openfoam and/or sph, got 'lbm'");
+  expectError<InputError>([] { parseSpec("figures (ke pie);", "f.dict"); },
+                          "entry 'figures': unknown figure 'pie'; expected one of: ke, ");
+  expectError<InputError>([] { parseSpec("processes 0;", "f.dict"); },
+                          "entry 'processes': expected a number of MPI ranks in [1, 1024], got 0");
+  expectError<InputError>(
+      [] { parseSpec("study x;", "f.dict"); },
+      "f.dict:1: entry 'study': unknown entry; expected one of: FoamFile, name");
+  // A value that is bad only in one combination names its vary line.
+  expectError<InputError>([] { expand(parseSpec("vary\n{\n cells (16 2);\n}", "f.dict")); },
+                          "f.dict:3: entry 'cells': cells: expected N in [4, 65536], got 2");
+  expectError<UsageError>([] { loadSpec("/nonexistent/spec"); },
+                          "/nonexistent/spec: no such spec file or built-in study; built-in: ");
+}
+
+TEST(Spec, EveryBuiltInParsesAndExpands) {
+  std::set<std::string> names(builtinNames().begin(), builtinNames().end());
+  for (const char* n :
+       {"default", "convergence", "mach", "reynolds", "work-precision", "stability"})
+    EXPECT_EQ(names.count(n), 1u) << n;
+  for (const auto& n : builtinNames()) {
+    const Spec s = loadSpec(n);
+    EXPECT_EQ(s.name, n);
+    EXPECT_FALSE(s.figures.empty()) << n;
+    EXPECT_FALSE(expand(s).empty()) << n;
+  }
+  // The headline study runs both initial states at every Mach and Reynolds number: 12 cases.
+  EXPECT_EQ(expand(loadSpec("mach")).size(), 12u);
+}
+
+TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {
+  TempDir tmp;
+  const std::string c = tmp / "case";
+  EXPECT_FALSE(readRunRecord(c, SolverKind::Sph).has_value());
+  RunRecord r;
+  r.ok = false;
+  r.message = "sph: t = 0.5, step 12, particle 3: \"NaN\"";
+  r.failedAt = 0.5;
+  r.reachedTime = 0.4;
+  r.wallSeconds = 1.25;
+  r.cpuSeconds = 2.5;
+  r.acousticNoise = 0.01;
+  writeRunRecord(c, SolverKind::Sph, r);
+  const auto back = readRunRecord(c, SolverKind::Sph);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_FALSE(back->ok);
+  EXPECT_EQ(back->message, "sph: t = 0.5, step 12, particle 3: 'NaN'");
+  EXPECT_EQ(back->failedAt, 0.5);
+  EXPECT_EQ(back->reachedTime, 0.4);
+  EXPECT_EQ(back->wallSeconds, 1.25);
+  EXPECT_EQ(back->cpuSeconds, 2.5);
+  EXPECT_EQ(back->acousticNoise, 0.01);
+  EXPECT_TRUE(std::isnan(back->acousticNoiseMeanFree));
+  EXPECT_FALSE(readRunRecord(c, SolverKind::Openfoam).has_value());
+
+  const std::string path = resultsDir(c, SolverKind::Sph) + "/run";
+  std::string text = readFile(path);
+  text.replace(text.find("status          failed"), 22, "status          maybe");
+  writeFileAtomic(path, text);
+  expectError<InputError>([&] { readRunRecord(c, SolverKind::Sph); },
+                          path + ":15: entry 'status': expected ok or failed, got 'maybe'");
+}
+
+}  // namespace
+}  // namespace wctgv::study
