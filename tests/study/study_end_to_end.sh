@@ -94,4 +94,17 @@ grep -q "0 runs to make (all finished)" "$tmp/collect.log" || fail "collect ran 
 cut -d, -f1-3,6- "$tmp/s/results.csv" | sort >"$tmp/a.csv"
 cut -d, -f1-3,6- "$tmp/j/results.csv" | sort >"$tmp/b.csv"
 cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "job-list results differ from the pool's: $(diff "$tmp/a.csv" "$tmp/b.csv" | head -4)"
+# A decomposed OpenFOAM run (processes 2: decomposePar, mpirun) measures as the serial one does.
+cp -r "$tmp/s/cases/cells-16_initialState-wc" "$tmp/mpi"
+"$wctgv" run-case "$tmp/mpi" --solver openfoam --processes 2 >"$tmp/mpi.log" 2>&1 ||
+  fail "mpi run: $(cat "$tmp/mpi.log")"
+[ -d "$tmp/mpi/processor1" ] || fail "the mpi run was not decomposed"
+"$python" - "$tmp/s/cases/cells-16_initialState-wc" "$tmp/mpi" <<'EOF' || fail "mpi results differ"
+import csv, sys
+a, b = (list(csv.DictReader(open(d + "/postProcessing/wctgv/errors.csv"))) for d in sys.argv[1:])
+assert len(a) == len(b) == 3, (len(a), len(b))
+for ra, rb in zip(a, b):
+    for k in ("U_L2", "p_L2", "omega_L2"):
+        assert abs(float(ra[k]) - float(rb[k])) <= 1e-6 * abs(float(ra[k])) + 1e-12, (k, ra[k], rb[k])
+EOF
 echo "study end to end: ok"
