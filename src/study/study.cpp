@@ -306,6 +306,7 @@ void collect(const Spec& spec, const std::vector<Case>& cases, const std::string
         fixed += (fixed.empty() ? "" : ", ") + json::quote(k) + ": " +
                  (it == params.end() ? json::quote(v) : it->json);
       }
+    std::string line;
     for (const char* norm : orderNorms) {
       std::vector<double> h, e;
       std::string cellsList, errorsList;
@@ -323,9 +324,12 @@ void collect(const Spec& spec, const std::vector<Case>& cases, const std::string
                 "    {\"solver\": " + json::quote(members[0]->solver) + ", \"fixed\": {" + fixed +
                 "}, \"norm\": " + json::quote(norm) + ", \"order\": " + json::number(q) +
                 ", \"cells\": [" + cellsList + "], \"errors\": [" + errorsList + "]}";
-      out << "order of " << norm << " (" << members[0]->solver << (fixed.empty() ? "" : ", ")
-          << fixed << "): " << shortestText(std::round(q * 100) / 100) << "\n";
+      line += std::string(line.empty() ? "" : ", ") + norm + " " +
+              shortestText(std::round(q * 100) / 100);
     }
+    if (!line.empty())
+      out << "orders (" << members[0]->solver << (fixed.empty() ? "" : ", ") << fixed
+          << "): " << line << "\n";
   }
 
   std::string s = "{\n  \"study\": " + json::quote(spec.name) +
