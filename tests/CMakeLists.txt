@@ -54,6 +54,12 @@ add_test(NAME verification.sonicLiquidFoam.noise COMMAND ${PROJECT_SOURCE_DIR}/s
   --cells 64 --max-ratio 0.5)
 set_tests_properties(verification.sonicLiquidFoam.noise PROPERTIES LABELS "verification;openfoam"
   TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
+# The particle solver's own O((kh)^2) noise hides the classic state's O(Ma) one at Mach 0.1 below
+# ~200^2 (README): at Mach 0.3 and 64^2 the wc state shows, measured ratio 0.71.
+add_test(NAME verification.sph.noise COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-noise
+  --solver sph --mach 0.3 --cells 64 --max-ratio 0.8)
+set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"
+  TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
 
 # A tiny study end to end: both solvers, the report, resume, the job list (issue 6).
 add_test(NAME study.end_to_end
