@@ -6,6 +6,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "sph/velocity_gradient.hpp"
 
 namespace wctgv::sph {
 namespace {
@@ -96,8 +97,7 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
     const double pi = P[i];
     double div = 0, ax = 0, ay = 0, vx = 0, vy = 0, diff = 0;
-    // Renormalised: G = sum u_ji (x) grad W V_j and B = sum grad W (x) r_ji, div = tr(B^-1 G).
-    double gux = 0, guy = 0, gvx = 0, gvy = 0, bxx = 0, bxy = 0, byx = 0, byy = 0;
+    VelocityGradient gradient;  // the renormalised divergence's sums
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
@@ -105,14 +105,7 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
       const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
       const double du = s.u[j] - ui, dv = s.v[j] - vi;
       if constexpr (Renormalised) {
-        gux += du * gx;
-        guy += du * gy;
-        gvx += dv * gx;
-        gvy += dv * gy;
-        bxx -= gx * dx;
-        bxy -= gx * dy;
-        byx -= gy * dx;
-        byy -= gy * dy;
+        gradient.add(du, dv, gx, gy, dx, dy);
       } else {
         div += du * gx + dv * gy;
       }
@@ -132,11 +125,7 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
       }
     });
     pairs[i] = count;
-    if constexpr (Renormalised) {
-      // B^-1 = [byy -bxy; -byx bxx] / det, and tr(B^-1 G) with G rows (gux guy), (gvx gvy).
-      const double det = bxx * byy - bxy * byx;
-      div = (byy * gux - bxy * guy - byx * gvx + bxx * gvy) / det;
-    }
+    if constexpr (Renormalised) div = gradient.divergence();
     r.rho[i] = -rhoi * div + diffusion * diff;
     r.u[i] = (ax + K * vx) / rhoi;
     r.v[i] = (ay + K * vy) / rhoi;
@@ -209,12 +198,12 @@ void Solver::check(const Particles& s, double t) const {
                            ", particle " + std::to_string(i);
     if (!finite)
       throw NumericalError(at + ": NaN or Inf (x " + shortestText(s.x[i]) + ", y " +
-                           shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +
-                           shortestText(s.v[i]) + ", rho " + shortestText(s.rho[i]) + ")",
-                         t);
+                               shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +
+                               shortestText(s.v[i]) + ", rho " + shortestText(s.rho[i]) + ")",
+                           t);
     throw NumericalError(at + " at (" + shortestText(s.x[i]) + ", " + shortestText(s.y[i]) +
-                         "): rho = " + shortestText(s.rho[i]) + " is outside [" +
-                         shortestText(1 - band) + ", " + shortestText(1 + band) + "]",
+                             "): rho = " + shortestText(s.rho[i]) + " is outside [" +
+                             shortestText(1 - band) + ", " + shortestText(1 + band) + "]",
                          t);
   }
 }
