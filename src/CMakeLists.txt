@@ -2,6 +2,7 @@ add_library(wctgv_core
   analytic/scaling.cpp
   analytic/wctgv_solution.cpp
   core/fs.cpp
+  core/interrupt.cpp
   core/scene.cpp
   foam/case_reader.cpp
   foam/case_writer.cpp

@@ -15,12 +15,15 @@ add_executable(wctgv_tests
   foam/test_mesh.cpp
   foam/test_mesh_reader.cpp
   foam/test_scene_dict.cpp
+  fuzz/fuzz_entry.cpp
+  fuzz/test_fuzz_replay.cpp
   metrics/test_case_errors.cpp
   sph/test_sph.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
-target_compile_definitions(wctgv_tests PRIVATE WCTGV_EXECUTABLE="$<TARGET_FILE:wctgv>")
+target_compile_definitions(wctgv_tests PRIVATE WCTGV_EXECUTABLE="$<TARGET_FILE:wctgv>"
+  WCTGV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(wctgv_tests wctgv)
 gtest_discover_tests(wctgv_tests DISCOVERY_TIMEOUT 60)
 

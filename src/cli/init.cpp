@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "core/interrupt.hpp"
 #include "core/scene.hpp"
 #include "foam/case_writer.hpp"
 
@@ -39,7 +40,11 @@ void setupInit(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--format", o->format, "ascii or binary")->capture_default_str();
   sub->add_flag("--force", o->force, "replace CASE if it exists and is not empty");
-  sub->callback([o]() { runInit(*o, std::cout, std::cerr); });
+  // Ctrl-C stops at the next file written to the staging directory, which is then removed.
+  sub->callback([o]() {
+    installInterruptHandlers();
+    runInit(*o, std::cout, std::cerr);
+  });
 }
 
 void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {

@@ -6,11 +6,15 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/common.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "core/text.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/case_errors.hpp"
 #include "metrics/error_table.hpp"
@@ -27,6 +31,29 @@ metrics::TimeErrors measure(const Scene& scene, const sph::Particles& p, double 
   return metrics::particleErrors(scene, p.x, p.y, num, p.m, t, name);
 }
 
+// The time directories of an earlier run (a number, or a number.lastGood, holding a particles
+// file): a rerun starts clean rather than mixing its times with those of a longer or
+// interrupted run. Anything else the user keeps in CASE/sph/ stays.
+void removeEarlierRun(const std::string& sphDir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(sphDir, ec)) return;
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(sphDir, ec)) {
+    std::string name = e.path().filename().string();
+    if (name.size() > 9 && name.compare(name.size() - 9, 9, ".lastGood") == 0)
+      name.resize(name.size() - 9);
+    char* end = nullptr;
+    std::strtod(name.c_str(), &end);
+    if (!name.empty() && end && *end == '\0' && fs::is_regular_file(e.path() / "particles", ec))
+      old.push_back(e.path());
+  }
+  for (const auto& p : old) {
+    fs::remove_all(p, ec);
+    if (ec) throw IoError(p.string() + ": cannot remove the earlier run's output: " + ec.message());
+  }
+}
+
 }  // namespace
 
 void setupSph(CLI::App& app) {
@@ -37,7 +64,11 @@ void setupSph(CLI::App& app) {
   sub->add_option("--threads", o->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--progress", o->progress, "print the progress line even when not on a terminal");
-  sub->callback([o]() { runSph(*o, std::cout, std::cerr); });
+  // Ctrl-C stops after the current step with what was written so far complete and measured.
+  sub->callback([o]() {
+    installInterruptHandlers();
+    runSph(*o, std::cout, std::cerr);
+  });
 }
 
 void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
@@ -73,13 +104,26 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
         << std::flush;
   };
 
+  auto step = [&] {
+    throwIfInterrupted(o.casePath + ": sph");
+    progress();
+  };
+  removeEarlierRun(outDir);
   record(0.0);
   try {
     for (long k = 1; k <= writes; ++k) {
       const double t = std::min(scene.endTime, static_cast<double>(k) * scene.writeInterval);
-      solver.advance(t, progress);
+      solver.advance(t, step);
       record(t);
     }
+  } catch (const Interrupted& e) {
+    // Every time directory written is complete; measure those and say where it stopped.
+    metrics::writeErrorFiles(o.casePath, "wctgv-sph", "wctgv sph", scene, times);
+    if (showProgress && lastShown > 0) err << '\n';
+    throw Interrupted(std::string(e.what()) + " at t = " + shortestText(solver.time()) + " (step " +
+                      std::to_string(solver.steps()) + "); " + std::to_string(times.size()) +
+                      " complete times kept in " + outDir + ", measured in " + o.casePath +
+                      "/postProcessing/wctgv-sph/");
   } catch (const NumericalError& e) {
     // Keep what was measured and the last good state, then report where it broke.
     const std::string name = sph::timeName(s.toTime(solver.time())) + ".lastGood";

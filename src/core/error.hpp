@@ -19,6 +19,9 @@ enum class ExitCode : int {
   Numerical = 5,  // NaN/Inf or runaway growth in a computed field
   External = 6,   // an external program (OpenFOAM) failed
   Check = 7,      // a verification check (--require-order) was not met
+  // SIGINT or SIGTERM: stopped between two steps, what was written is complete (the shell's
+  // 128 + SIGINT, so a script sees the usual "interrupted" status).
+  Interrupted = 130,
 };
 
 class Error : public std::runtime_error {
@@ -70,6 +73,12 @@ class NumericalError : public Error {
 class ExternalError : public Error {
  public:
   explicit ExternalError(const std::string& message) : Error(ExitCode::External, message) {}
+};
+
+// A stop asked for by SIGINT/SIGTERM (core/interrupt.hpp), raised where the work can stop cleanly.
+class Interrupted : public Error {
+ public:
+  explicit Interrupted(const std::string& message) : Error(ExitCode::Interrupted, message) {}
 };
 
 // A verification program's check flag was not met: the measured value and the bound.

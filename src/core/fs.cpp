@@ -1,11 +1,14 @@
 #include "core/fs.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -19,6 +22,44 @@ std::string uniqueSuffix() {
 
 std::string describe(const std::error_code& ec) {
   return ec.message();
+}
+
+// The pid in a staging name ".NAME.wctgv-PID-N" or ".NAME.wctgv-old-PID-N", or 0.
+long stagingPid(const std::string& file, const std::string& prefix) {
+  if (file.rfind(prefix, 0) != 0) return 0;
+  std::string rest = file.substr(prefix.size());
+  if (rest.rfind("old-", 0) == 0) rest = rest.substr(4);
+  char* end = nullptr;
+  const long pid = std::strtol(rest.c_str(), &end, 10);
+  return (pid > 0 && end && *end == '-') ? pid : 0;
+}
+
+bool processGone(long pid) {
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+// What a killed (SIGKILL, power loss) build of `destination` left beside it: its staging
+// directory is removed, and a destination moved aside just before the final rename is put back.
+// Only names of processes that no longer exist are touched.
+void sweepStale(const fs::path& destination) {
+  const std::string prefix = "." + destination.filename().string() + ".wctgv-";
+  std::error_code ec;
+  fs::directory_iterator it(destination.parent_path(), ec);
+  if (ec) return;
+  std::vector<fs::path> stale;
+  for (const auto& e : it) {
+    const std::string name = e.path().filename().string();
+    const long pid = stagingPid(name, prefix);
+    if (pid > 0 && pid != ::getpid() && processGone(pid)) stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) {
+    std::error_code ignored;
+    const bool movedAside = p.filename().string().rfind(prefix + "old-", 0) == 0;
+    if (movedAside && !fs::exists(destination, ignored))
+      fs::rename(p, destination, ignored);
+    else
+      fs::remove_all(p, ignored);
+  }
 }
 
 }  // namespace
@@ -62,6 +103,7 @@ std::string readFile(const fs::path& path) {
 StagedDirectory::StagedDirectory(const fs::path& destination, bool force)
     : destination_(fs::absolute(destination).lexically_normal()) {
   if (destination_.filename().empty()) destination_ = destination_.parent_path();
+  sweepStale(destination_);
   std::error_code ec;
   if (fs::exists(destination_, ec)) {
     if (!fs::is_directory(destination_, ec))

@@ -18,7 +18,9 @@ std::string readFile(const fs::path& path);
 
 // A directory built under a temporary name beside its destination and moved there by commit():
 // if the builder is destroyed before commit (an exception, an interrupted run), the temporary
-// directory is removed and the destination is untouched.
+// directory is removed and the destination is untouched. A staging directory left by a process
+// that was killed outright (SIGKILL) is removed by the next StagedDirectory of the same
+// destination.
 class StagedDirectory {
  public:
   // IoError when `destination` exists and is not an empty directory, unless `force`; also when

@@ -6,6 +6,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/interrupt.hpp"
 #include "foam/field_writer.hpp"
 #include "foam/format.hpp"
 #include "foam/mesh.hpp"
@@ -136,10 +137,14 @@ void writeCase(const std::string& casePath, const Scene& scene, bool force) {
   instantiateTemplate(templateRoot() + "/" + toString(scene.solver), dir, templateValues(scene));
   fs::create_directories(dir + "/constant/polyMesh");
   fs::create_directories(dir + "/0");
+  throwIfInterrupted(casePath);
   writePolyMesh(dir + "/constant/polyMesh", periodicSquare(scene.cells, scene.scales.length),
                 scene.format);
+  throwIfInterrupted(casePath);
   writeInitialFields(dir + "/0", scene);
   writeFileAtomic(sceneDictPath(dir), sceneDictText(scene));
+  // The last moment a stop leaves no case: after the rename the case is complete.
+  throwIfInterrupted(casePath);
   stage.commit();
 }
 

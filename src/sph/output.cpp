@@ -39,11 +39,12 @@ std::string timeName(double t) {
   return buffer;
 }
 
-void writeParticles(const std::string& dir, const Particles& p, const analytic::Scales& s,
+void writeParticles(const std::string& finalDir, const Particles& p, const analytic::Scales& s,
                     double time) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError(dir + ": cannot create: " + ec.message());
+  // Built beside its final name and renamed there: a run killed mid-write leaves no time
+  // directory with one file of two (and the next run sweeps the staging directory away).
+  StagedDirectory stage(finalDir, true);
+  const std::string dir = stage.path().string();
   const auto a = dimensional(p, s);
   const std::size_t n = p.size();
 
@@ -100,6 +101,7 @@ void writeParticles(const std::string& dir, const Particles& p, const analytic::
   xml += data;
   xml += "\n</AppendedData>\n</VTKFile>\n";
   writeFileAtomic(dir + "/particles.vtp", xml);
+  stage.commit();
 }
 
 Particles readParticles(const std::string& file, const analytic::Scales& s, double& time) {

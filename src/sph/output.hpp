@@ -14,7 +14,7 @@ namespace wctgv::sph {
 // The directory name of a dimensional time, as OpenFOAM's `timeFormat general; timePrecision 12`.
 std::string timeName(double dimensionalTime);
 
-// Writes both files (each atomically) under dir/.
+// Writes both files under dir/, the directory as a whole atomically (staged beside it, renamed).
 void writeParticles(const std::string& dir, const Particles& p, const analytic::Scales& scales,
                     double time);
 
