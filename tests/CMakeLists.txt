@@ -6,6 +6,7 @@ add_executable(wctgv_tests
   analytic/test_identities.cpp
   analytic/test_scaling.cpp
   cli/test_errors_command.cpp
+  cli/test_bad_input_matrix.cpp
   cli/test_init_command.cpp
   cli/test_solution_command.cpp
   foam/test_case_reader.cpp

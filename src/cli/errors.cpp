@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -61,6 +62,25 @@ struct CaseResult {
   std::vector<metrics::TimeErrors> times;
 };
 
+// "--require-order NORM=MIN": the index of NORM among the table's norms and MIN.
+std::pair<int, double> requiredOrder(const std::string& req) {
+  static const char* names[] = {"U_L2",   "U_Linf",   "p_L2",      "pMeanFree_L2",
+                                "rho_L2", "omega_L2", "ke_relerr", "pCentre_relerr"};
+  const auto eq = req.find('=');
+  const std::string norm = req.substr(0, eq);
+  int k = 0;
+  while (k < 8 && norm != names[k]) ++k;
+  char* end = nullptr;
+  const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
+  if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0' ||
+      !std::isfinite(min))
+    throw UsageError(
+        "--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
+        "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" +
+        req + "'");
+  return {k, min};
+}
+
 std::string fmt(double v) {
   std::ostringstream s;
   s << std::setprecision(4) << std::scientific << v;
@@ -91,10 +111,21 @@ void setupErrors(CLI::App& app) {
   sub->callback([o]() { runErrors(*o, std::cout, std::cerr); });
 }
 
-void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
+void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/) {
+  // What can be checked before anything is measured is checked first, so that a bad flag or a
+  // missing case leaves no errors.csv written for the cases before it.
+  if (!o.requireOrder.empty() && o.cases.size() < 2)
+    throw UsageError("--require-order needs two or more cases");
+  for (const std::string& req : o.requireOrder) requiredOrder(req);
+  for (const std::string& path : o.cases) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec)) throw IoError(path + ": no such case directory");
+  }
   std::vector<CaseResult> results;
   int failures = 0;
   std::optional<ExitCode> firstCode;
+  std::string firstMessage;
+  std::exception_ptr first;  // rethrown as it is when it was the only failure
   for (const std::string& path : o.cases) {
     const foam::CaseReader reader(path);
     CaseResult r{path, sceneOf(o, path, reader.mesh()), {}};
@@ -109,9 +140,13 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
         r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
                                               t.name, path + "/" + t.name));
       } catch (const Error& e) {
-        err << "wctgv: error: " << e.what() << '\n';
+        // Reported once at the end, as one line: the first failure, and how many more.
         ++failures;
-        if (!firstCode) firstCode = e.code();
+        if (!firstCode) {
+          firstCode = e.code();
+          firstMessage = e.what();
+          first = std::current_exception();
+        }
       }
     }
     // A run where every time failed must not replace the results of an earlier, good one.
@@ -188,17 +223,8 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
     }
     out << '\n';
     for (const std::string& req : o.requireOrder) {
-      const auto eq = req.find('=');
-      const std::string norm = req.substr(0, eq);
-      int k = 0;
-      while (k < 8 && norm != names[k]) ++k;
-      char* end = nullptr;
-      const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
-      if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0')
-        throw UsageError(
-            "--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
-            "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" +
-            req + "'");
+      const auto [k, min] = requiredOrder(req);
+      const std::string norm = names[k];
       const double q = orders[static_cast<std::size_t>(k)];
       if (!(q >= min))
         throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) +
@@ -206,12 +232,11 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
       out << "check: order of " << norm << " " << formatNumber(q) << " >= " << formatNumber(min)
           << ": ok\n";
     }
-  } else if (!o.requireOrder.empty()) {
-    throw UsageError("--require-order needs two or more cases");
   }
-  if (failures > 0)
-    throw Error(*firstCode,
-                std::to_string(failures) + " time(s) could not be measured (see above)");
+  if (failures == 1) std::rethrow_exception(first);
+  if (failures > 1)
+    throw Error(*firstCode, firstMessage + "; " + std::to_string(failures - 1) +
+                                " more time(s) could not be measured");
 }
 
 }  // namespace wctgv::cli

@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
       "wctgv: cross-verification of mesh and particle solvers on the weakly-compressible "
       "Taylor-Green vortex (SPHERIC Test 22)"};
   app.require_subcommand(1);
+  // One line, as every other wctgv error: CLI11's default adds a second ("Run with --help...").
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "wctgv: error: " + std::string(e.what()) + " (see --help)\n";
+  });
   app.set_version_flag("--version", "wctgv 0.1.0");
   wctgv::cli::setupSolution(app);
   wctgv::cli::setupInit(app);

@@ -62,7 +62,7 @@ void setupSph(CLI::App& app) {
       "sph", "Run the delta-SPH solver on a case's scene and measure it like the mesh solver");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init`")->required();
   sub->add_option("--threads", o->threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
   sub->add_flag("--progress", o->progress, "print the progress line even when not on a terminal");
   // Ctrl-C stops after the current step with what was written so far complete and measured.
   sub->callback([o]() {

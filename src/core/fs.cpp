@@ -87,6 +87,10 @@ void writeFileAtomic(const fs::path& path, std::string_view data) {
 }
 
 std::string readFile(const fs::path& path) {
+  std::error_code ec;
+  // An ifstream opens a directory and then fails on its size: say what it is.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw IoError(path.string() + ": is not a regular file (a directory?)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
   std::string data;

@@ -4,8 +4,28 @@
 
 #include <charconv>
 #include <string>
+#include <string_view>
 
 namespace wctgv {
+
+// A piece of a file quoted in a message: up to `max` bytes, cut at the end of the line, bytes that
+// are not printable ASCII as \xNN, so that the message stays one readable line.
+inline std::string printable(std::string_view text, std::size_t max = 40) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < max; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n' || c == '\r') break;
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
 
 inline std::string shortestText(double value) {
   char buffer[32];

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/text.hpp"
 
 namespace wctgv::foam {
 namespace {
@@ -28,16 +29,16 @@ bool parseDouble(std::string_view s, double& value) {
 std::string describe(const Token& t) {
   switch (t.kind) {
     case Token::Kind::String:
-      return "\"" + t.text + "\"";
+      return "\"" + printable(t.text) + "\"";
     default:
-      return "'" + t.text + "'";
+      return "'" + printable(t.text) + "'";
   }
 }
 
 std::string joined(const std::vector<Token>& tokens) {
   std::string s;
   for (const auto& t : tokens) s += (s.empty() ? "" : " ") + t.text;
-  return s;
+  return printable(s, 80);
 }
 
 }  // namespace
@@ -176,7 +177,8 @@ const Dictionary::Entry& Dictionary::require(const std::string& key) const {
 }
 
 std::string where(const Dictionary& dict, const Dictionary::Entry& entry) {
-  return dict.file() + ":" + std::to_string(entry.line) + ": entry '" + entry.key + "': ";
+  return dict.file() + ":" + std::to_string(entry.line) + ": entry '" + printable(entry.key) +
+         "': ";
 }
 
 double Dictionary::scalar(const std::string& key) const {

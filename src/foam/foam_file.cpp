@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -166,8 +167,8 @@ void FoamFile::expect(char c, const std::string& what) {
   if (p >= t_.size())
     throw error(what + ": expected '" + std::string(1, c) + "', got end of file (truncated?)");
   if (t_[p] != c)
-    throw error(what + ": expected '" + std::string(1, c) + "', got '" + std::string(1, t_[p]) +
-                "'");
+    throw error(what + ": expected '" + std::string(1, c) + "', got '" +
+                printable(t_.substr(p, 1)) + "'");
   tokens_.seek(p + 1, tokens_.line());
 }
 
@@ -181,7 +182,7 @@ double FoamFile::number(const std::string& what, std::size_t index) {
   const auto r = std::from_chars(first, last, v);
   if (p >= t_.size() || r.ec != std::errc()) {
     const std::string got =
-        p >= t_.size() ? "end of file (truncated?)" : "'" + std::string(t_.substr(p, 12)) + "'";
+        p >= t_.size() ? "end of file (truncated?)" : "'" + printable(t_.substr(p, 12)) + "'";
     throw error(what + ": expected a number for element " + std::to_string(index) + ", got " + got);
   }
   tokens_.seek(static_cast<std::size_t>(r.ptr - t_.data()), tokens_.line());
@@ -191,8 +192,10 @@ double FoamFile::number(const std::string& what, std::size_t index) {
 long FoamFile::listSize(const std::string& what) {
   Token n;
   if (!tokens_.next(n)) throw error(what + ": expected the list size, got end of file");
-  if (n.kind != Token::Kind::Number || n.number < 0 || n.number > 2147483647.0 ||
-      n.number != static_cast<double>(static_cast<long>(n.number)))
+  // Range first, written to be false for NaN: converting an out-of-range double to an integer
+  // is undefined behaviour (found by the fuzzer).
+  if (n.kind != Token::Kind::Number || !(n.number >= 0 && n.number <= 2147483647.0) ||
+      n.number != std::floor(n.number))
     throw InputError(path_, n.line,
                      what + ": expected a list size in [0, 2^31), got '" + n.text + "'");
   return static_cast<long>(n.number);
@@ -297,7 +300,12 @@ std::vector<std::int32_t> FoamFile::readLabels(const std::string& what) {
   } else {
     for (std::size_t i = 0; i < count; ++i) {
       const double x = number(what, i);
-      if (x != static_cast<double>(static_cast<std::int64_t>(x)))
+      // Range before the conversion to an integer, which is undefined behaviour outside it
+      // (fuzzer: 1.5e19 in an ascii labelList); false for NaN too.
+      if (!(x >= 0 && x <= 2147483647.0))
+        throw error(what + ": label " + shortestText(x) + " at index " + std::to_string(i) +
+                    " is out of range");
+      if (x != std::floor(x))
         throw error(what + ": expected a whole number for element " + std::to_string(i));
       push(static_cast<std::int64_t>(x), i);
     }
@@ -317,13 +325,13 @@ void FoamFile::readFaces(std::vector<std::int32_t>& offsets, std::vector<std::in
   labels.reserve(static_cast<std::size_t>(n) * 4);
   for (long f = 0; f < n; ++f) {
     const double k = number(what + " face size", static_cast<std::size_t>(f));
-    if (k < 3 || k > 1e6 || k != static_cast<double>(static_cast<long>(k)))
+    if (!(k >= 3 && k <= 1e6) || k != std::floor(k))
       throw error(what + ": face " + std::to_string(f) + " has " + shortestText(k) +
                   " vertices, expected a whole number >= 3");
     expect('(', what + " face " + std::to_string(f));
     for (long i = 0; i < static_cast<long>(k); ++i) {
       const double x = number(what, static_cast<std::size_t>(f));
-      if (x < 0 || x > 2147483647.0 || x != static_cast<double>(static_cast<long>(x)))
+      if (!(x >= 0 && x <= 2147483647.0) || x != std::floor(x))
         throw error(what + ": face " + std::to_string(f) + " has the point label " +
                     shortestText(x) + ", expected a whole number in [0, 2^31)");
       labels.push_back(static_cast<std::int32_t>(x));

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "foam/foam_file.hpp"
 
 namespace wctgv::foam {
@@ -52,6 +53,11 @@ PolyMesh readPolyMesh(const std::string& dir) {
   {
     FoamFile f = FoamFile::open(dir + "/points");
     m.points = f.readScalars(3, "points");
+    // A NaN or Inf coordinate would pass every later check and poison the geometry.
+    for (std::size_t i = 0; i < m.points.size(); ++i)
+      if (!std::isfinite(m.points[i]))
+        throw InputError(f.path() + ": point " + std::to_string(i / 3) + " has the coordinate " +
+                         shortestText(m.points[i]) + ", expected a finite number");
   }
   {
     FoamFile f = FoamFile::open(dir + "/faces");
@@ -96,10 +102,15 @@ PolyMesh readPolyMesh(const std::string& dir) {
   // Cell count in 64 bits (a label of 2^31 - 1 must not wrap), then every cell must own or
   // neighbour at least four faces: a gap in the labels is a corrupt mesh, not an empty cell.
   std::int64_t cells = 0;
+  const char* largestIn = "owner";  // the file with the largest cell label, for the message
   for (label c : m.owner) cells = std::max<std::int64_t>(cells, std::int64_t(c) + 1);
-  for (label c : m.neighbour) cells = std::max<std::int64_t>(cells, std::int64_t(c) + 1);
+  for (label c : m.neighbour)
+    if (std::int64_t(c) + 1 > cells) {
+      cells = std::int64_t(c) + 1;
+      largestIn = "neighbour";
+    }
   if (cells > static_cast<std::int64_t>(nFaces))
-    throw InputError(dir + "/owner: cell label " + std::to_string(cells - 1) +
+    throw InputError(dir + "/" + largestIn + ": cell label " + std::to_string(cells - 1) +
                      " implies more cells than the " + std::to_string(nFaces) + " faces can bound");
   std::vector<std::uint8_t> faceCount(static_cast<std::size_t>(cells), 0);
   auto count = [&faceCount](label c) {

@@ -46,8 +46,10 @@ void SphParams::validate() const {
           "sph.hOverDx: expected a value in [1, 4], got " + shortestText(hOverDx));
   require(courant > 0.0 && courant <= 2.0, "courant",
           "sph.courant: expected a value in (0, 2], got " + shortestText(courant));
-  require(shiftR >= 0.0 && shiftN > 0.0, "shiftR",
-          "sph.shiftR, sph.shiftN: expected R >= 0 and n > 0");
+  require(shiftR >= 0.0 && std::isfinite(shiftR), "shiftR",
+          "sph.shiftR: expected a finite value >= 0, got " + shortestText(shiftR));
+  require(shiftN > 0.0 && std::isfinite(shiftN), "shiftN",
+          "sph.shiftN: expected a finite value > 0, got " + shortestText(shiftN));
   require(densityBand > 0.0 && densityBand < 1.0, "densityBand",
           "sph.densityBand: expected a value in (0, 1), got " + shortestText(densityBand));
 }

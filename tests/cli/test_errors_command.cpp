@@ -56,10 +56,17 @@ TEST(ErrorsCommand, ABadTimeIsReportedAndTheOthersStillMeasured) {
   const std::string p = readFile(dir + "/0.25/p");
   writeFileAtomic(dir + "/0.25/p", p.substr(0, p.size() / 2));  // truncated
   std::ostringstream out, err;
-  expectError<Error>([&] { runErrors(options({dir}), out, err); },
-                     "1 time(s) could not be measured (see above)");
-  EXPECT_NE(err.str().find(dir + "/0.25/p:"), std::string::npos) << err.str();
-  EXPECT_NE(err.str().find("(truncated?)"), std::string::npos) << err.str();
+  // The bad time's own error is the one line reported, after the good times were written.
+  try {
+    runErrors(options({dir}), out, err);
+    ADD_FAILURE() << "did not throw";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(dir + "/0.25/p:", 0), 0u) << m;
+    EXPECT_NE(m.find("(truncated?)"), std::string::npos) << m;
+    EXPECT_EQ(m.find("more time(s)"), std::string::npos) << m;
+  }
+  EXPECT_EQ(err.str(), "");
   EXPECT_NE(out.str().find(": 2 times"), std::string::npos) << out.str();
 }
 
@@ -71,7 +78,7 @@ TEST(ErrorsCommand, AllTimesFailingKeepsTheEarlierResults) {
   const std::string good = readFile(dir + "/postProcessing/wctgv/errors.csv");
   for (const char* t : {"0", "0.5"}) writeFileAtomic(dir + "/" + t + "/p", "garbage");
   expectError<Error>([&] { runErrors(options({dir}), out, err); },
-                     "2 time(s) could not be measured");
+                     "; 1 more time(s) could not be measured");
   EXPECT_EQ(readFile(dir + "/postProcessing/wctgv/errors.csv"), good);
 }
 

@@ -1,0 +1,631 @@
+// The bad-input matrix: every input the executable reads (system/wctgvDict, the fields 0/U and 0/p,
+// the polyMesh files, the flags of init, errors and sph), each in malformed variants, run through
+// the real executable. Each row asserts the exit code of core/error.hpp, one line on stderr naming
+// the file (and line or entry) or the flag, and that nothing was written or changed: the case's
+// whole tree (names and bytes) is the same after the failed run, or for init no directory is left.
+//
+// Rows are data: a new input (a study spec, `wctgv study` flags) is new rows in table().
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <regex>
+
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using wctgv::testing::runProcess;
+using wctgv::testing::TempDir;
+
+// The content a mutation leaves, or nullopt to delete the file.
+using Mutation = std::function<std::optional<std::string>(const std::string&)>;
+
+struct Row {
+  std::string name;
+  std::string fixture;  // "ascii" or "binary": a copy of that 6 x 6 case is CASE; "" for none
+  std::string file;     // relative to CASE, the file `mutate` rewrites ("" for none)
+  Mutation mutate;
+  std::vector<std::string> args;  // after the executable; "{CASE}" and "{DIR}" are substituted
+  int exitCode;
+  std::vector<std::string> needles;  // each must be in the message; "{CASE}" substituted
+};
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Every path under `dir` with its bytes (directories with an empty content).
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> s;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    s[rel] = e.is_regular_file() ? slurp(e.path()) : std::string("<dir>");
+  }
+  return s;
+}
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size())
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+// --- mutations ------------------------------------------------------------------------------
+
+Mutation truncateAt(double fraction) {
+  return [fraction](const std::string& s) {
+    return std::optional<std::string>(
+        s.substr(0, static_cast<std::size_t>(fraction * static_cast<double>(s.size()))));
+  };
+}
+Mutation contents(std::string text) {
+  return [text](const std::string&) { return std::optional<std::string>(text); };
+}
+Mutation removeFile() {
+  return [](const std::string&) { return std::optional<std::string>(); };
+}
+Mutation replaceFirst(std::string from, std::string to) {
+  return [from, to](const std::string& s) {
+    const auto at = s.find(from);
+    if (at == std::string::npos) return std::optional<std::string>("<mutation found nothing>");
+    std::string r = s;
+    r.replace(at, from.size(), to);
+    return std::optional<std::string>(r);
+  };
+}
+// The line of `key` (inside `sph { }` when inSph) replaced by `line`.
+Mutation dictLine(std::string key, bool inSph, std::string line) {
+  return [=](const std::string& s) {
+    std::string out;
+    bool sph = false, done = false, header = true;
+    std::size_t begin = 0;
+    while (begin < s.size()) {
+      std::size_t end = s.find('\n', begin);
+      end = end == std::string::npos ? s.size() : end + 1;
+      std::string l = s.substr(begin, end - begin);
+      if (l.rfind("sph", 0) == 0) sph = true;
+      if (l.rfind("}", 0) == 0) header = false;
+      const auto first = l.find_first_not_of(' ');
+      if (!done && !header && sph == inSph && first != std::string::npos &&
+          l.compare(first, key.size() + 1, key + " ") == 0) {
+        l = line.empty() ? std::string() : line + "\n";
+        done = true;
+      }
+      out += l;
+      begin = end;
+    }
+    return std::optional<std::string>(done ? out : "<mutation found nothing>");
+  };
+}
+
+// The FoamFile header's arch entry set to `arch` (binary files have one, ascii ones get one).
+Mutation setArch(std::string arch) {
+  return [arch](const std::string& s) {
+    const std::regex existing("arch +\"[^\"]*\";");
+    const std::string entry = "arch \"" + arch + "\";";
+    if (std::regex_search(s, existing))
+      return std::optional<std::string>(std::regex_replace(s, existing, entry));
+    std::string r = s;
+    r.replace(r.find("FoamFile\n{"), 10, "FoamFile\n{\n    " + entry);
+    return std::optional<std::string>(r);
+  };
+}
+
+// The 1-based line of `key` in the pristine wctgvDict (inside sph when inSph).
+long lineOf(const std::string& text, const std::string& key, bool inSph) {
+  long line = 1;
+  bool sph = false, header = true;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string l = text.substr(begin, end - begin);
+    if (l.rfind("sph", 0) == 0) sph = true;
+    if (l.rfind("}", 0) == 0) header = false;
+    const auto first = l.find_first_not_of(' ');
+    if (!header && sph == inSph && first != std::string::npos &&
+        l.compare(first, key.size() + 1, key + " ") == 0)
+      return line;
+    ++line;
+    begin = end + 1;
+  }
+  return -1;
+}
+
+// --- the table ------------------------------------------------------------------------------
+
+constexpr int kUsage = 2, kInput = 3, kIo = 4;
+// CLI11's own parse errors keep CLI11's codes (README): conversion, extras, missing required.
+constexpr int kCliConversion = 104, kCliExtras = 109, kCliRequired = 106, kCliValidation = 105,
+              kCliArgumentMismatch = 114;
+
+std::vector<Row> table(const std::string& dictText) {
+  std::vector<Row> rows;
+  const std::string D = "system/wctgvDict";
+
+  // system/wctgvDict: read by errors and by sph, the same malformed variants for both.
+  struct DictVariant {
+    std::string name;
+    Mutation mutate;
+    int code;
+    std::vector<std::string> needles;
+  };
+  std::vector<DictVariant> dict;
+  struct Key {
+    std::string key;
+    bool inSph;
+    bool number;
+    bool negativeValid;
+  };
+  const std::vector<Key> keys{
+      {"length", false, true, false},        {"velocity", false, true, false},
+      {"density", false, true, false},       {"pRef", false, true, true},
+      {"mach", false, true, false},          {"reynolds", false, true, false},
+      {"cells", false, true, false},         {"endTime", false, true, false},
+      {"writeInterval", false, true, false}, {"courant", false, true, false},
+      {"viscousForm", false, false, false},  {"initialState", false, false, false},
+      {"cellValue", false, false, false},    {"solver", false, false, false},
+      {"format", false, false, false},       {"delta", true, true, false},
+      {"diffusion", true, false, false},     {"continuity", true, false, false},
+      {"hOverDx", true, true, false},        {"courant", true, true, false},
+      {"shifting", true, false, false},      {"shiftR", true, true, false},
+      {"shiftN", true, true, false},         {"densityBand", true, true, false},
+  };
+  for (const Key& k : keys) {
+    const std::string at =
+        D + ":" + std::to_string(lineOf(dictText, k.key, k.inSph)) + ": entry '" + k.key + "'";
+    const std::string tag = (k.inSph ? "sph." : "") + k.key;
+    auto set = [&](const std::string& value) {
+      return dictLine(k.key, k.inSph, k.key + " " + value + ";");
+    };
+    if (k.number) {
+      dict.push_back({tag + " nan", set("nan"), kInput, {at}});
+      dict.push_back({tag + " word", set("abc"), kInput, {at, "expected a number, got 'abc'"}});
+      dict.push_back({tag + " overflow", set("1e999"), kInput, {at, "'1e999'"}});
+      dict.push_back({tag + " two values", set("1 2"), kInput, {at, "'1 2'"}});
+      dict.push_back({tag + " sub-dictionary",
+                      dictLine(k.key, k.inSph, k.key + " { a 1; }"),
+                      kInput,
+                      {at, "{...}"}});
+      if (!k.negativeValid) dict.push_back({tag + " negative", set("-1"), kInput, {at}});
+      // Zero is valid for these: gauge pressure, no density diffusion, plain shifting.
+      if (k.key != "pRef" && k.key != "delta" && k.key != "shiftR")
+        dict.push_back({tag + " zero", set("0"), kInput, {at}});
+    } else {
+      dict.push_back({tag + " bad word", set("bogus"), kInput, {at, "'bogus'"}});
+      dict.push_back({tag + " number", set("1"), kInput, {at}});
+      dict.push_back({tag + " string list", set("(a b)"), kInput, {at}});
+    }
+    dict.push_back({tag + " missing",
+                    dictLine(k.key, k.inSph, ""),
+                    kInput,
+                    {D + ":", "missing entry '" + k.key + "'"}});
+  }
+  for (const std::string& w : {std::string("cells 6.5"), std::string("cells 1e9")})
+    dict.push_back(
+        {w,
+         dictLine("cells", false, w + ";"),
+         kInput,
+         {D + ":" + std::to_string(lineOf(dictText, "cells", false)) + ": entry 'cells'"}});
+  dict.push_back({"writeInterval > endTime",
+                  dictLine("writeInterval", false, "writeInterval 2;"),
+                  kInput,
+                  {"entry 'writeInterval'"}});
+  dict.push_back({"unknown key",
+                  dictLine("mach", false, "machh 0.1;"),
+                  kInput,
+                  {D + ":" + std::to_string(lineOf(dictText, "mach", false)) + ": entry 'machh'",
+                   "unknown entry"}});
+  dict.push_back({"unknown sph key",
+                  dictLine("delta", true, "deltaa 0.1;"),
+                  kInput,
+                  {"entry 'deltaa'", "unknown entry"}});
+  dict.push_back(
+      {"sph not a dictionary", replaceFirst("sph\n{", "sph 1;\nsphx\n{"), kInput, {D + ":"}});
+  for (double f : {0.0, 0.3, 0.6, 0.9, 0.99})
+    dict.push_back({"truncated at " + std::to_string(f), truncateAt(f), kInput, {D}});
+  dict.push_back({"missing file", removeFile(), kIo, {D}});
+  dict.push_back({"missing ';'", dictLine("mach", false, "mach 0.1"), kInput, {D + ":"}});
+  dict.push_back({"stray '}'", replaceFirst("length ", "} length "), kInput, {D + ":", "'}'"}});
+  dict.push_back({"unterminated string",
+                  dictLine("solver", false, "solver \"sonic;"),
+                  kInput,
+                  {D + ":", "unterminated string"}});
+  dict.push_back({"unterminated comment",
+                  replaceFirst("length ", "/* length "),
+                  kInput,
+                  {D + ":", "unterminated /* comment"}});
+  dict.push_back({"binary garbage", contents(std::string("\x00\xff\x01{{(;\x7f", 8)), kInput, {D}});
+  dict.push_back({"a directory",
+                  [](const std::string&) { return std::optional<std::string>("<dir>"); },
+                  kIo,
+                  {D}});
+  for (const auto& v : dict) {
+    // A case without wctgvDict is one OpenFOAM made: errors then asks for the scene flags.
+    if (v.name == "missing file")
+      rows.push_back({"errors: wctgvDict missing file",
+                      "ascii",
+                      D,
+                      v.mutate,
+                      {"errors", "{CASE}"},
+                      kUsage,
+                      {"{CASE}: no system/wctgvDict", "--mach"}});
+    else
+      rows.push_back({"errors: wctgvDict " + v.name,
+                      "ascii",
+                      D,
+                      v.mutate,
+                      {"errors", "{CASE}"},
+                      v.code,
+                      v.needles});
+    rows.push_back(
+        {"sph: wctgvDict " + v.name, "ascii", D, v.mutate, {"sph", "{CASE}"}, v.code, v.needles});
+  }
+
+  // 0/U and 0/p, ascii and binary, through errors.
+  for (const std::string fmt : {"ascii", "binary"}) {
+    for (const std::string f : {"0/U", "0/p"}) {
+      auto row = [&](const std::string& name, Mutation m, int code, std::vector<std::string> n) {
+        n.insert(n.begin(), f);
+        rows.push_back({"errors: " + fmt + " " + f + " " + name,
+                        fmt,
+                        f,
+                        std::move(m),
+                        {"errors", "{CASE}"},
+                        code,
+                        n});
+      };
+      for (double frac : {0.0, 0.2, 0.5, 0.8, 0.97, 0.995})
+        row("truncated at " + std::to_string(frac), truncateAt(frac), kInput, {});
+      row("missing", removeFile(), kIo, {});
+      row("format bogus", replaceFirst("format      " + fmt, "format      bogus"), kInput,
+          {"entry 'format'"});
+      row("arch big-endian", setArch("MSB;label=32;scalar=64"), kInput, {"entry 'arch'", "LSB"});
+      row("arch label=16", setArch("LSB;label=16;scalar=64"), kInput, {"entry 'arch'"});
+      row("wrong class",
+          replaceFirst(f == "0/U" ? "volVectorField" : "volScalarField",
+                       f == "0/U" ? "volScalarField" : "volVectorField"),
+          kInput, {});
+      row("class surfaceScalarField",
+          replaceFirst(f == "0/U" ? "volVectorField" : "volScalarField", "surfaceScalarField"),
+          kInput, {"surfaceScalarField"});
+      row("no internalField", replaceFirst("internalField", "internalFieldX"), kInput,
+          {"internalField"});
+      row("internalField bogus", replaceFirst("nonuniform", "sometimes"), kInput,
+          {"internalField", "'sometimes'"});
+      row("list type", replaceFirst(f == "0/U" ? "List<vector>" : "List<scalar>", "List<tensor>"),
+          kInput, {"List<tensor>"});
+      row("list one short", replaceFirst("\n36\n", "\n35\n"), kInput, {});
+      row("list one long", replaceFirst("\n36\n", "\n37\n"), kInput, {});
+      row("list size huge", replaceFirst("\n36\n", "\n2000000000\n"), kInput, {});
+      row("list size negative", replaceFirst("\n36\n", "\n-36\n"), kInput, {});
+      row("binary flag on the other format",
+          replaceFirst("format      " + fmt,
+                       std::string("format      ") + (fmt == "ascii" ? "binary" : "ascii")),
+          kInput, {});
+      row("empty header", contents("FoamFile {}\n"), kInput, {"missing entry 'format'"});
+      if (fmt == "ascii") {
+        const std::string first =
+            f == "0/U" ? "(0.3947024980575505 " : "\n(\n0.20699943692579792\n";
+        row("nan value", replaceFirst(first, f == "0/U" ? "(nan " : "\n(\nnan\n"), 5,
+            {"NaN in cell 0"});
+        row("word value", replaceFirst(first, f == "0/U" ? "(abc " : "\n(\nabc\n"), kInput,
+            {"expected a number"});
+        if (f == "0/U")
+          row("vector of 2",
+              replaceFirst("(0.3947024980575505 -0.3942524980575505 0)",
+                           "(0.3947024980575505 -0.3942524980575505)"),
+              kInput, {"')'"});
+      }
+    }
+  }
+
+  // constant/polyMesh, ascii and binary, through errors.
+  for (const std::string fmt : {"ascii", "binary"}) {
+    for (const std::string name : {"points", "faces", "owner", "neighbour", "boundary"}) {
+      const std::string f = "constant/polyMesh/" + name;
+      auto row = [&](const std::string& what, Mutation m, int code, std::vector<std::string> n) {
+        n.insert(n.begin(), f);
+        rows.push_back({"errors: " + fmt + " " + f + " " + what,
+                        fmt,
+                        f,
+                        std::move(m),
+                        {"errors", "{CASE}"},
+                        code,
+                        n});
+      };
+      for (double frac : {0.0, 0.3, 0.6, 0.9, 0.99})
+        row("truncated at " + std::to_string(frac), truncateAt(frac), kInput, {});
+      if (name == "owner")  // owner is how a case reader finds the mesh at all
+        rows.push_back({"errors: " + fmt + " " + f + " missing",
+                        fmt,
+                        f,
+                        removeFile(),
+                        {"errors", "{CASE}"},
+                        kIo,
+                        {"constant/polyMesh: no mesh"}});
+      else
+        row("missing", removeFile(), kIo, {});
+      row("not FoamFile", contents("hello\n"), kInput, {"expected a FoamFile header"});
+      // OpenFOAM writes boundary in ascii whatever the format.
+      row("format bogus",
+          replaceFirst("format      " + (name == "boundary" ? std::string("ascii") : fmt),
+                       "format      bogus"),
+          kInput, {"entry 'format'"});
+      if (name != "boundary" && !(name == "faces" && fmt == "binary")) {
+        const std::string count = name == "points"  ? "\n98\n"
+                                  : name == "faces" ? "\n156\n"
+                                  : name == "owner" ? "\n156\n"
+                                                    : "\n60\n";
+        const std::string n = count.substr(1, count.size() - 2);
+        row("size one short", replaceFirst(count, "\n" + std::to_string(std::stol(n) - 1) + "\n"),
+            kInput, {});
+        row("size one long", replaceFirst(count, "\n" + std::to_string(std::stol(n) + 1) + "\n"),
+            kInput, {});
+        row("size huge", replaceFirst(count, "\n2147483647\n"), kInput, {});
+        row("size word", replaceFirst(count, "\nmany\n"), kInput, {"'many'"});
+      }
+    }
+    if (fmt == "ascii") {
+      auto row = [&](const std::string& name, const std::string& what, Mutation m,
+                     std::vector<std::string> n) {
+        const std::string f = "constant/polyMesh/" + name;
+        n.insert(n.begin(), f);
+        rows.push_back({"errors: ascii " + f + " " + what,
+                        "ascii",
+                        f,
+                        std::move(m),
+                        {"errors", "{CASE}"},
+                        kInput,
+                        n});
+      };
+      row("points", "nan coordinate", replaceFirst("\n(0 0 0)", "\n(nan 0 0)"), {});
+      row("points", "word coordinate", replaceFirst("\n(0 0 0)", "\n(x 0 0)"),
+          {"expected a number"});
+      row("points", "not 2D", replaceFirst("\n(0 0 0)", "\n(0 0 0.05)"), {"not 2D"});
+      row("faces", "point label out of range", replaceFirst("4(1 8 57 50)", "4(1 8 57 5000)"),
+          {"5000"});
+      row("faces", "negative label", replaceFirst("4(1 8 57 50)", "4(1 8 57 -1)"), {});
+      row("faces", "two-vertex face", replaceFirst("4(1 8 57 50)", "2(1 8)"), {"vertices"});
+      row("owner", "cell label out of range", replaceFirst("\n(\n0\n", "\n(\n5000\n"), {});
+      row("owner", "negative label", replaceFirst("\n(\n0\n", "\n(\n-1\n"), {"out of range"});
+      row("owner", "fractional label", replaceFirst("\n(\n0\n", "\n(\n0.5\n"), {"whole number"});
+      row("neighbour", "cell label out of range", replaceFirst("\n(\n1\n", "\n(\n999\n"), {});
+      row("boundary", "patch type wall",
+          replaceFirst("type            cyclic;", "type            wall;"), {"wall"});
+      row("boundary", "nFaces wrong", replaceFirst("nFaces          6;", "nFaces          7;"), {});
+      row("boundary", "startFace missing", replaceFirst("startFace       60;", ""),
+          {"missing entry 'startFace'"});
+      row("boundary", "startFace negative", replaceFirst("startFace       60;", "startFace -60;"),
+          {"entry 'startFace'"});
+      row("boundary", "neighbourPatch bogus",
+          replaceFirst("neighbourPatch  right;", "neighbourPatch  nowhere;"), {"nowhere"});
+      row("boundary", "patch count short", replaceFirst("\n5\n(", "\n4\n("), {});
+      row("boundary", "no empty patch",
+          replaceFirst("type            empty;", "type            cyclic;"), {});
+    }
+  }
+
+  // Flags of `wctgv init`: CASE is {DIR}/new, which must not appear (nor any hidden staging).
+  auto init = [&](const std::string& name, std::vector<std::string> flags, int code,
+                  std::vector<std::string> n) {
+    std::vector<std::string> args{"init", "{DIR}/new"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    rows.push_back({"init: " + name, "", "", nullptr, args, code, n});
+  };
+  for (const std::string flag : {"--cells", "--mach", "--length", "--velocity", "--density",
+                                 "--p-ref", "--end-time", "--write-interval", "--courant"})
+    init(flag + " word", {flag, "abc"}, kCliConversion, {flag});
+  init("--cells 3", {"--cells", "3"}, kUsage, {"cells: expected N in [4, 65536], got 3"});
+  init("--cells 70000", {"--cells", "70000"}, kUsage, {"got 70000"});
+  init("--cells -5", {"--cells", "-5"}, kUsage, {"got -5"});
+  init("--cells 1.5", {"--cells", "1.5"}, kCliConversion, {"--cells"});
+  init("--cells 1e99", {"--cells", "99999999999999999999"}, kCliConversion, {"--cells"});
+  for (const std::string v : {"0", "1", "-0.1", "nan", "inf"})
+    init("--mach " + v, {"--mach", v}, kUsage, {"mach: expected a value in (0, 1)"});
+  for (const std::string v : {"0", "-5", "abc", "nan", ""})
+    init("--reynolds '" + v + "'", {"--reynolds", v}, kUsage, {"--reynolds: expected"});
+  for (const std::string flag : {"--length", "--velocity", "--density"})
+    for (const std::string v : {"0", "-1", "nan", "inf"})
+      init(flag + " " + v, {flag, v}, kUsage, {flag.substr(2) + ": expected a finite value > 0"});
+  for (const std::string v : {"nan", "inf"})
+    init("--p-ref " + v, {"--p-ref", v}, kUsage, {"p-ref: expected a finite value"});
+  for (const std::string v : {"0", "-1", "nan", "inf"})
+    init("--end-time " + v, {"--end-time", v}, kUsage, {"end-time: expected"});
+  for (const std::string v : {"0", "2", "nan", "-0.1"})
+    init("--write-interval " + v, {"--write-interval", v}, kUsage, {"write-interval: expected"});
+  for (const std::string v : {"0", "11", "nan", "-1"})
+    init("--courant " + v, {"--courant", v}, kUsage, {"courant: expected"});
+  init("--init foo", {"--init", "foo"}, kUsage, {"--init", "'foo'"});
+  init("--solver foo", {"--solver", "foo"}, kUsage, {"--solver", "'foo'"});
+  init("--cell-value foo", {"--cell-value", "foo"}, kUsage, {"--cell-value", "'foo'"});
+  init("--format foo", {"--format", "foo"}, kUsage, {"--format", "'foo'"});
+  init("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
+  init("flag without value", {"--cells"}, kCliArgumentMismatch, {"--cells"});
+  init("two cases", {"{DIR}/other"}, kCliExtras, {"other"});
+  rows.push_back({"init: no CASE", "", "", nullptr, {"init"}, kCliRequired, {"CASE"}});
+  rows.push_back({"init: CASE is a file",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"init", "{CASE}/system/wctgvDict"},
+                  kIo,
+                  {"wctgvDict", "not a directory"}});
+  rows.push_back({"init: CASE exists, no --force",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"init", "{CASE}"},
+                  kIo,
+                  {"{CASE}", "--force"}});
+  rows.push_back({"init: CASE under a file",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"init", "{CASE}/system/wctgvDict/new"},
+                  kIo,
+                  {"wctgvDict"}});
+
+  // Flags of `wctgv errors`.
+  auto errors = [&](const std::string& name, std::vector<std::string> flags, int code,
+                    std::vector<std::string> n) {
+    std::vector<std::string> args{"errors", "{CASE}"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    rows.push_back({"errors: " + name, "ascii", "", nullptr, args, code, n});
+  };
+  errors("--time word", {"--time", "soon"}, kUsage, {"--time", "'soon'"});
+  errors("--time absent", {"--time", "0.5"}, kUsage, {"--time", "0.5"});
+  errors("--time reversed range", {"--time", "0.5:0.1"}, kUsage, {"--time"});
+  errors("--time nan", {"--time", "nan"}, kUsage, {"--time"});
+  errors("--time empty list", {"--time", ","}, kUsage, {"--time"});
+  // Two cases (the same one twice), so that the flag's own syntax is what is wrong.
+  errors("--require-order no '='", {"{CASE}", "--require-order", "U_L2"}, kUsage,
+         {"--require-order: expected NORM=MIN", "'U_L2'"});
+  errors("--require-order unknown norm", {"{CASE}", "--require-order", "X_L2=1"}, kUsage,
+         {"'X_L2=1'"});
+  errors("--require-order word", {"{CASE}", "--require-order", "U_L2=abc"}, kUsage, {"'U_L2=abc'"});
+  errors("--require-order nan", {"{CASE}", "--require-order", "U_L2=nan"}, kUsage, {"'U_L2=nan'"});
+  errors("--require-order one case", {"--require-order", "U_L2=1.8"}, kUsage, {"--require-order"});
+  errors("scene flag with wctgvDict", {"--mach", "0.1"}, kUsage, {"wctgvDict", "--mach"});
+  errors("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
+  errors("second case missing", {"{DIR}/nowhere"}, kIo, {"nowhere: no such case directory"});
+  rows.push_back({"errors: missing case",
+                  "",
+                  "",
+                  nullptr,
+                  {"errors", "{DIR}/nowhere"},
+                  kIo,
+                  {"nowhere: no such case directory"}});
+  rows.push_back({"errors: no CASE", "", "", nullptr, {"errors"}, kCliRequired, {"CASE"}});
+  rows.push_back({"errors: CASE is a file",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"errors", "{CASE}/system/wctgvDict"},
+                  kIo,
+                  {"wctgvDict"}});
+  rows.push_back({"errors: no wctgvDict, no --mach",
+                  "ascii",
+                  "system/wctgvDict",
+                  removeFile(),
+                  {"errors", "{CASE}"},
+                  kUsage,
+                  {"no system/wctgvDict", "--mach"}});
+  rows.push_back({"errors: no wctgvDict, --mach nan",
+                  "ascii",
+                  "system/wctgvDict",
+                  removeFile(),
+                  {"errors", "{CASE}", "--mach", "nan", "--reynolds", "100"},
+                  kUsage,
+                  {"--mach"}});
+  rows.push_back({"errors: no wctgvDict, --viscous Q",
+                  "ascii",
+                  "system/wctgvDict",
+                  removeFile(),
+                  {"errors", "{CASE}", "--mach", "0.1", "--reynolds", "100", "--viscous", "Q"},
+                  kUsage,
+                  {"--viscous", "'Q'"}});
+  rows.push_back({"errors: no time directory",
+                  "ascii",
+                  "0/U",
+                  [](const std::string&) { return std::optional<std::string>("<no 0>"); },
+                  {"errors", "{CASE}"},
+                  kUsage,
+                  {"--time: 'all' matches no time directory"}});
+
+  // Flags of `wctgv sph`.
+  auto sph = [&](const std::string& name, std::vector<std::string> flags, int code,
+                 std::vector<std::string> n) {
+    std::vector<std::string> args{"sph", "{CASE}"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    rows.push_back({"sph: " + name, "ascii", "", nullptr, args, code, n});
+  };
+  sph("--threads -1", {"--threads", "-1"}, kCliValidation, {"--threads", "-1"});
+  sph("--threads 5000", {"--threads", "5000"}, kCliValidation, {"--threads", "5000"});
+  sph("--threads word", {"--threads", "x"}, kCliValidation,
+      {"--threads", "Value x not in range 0 to 4096"});
+  sph("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
+  rows.push_back({"sph: missing case",
+                  "",
+                  "",
+                  nullptr,
+                  {"sph", "{DIR}/nowhere"},
+                  kIo,
+                  {"nowhere/system/wctgvDict"}});
+  rows.push_back({"sph: no CASE", "", "", nullptr, {"sph"}, kCliRequired, {"CASE"}});
+  return rows;
+}
+
+class BadInputMatrix : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = std::make_unique<TempDir>();
+    for (const std::string fmt : {"ascii", "binary"}) {
+      const auto r = runProcess({WCTGV_EXECUTABLE, "init", *root_ / fmt, "--cells", "6", "--format",
+                                 fmt, "--end-time", "0.2", "--write-interval", "0.1"},
+                                root_->path());
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+  }
+  static void TearDownTestSuite() { root_.reset(); }
+  static std::unique_ptr<TempDir> root_;
+};
+std::unique_ptr<TempDir> BadInputMatrix::root_;
+
+TEST_F(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
+  const std::string pristineDict = slurp(*root_ / "ascii/system/wctgvDict");
+  const std::vector<Row> rows = table(pristineDict);
+  int index = 0;
+  for (const Row& row : rows) {
+    SCOPED_TRACE(row.name);
+    // Each row in its own directory: DIR holds CASE (a copy of the fixture) and nothing else.
+    const std::string dir = *root_ / ("row" + std::to_string(index++));
+    const std::string casePath = dir + "/case";
+    fs::create_directories(dir);
+    if (!row.fixture.empty()) fs::copy(*root_ / row.fixture, casePath, fs::copy_options::recursive);
+    if (!row.file.empty()) {
+      const fs::path file = fs::path(casePath) / row.file;
+      const std::optional<std::string> text = row.mutate(slurp(file));
+      ASSERT_TRUE(!text || text->rfind("<mutation found nothing>", 0) != 0) << "bad row";
+      if (!text) {
+        fs::remove(file);
+      } else if (*text == "<dir>") {
+        fs::remove(file);
+        fs::create_directory(file);
+      } else if (*text == "<no 0>") {
+        fs::remove_all(file.parent_path());
+      } else {
+        std::ofstream(file, std::ios::binary | std::ios::trunc) << *text;
+      }
+    }
+    const auto before = snapshot(dir);
+    std::vector<std::string> args{WCTGV_EXECUTABLE};
+    for (const auto& a : row.args)
+      args.push_back(replaceAll(replaceAll(a, "{CASE}", casePath), "{DIR}", dir));
+    const auto r = runProcess(args, root_->path());
+
+    EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal << "; stderr: " << r.err;
+    EXPECT_EQ(r.exitCode, row.exitCode) << "stderr: " << r.err;
+    EXPECT_EQ(r.err.rfind("wctgv: error: ", 0), 0u) << "stderr: " << r.err;
+    EXPECT_TRUE(!r.err.empty() && r.err.find('\n') == r.err.size() - 1)
+        << "expected one line on stderr, got: " << r.err;
+    for (const auto& n : row.needles) {
+      const std::string needle = replaceAll(n, "{CASE}", casePath);
+      EXPECT_NE(r.err.find(needle), std::string::npos)
+          << "stderr: " << r.err << "expected it to contain: " << needle;
+    }
+    EXPECT_TRUE(snapshot(dir) == before) << "the failed run changed or added files under " << dir;
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+  }
+  std::cout << "bad-input matrix: " << rows.size() << " cases\n";
+}
+
+}  // namespace
