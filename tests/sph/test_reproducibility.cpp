@@ -1,0 +1,85 @@
+// Reproducibility of the SPH solver: the same run twice gives the same bits, and the thread count
+// changes nothing beyond round-off. Every sum in the solver is per particle over its neighbours in
+// the cell list's order, which is built serially, and the only reduction (the health check's
+// count of bad particles) is over integers, so no floating-point sum depends on the schedule.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "sph/solver.hpp"
+
+namespace wctgv::sph {
+namespace {
+
+// Every term the solver has: viscous, Antuono's diffusion (the gradient pass), renormalised
+// continuity and shifting (a second neighbour pass).
+Scene reproScene() {
+  Scene s;
+  s.cells = 24;
+  s.scales.mach = 0.1;
+  s.scales.reynolds = 100;
+  s.endTime = 0.05;
+  s.writeInterval = 0.05;
+  s.sph.diffusion = DensityDiffusion::Antuono;
+  s.sph.shifting = true;
+  return s;
+}
+
+Particles run(int threads) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  Solver solver(reproScene());
+  solver.advance(0.05, nullptr);
+  omp_set_num_threads(before);
+  EXPECT_GT(solver.steps(), 10);
+  return solver.particles();
+}
+
+bool bitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Largest |a - b| / max(|b|, scale) over the state; scale keeps near-zero velocities from
+// turning round-off into a large relative number.
+double maxRelativeDifference(const Particles& a, const Particles& b) {
+  double worst = 0;
+  auto compare = [&worst](const std::vector<double>& x, const std::vector<double>& y,
+                          double scale) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      worst = std::max(worst, std::abs(x[i] - y[i]) / std::max(std::abs(y[i]), scale));
+  };
+  compare(a.x, b.x, 1.0);
+  compare(a.y, b.y, 1.0);
+  compare(a.u, b.u, 1.0);
+  compare(a.v, b.v, 1.0);
+  compare(a.rho, b.rho, 1.0);
+  return worst;
+}
+
+TEST(Reproducibility, SameRunSameThreadsIsBitIdentical) {
+  const Particles a = run(2), b = run(2);
+  ASSERT_EQ(a.size(), 576u);
+  EXPECT_TRUE(bitIdentical(a.x, b.x));
+  EXPECT_TRUE(bitIdentical(a.y, b.y));
+  EXPECT_TRUE(bitIdentical(a.u, b.u));
+  EXPECT_TRUE(bitIdentical(a.v, b.v));
+  EXPECT_TRUE(bitIdentical(a.rho, b.rho));
+}
+
+TEST(Reproducibility, OneAndTwoThreadsAgreeToRoundOff) {
+  const Particles one = run(1), two = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  const double d = maxRelativeDifference(one, two);
+  std::cout << "sph 1 vs 2 threads, 24^2 to t = 0.05: max relative difference " << d << "\n";
+  // Measured: exactly 0 (bit-identical; GCC 12, Release and ASan builds): a thread only decides
+  // which particles it computes, never the order of a sum. The bound is a margin for a future
+  // reduction over particles (a parallel sum would differ by ~1e-16 relative per term), and is
+  // still ten orders of magnitude below the solver's own errors (1e-4 and up).
+  EXPECT_LE(d, 1e-14);
+}
+
+}  // namespace
+}  // namespace wctgv::sph
