@@ -8,6 +8,7 @@ add_executable(wctgv_tests
   cli/test_errors_command.cpp
   cli/test_bad_input_matrix.cpp
   cli/test_init_command.cpp
+  cli/test_interrupt.cpp
   cli/test_solution_command.cpp
   foam/test_case_reader.cpp
   foam/test_case_writer.cpp

@@ -1,0 +1,163 @@
+// Interrupt safety through the real executable: SIGINT/SIGTERM during `wctgv init` and
+// `wctgv sph`, and SIGKILL during init. The signal is sent once the run has visibly started
+// (its staging directory or first time directory exists), never after a fixed delay.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "core/fs.hpp"
+#include "foam/scene_dict.hpp"
+#include "sph/output.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace wctgv {
+namespace {
+
+using testing::Child;
+using testing::runProcess;
+using testing::TempDir;
+
+std::vector<std::string> hiddenIn(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string()[0] == '.') names.push_back(e.path().filename().string());
+  return names;
+}
+
+// Polls until `ready` holds or the child has ended; false when it ended first.
+template <class Ready>
+bool waitFor(Child& child, Ready ready) {
+  while (child.running()) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return ready();
+}
+
+bool stagingExists(const std::string& dir, const std::string& name) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename().string().rfind("." + name + ".wctgv-", 0) == 0) return true;
+  return false;
+}
+
+class Interrupt : public ::testing::TestWithParam<int> {};
+
+TEST_P(Interrupt, InitStopsCleanlyAndARerunSucceeds) {
+  const int signo = GetParam();
+  TempDir tmp, logs;
+  const std::string dir = tmp / "runs";
+  fs::create_directories(dir);
+  {
+    // 512^2 takes long enough to be caught while writing the mesh, and under a sanitizer too.
+    Child child({WCTGV_EXECUTABLE, "init", dir + "/big", "--cells", "512"}, logs.path());
+    ASSERT_TRUE(waitFor(child, [&] { return stagingExists(dir, "big"); }))
+        << "init ended before its staging directory was seen";
+    child.signal(signo);
+    const auto r = child.wait();
+    EXPECT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_EQ(r.err, "wctgv: error: " + dir + "/big: interrupted by " +
+                         (signo == SIGINT ? "SIGINT" : "SIGTERM") + "\n");
+  }
+  EXPECT_FALSE(fs::exists(dir + "/big"));
+  EXPECT_TRUE(hiddenIn(dir).empty()) << "left behind: " << hiddenIn(dir)[0];
+
+  const auto again =
+      runProcess({WCTGV_EXECUTABLE, "init", dir + "/big", "--cells", "8"}, logs.path());
+  EXPECT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_EQ(foam::readScene(dir + "/big").cells, 8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& param) {
+                           return param.param == SIGINT ? "SIGINT" : "SIGTERM";
+                         });
+
+// SIGKILL cannot be caught: the staging directory stays, and the next init of the same case
+// sweeps it away (its process is gone) instead of tripping over it.
+TEST(InterruptKill, AStaleStagingDirectoryIsSweptByTheNextInit) {
+  TempDir tmp, logs;
+  const std::string dir = tmp / "runs";
+  fs::create_directories(dir);
+  {
+    Child child({WCTGV_EXECUTABLE, "init", dir + "/big", "--cells", "512"}, logs.path());
+    ASSERT_TRUE(waitFor(child, [&] { return stagingExists(dir, "big"); }));
+    child.signal(SIGKILL);
+    const auto r = child.wait();
+    EXPECT_EQ(r.signal, SIGKILL);
+  }
+  ASSERT_EQ(hiddenIn(dir).size(), 1u) << "expected the killed run's staging directory";
+  EXPECT_FALSE(fs::exists(dir + "/big"));
+  const auto again =
+      runProcess({WCTGV_EXECUTABLE, "init", dir + "/big", "--cells", "8"}, logs.path());
+  EXPECT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_TRUE(hiddenIn(dir).empty()) << "not swept: " << hiddenIn(dir)[0];
+  EXPECT_EQ(foam::readScene(dir + "/big").cells, 8);
+}
+
+std::vector<std::string> timeDirs(const std::string& sphDir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(sphDir))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end(),
+            [](const std::string& a, const std::string& b) { return std::stod(a) < std::stod(b); });
+  return names;
+}
+
+long csvRows(const std::string& file) {
+  std::ifstream in(file);
+  long lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  return lines - 1;  // the header
+}
+
+TEST(InterruptSph, StopsAfterAStepWithEveryWrittenTimeCompleteAndMeasured) {
+  TempDir tmp, logs;
+  const std::string c = tmp / "case";
+  auto init = runProcess(
+      {WCTGV_EXECUTABLE, "init", c, "--cells", "32", "--end-time", "5", "--write-interval", "0.01"},
+      logs.path());
+  ASSERT_EQ(init.exitCode, 0) << init.err;
+  {
+    Child child({WCTGV_EXECUTABLE, "sph", c, "--threads", "1"}, logs.path());
+    ASSERT_TRUE(waitFor(child, [&] { return fs::exists(c + "/sph/0.01"); }));
+    child.signal(SIGINT);
+    const auto r = child.wait();
+    EXPECT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_EQ(r.err.rfind("wctgv: error: " + c + ": sph: interrupted by SIGINT at t = ", 0), 0u)
+        << r.err;
+    EXPECT_NE(r.err.find("complete times kept in " + c + "/sph/"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+  // Every time directory is whole and readable, none is hidden or partial, and each is a row.
+  const Scene scene = foam::readScene(c);
+  EXPECT_TRUE(hiddenIn(c + "/sph").empty()) << hiddenIn(c + "/sph")[0];
+  const auto times = timeDirs(c + "/sph");
+  ASSERT_GE(times.size(), 2u);
+  for (const auto& t : times) {
+    SCOPED_TRACE(t);
+    double time = -1;
+    const auto p = sph::readParticles(c + "/sph/" + t + "/particles", scene.scales, time);
+    EXPECT_EQ(p.size(), 1024u);
+    EXPECT_NEAR(time, std::stod(t), 1e-12);
+    EXPECT_TRUE(fs::is_regular_file(c + "/sph/" + t + "/particles.vtp"));
+  }
+  EXPECT_EQ(csvRows(c + "/postProcessing/wctgv-sph/errors.csv"), static_cast<long>(times.size()));
+
+  // A rerun (shortened, so the test stays short) starts clean: the earlier run's later times go.
+  const std::string dictPath = foam::sceneDictPath(c);
+  writeFileAtomic(dictPath, std::regex_replace(readFile(dictPath), std::regex("\nendTime +5;"),
+                                               "\nendTime 0.02;"));
+  const auto rerun = runProcess({WCTGV_EXECUTABLE, "sph", c, "--threads", "1"}, logs.path());
+  EXPECT_EQ(rerun.exitCode, 0) << rerun.err;
+  EXPECT_EQ(timeDirs(c + "/sph"), (std::vector<std::string>{"0", "0.01", "0.02"}));
+  EXPECT_EQ(csvRows(c + "/postProcessing/wctgv-sph/errors.csv"), 3);
+}
+
+}  // namespace
+}  // namespace wctgv
