@@ -110,7 +110,10 @@ bool Tokenizer::next(Token& token) {
   return true;
 }
 
-Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line) {
+Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line, int nesting) {
+  if (nesting > kMaxDepth)
+    throw InputError(tokens.file(), line,
+                     "dictionaries nested more than " + std::to_string(kMaxDepth) + " deep");
   Dictionary d;
   d.file_ = tokens.file();
   d.line_ = line;
@@ -130,7 +133,7 @@ Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line) {
     if (!tokens.next(v))
       throw InputError(d.file_, e.line, "entry '" + e.key + "': expected a value, got end of file");
     if (v.kind == Token::Kind::Punct && v.text == "{") {
-      e.dict = std::make_shared<Dictionary>(parseEntries(tokens, false, v.line));
+      e.dict = std::make_shared<Dictionary>(parseEntries(tokens, false, v.line, nesting + 1));
     } else {
       int depth = 0;
       for (;;) {

@@ -55,7 +55,10 @@ class Dictionary {
   // Reads the file (IoError when absent) and parses it.
   static Dictionary read(const std::string& path);
   // Parses entries until the closing '}' (or the end when `top`), leaving the tokenizer after it.
-  static Dictionary parseEntries(Tokenizer& tokens, bool top, long line);
+  // `nesting` counts the enclosing dictionaries: InputError beyond kMaxDepth, where the recursion
+  // would otherwise exhaust the stack on a file of nothing but "a{a{a{...".
+  static Dictionary parseEntries(Tokenizer& tokens, bool top, long line, int nesting = 0);
+  static constexpr int kMaxDepth = 64;
 
   const std::string& file() const { return file_; }
   long line() const { return line_; }

@@ -232,6 +232,12 @@ std::vector<Row> table(const std::string& dictText) {
   for (double f : {0.0, 0.3, 0.6, 0.9, 0.99})
     dict.push_back({"truncated at " + std::to_string(f), truncateAt(f), kInput, {D}});
   dict.push_back({"missing file", removeFile(), kIo, {D}});
+  std::string deep;
+  for (int i = 0; i < 500000; ++i) deep += "a{";
+  dict.push_back({"nested 500000 deep",
+                  contents(deep),
+                  kInput,
+                  {D + ":1: dictionaries nested more than 64 deep"}});
   dict.push_back({"missing ';'", dictLine("mach", false, "mach 0.1"), kInput, {D + ":"}});
   dict.push_back({"stray '}'", replaceFirst("length ", "} length "), kInput, {D + ":", "'}'"}});
   dict.push_back({"unterminated string",
@@ -563,7 +569,16 @@ std::vector<Row> table(const std::string& dictText) {
   return rows;
 }
 
-class BadInputMatrix : public ::testing::Test {
+// The table in five shards, so that ctest runs them side by side.
+std::string shardOf(const Row& row) {
+  if (row.name.find("wctgvDict") != std::string::npos && row.file == "system/wctgvDict")
+    return row.args[0] == "sph" ? "wctgvDict_sph" : "wctgvDict_errors";
+  if (row.file.rfind("0/", 0) == 0) return "fields";
+  if (row.file.rfind("constant/polyMesh", 0) == 0) return "polyMesh";
+  return "flags";
+}
+
+class BadInputMatrix : public ::testing::TestWithParam<std::string> {
  protected:
   static void SetUpTestSuite() {
     root_ = std::make_unique<TempDir>();
@@ -579,11 +594,13 @@ class BadInputMatrix : public ::testing::Test {
 };
 std::unique_ptr<TempDir> BadInputMatrix::root_;
 
-TEST_F(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
+TEST_P(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
   const std::string pristineDict = slurp(*root_ / "ascii/system/wctgvDict");
   const std::vector<Row> rows = table(pristineDict);
-  int index = 0;
+  int index = 0, inShard = 0;
   for (const Row& row : rows) {
+    if (shardOf(row) != GetParam()) continue;
+    ++inShard;
     SCOPED_TRACE(row.name);
     // Each row in its own directory: DIR holds CASE (a copy of the fixture) and nothing else.
     const std::string dir = *root_ / ("row" + std::to_string(index++));
@@ -625,7 +642,13 @@ TEST_F(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
     std::error_code ignored;
     fs::remove_all(dir, ignored);
   }
-  std::cout << "bad-input matrix: " << rows.size() << " cases\n";
+  std::cout << "bad-input matrix: " << rows.size() << " cases (" << inShard << " in the "
+            << GetParam() << " shard)\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, BadInputMatrix,
+                         ::testing::Values("wctgvDict_errors", "wctgvDict_sph", "fields",
+                                           "polyMesh", "flags"),
+                         [](const auto& shard) { return shard.param; });
 
 }  // namespace

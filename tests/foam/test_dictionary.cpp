@@ -64,3 +64,21 @@ TEST(Dictionary, ErrorsNameFileLineAndEntry) {
 
 }  // namespace
 }  // namespace wctgv::foam
+
+namespace wctgv::foam {
+namespace {
+
+// Half a million nested braces overflowed the stack (a segfault) before the depth limit.
+TEST(Dictionary, DeepNestingIsAnErrorNotAStackOverflow) {
+  std::string deep;
+  for (int i = 0; i < 500000; ++i) deep += "a{";
+  wctgv::testing::expectError<InputError>([&] { Dictionary::parse(deep, "deep"); },
+                                          "deep:1: dictionaries nested more than 64 deep");
+  std::string ok;
+  for (int i = 0; i < Dictionary::kMaxDepth; ++i) ok += "a{";
+  for (int i = 0; i < Dictionary::kMaxDepth; ++i) ok += "}";
+  EXPECT_EQ(Dictionary::parse(ok, "ok").entries().size(), 1u);
+}
+
+}  // namespace
+}  // namespace wctgv::foam
