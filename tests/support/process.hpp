@@ -50,14 +50,20 @@ class Child {
   Child& operator=(const Child&) = delete;
   pid_t pid() const { return pid_; }
   bool running() {
-    if (waited_) return false;
+    if (waited_ || pid_ <= 0) return false;
     int status = 0;
     const pid_t r = ::waitpid(pid_, &status, WNOHANG);
     if (r == pid_) finish(status);
     return r == 0;
   }
-  void signal(int signo) { ::kill(pid_, signo); }
+  void signal(int signo) {
+    if (pid_ > 0) ::kill(pid_, signo);
+  }
   Outcome wait() {
+    if (pid_ <= 0) {
+      outcome_.err = "could not start the process";
+      return outcome_;
+    }
     if (!waited_) {
       int status = 0;
       ::waitpid(pid_, &status, 0);
