@@ -569,6 +569,15 @@ std::vector<Row> table(const std::string& dictText) {
   return rows;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer a process costs some 0.3 s (most of it the leak check at exit): the
+// sanitizer suite runs every 6th row of each shard, the normal suite every row. The parsers
+// themselves get their sanitizer coverage from the fuzzers.
+constexpr int kStride = 6;
+#else
+constexpr int kStride = 1;
+#endif
+
 // The table in five shards, so that ctest runs them side by side.
 std::string shardOf(const Row& row) {
   if (row.name.find("wctgvDict") != std::string::npos && row.file == "system/wctgvDict")
@@ -597,10 +606,11 @@ std::unique_ptr<TempDir> BadInputMatrix::root_;
 TEST_P(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
   const std::string pristineDict = slurp(*root_ / "ascii/system/wctgvDict");
   const std::vector<Row> rows = table(pristineDict);
-  int index = 0, inShard = 0;
+  int index = 0, inShard = 0, run = 0;
   for (const Row& row : rows) {
     if (shardOf(row) != GetParam()) continue;
-    ++inShard;
+    if (inShard++ % kStride != 0) continue;
+    ++run;
     SCOPED_TRACE(row.name);
     // Each row in its own directory: DIR holds CASE (a copy of the fixture) and nothing else.
     const std::string dir = *root_ / ("row" + std::to_string(index++));
@@ -643,7 +653,7 @@ TEST_P(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
     fs::remove_all(dir, ignored);
   }
   std::cout << "bad-input matrix: " << rows.size() << " cases (" << inShard << " in the "
-            << GetParam() << " shard)\n";
+            << GetParam() << " shard, " << run << " run)\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shards, BadInputMatrix,
