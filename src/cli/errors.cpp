@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -55,6 +56,25 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::P
   return s;
 }
 
+// "--require-order NORM=MIN": the index of NORM among the table's norms and MIN.
+std::pair<int, double> requiredOrder(const std::string& req) {
+  static const char* names[] = {"U_L2",   "U_Linf",   "p_L2",      "pMeanFree_L2",
+                                "rho_L2", "omega_L2", "ke_relerr", "pCentre_relerr"};
+  const auto eq = req.find('=');
+  const std::string norm = req.substr(0, eq);
+  int k = 0;
+  while (k < 8 && norm != names[k]) ++k;
+  char* end = nullptr;
+  const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
+  if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0' ||
+      !std::isfinite(min))
+    throw UsageError(
+        "--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
+        "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" +
+        req + "'");
+  return {k, min};
+}
+
 std::string fmt(double v) {
   std::ostringstream s;
   s << std::setprecision(4) << std::scientific << v;
@@ -85,10 +105,9 @@ void setupErrors(CLI::App& app) {
   sub->callback([o]() { runErrors(*o, std::cout, std::cerr); });
 }
 
-MeasuredCase measureCase(const ErrorsOptions& o, const std::string& path, std::ostream& out,
-                         std::ostream& err) {
+MeasuredCase measureCase(const ErrorsOptions& o, const std::string& path, std::ostream& out) {
   const foam::CaseReader reader(path);
-  MeasuredCase r{path, sceneOf(o, path, reader.mesh()), {}, 0, std::nullopt};
+  MeasuredCase r{path, sceneOf(o, path, reader.mesh()), {}, 0, std::nullopt, {}, nullptr};
   const metrics::FvMesh fv(reader.mesh());
   const auto times = foam::selectTimes(reader.times(), o.time);
   for (const auto& t : times) {
@@ -100,9 +119,13 @@ MeasuredCase measureCase(const ErrorsOptions& o, const std::string& path, std::o
       r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
                                             t.name, path + "/" + t.name));
     } catch (const Error& e) {
-      err << "wctgv: error: " << e.what() << '\n';
+      // Reported once by the caller, as one line: the first failure, and how many more.
       ++r.failures;
-      if (!r.firstCode) r.firstCode = e.code();
+      if (!r.firstCode) {
+        r.firstCode = e.code();
+        r.firstMessage = e.what();
+        r.first = std::current_exception();
+      }
     }
   }
   // A run where every time failed must not replace the results of an earlier, good one.
@@ -124,14 +147,30 @@ MeasuredCase measureCase(const ErrorsOptions& o, const std::string& path, std::o
   return r;
 }
 
-void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
+void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/) {
+  // What can be checked before anything is measured is checked first, so that a bad flag or a
+  // missing case leaves no errors.csv written for the cases before it.
+  if (!o.requireOrder.empty() && o.cases.size() < 2)
+    throw UsageError("--require-order needs two or more cases");
+  for (const std::string& req : o.requireOrder) requiredOrder(req);
+  for (const std::string& path : o.cases) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec)) throw IoError(path + ": no such case directory");
+  }
   std::vector<MeasuredCase> results;
   int failures = 0;
   std::optional<ExitCode> firstCode;
+  std::string firstMessage;
+  std::exception_ptr first;  // rethrown as it is when it was the only failure
   for (const std::string& path : o.cases) {
-    results.push_back(measureCase(o, path, out, err));
-    failures += results.back().failures;
-    if (!firstCode) firstCode = results.back().firstCode;
+    results.push_back(measureCase(o, path, out));
+    const MeasuredCase& r = results.back();
+    failures += r.failures;
+    if (!firstCode && r.firstCode) {
+      firstCode = r.firstCode;
+      firstMessage = r.firstMessage;
+      first = r.first;
+    }
   }
 
   if (results.size() > 1) {
@@ -189,17 +228,8 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
     }
     out << '\n';
     for (const std::string& req : o.requireOrder) {
-      const auto eq = req.find('=');
-      const std::string norm = req.substr(0, eq);
-      int k = 0;
-      while (k < 8 && norm != names[k]) ++k;
-      char* end = nullptr;
-      const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
-      if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0')
-        throw UsageError(
-            "--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
-            "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" +
-            req + "'");
+      const auto [k, min] = requiredOrder(req);
+      const std::string norm = names[k];
       const double q = orders[static_cast<std::size_t>(k)];
       if (!(q >= min))
         throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) +
@@ -207,12 +237,11 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& err) {
       out << "check: order of " << norm << " " << formatNumber(q) << " >= " << formatNumber(min)
           << ": ok\n";
     }
-  } else if (!o.requireOrder.empty()) {
-    throw UsageError("--require-order needs two or more cases");
   }
-  if (failures > 0)
-    throw Error(*firstCode,
-                std::to_string(failures) + " time(s) could not be measured (see above)");
+  if (failures == 1) std::rethrow_exception(first);
+  if (failures > 1)
+    throw Error(*firstCode, firstMessage + "; " + std::to_string(failures - 1) +
+                                " more time(s) could not be measured");
 }
 
 }  // namespace wctgv::cli

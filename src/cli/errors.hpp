@@ -2,6 +2,7 @@
 // several cases of one study, the observed convergence order of each norm.
 #pragma once
 
+#include <exception>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -28,16 +29,18 @@ struct ErrorsOptions {
 };
 
 // One case: its selected times measured and its errors files written (unless every time failed).
-// A time that cannot be measured is reported on `err` and counted, the others still are.
+// A time that cannot be measured is counted and the first such failure kept; the others are
+// still measured.
 struct MeasuredCase {
   std::string path;
   Scene scene;
   std::vector<metrics::TimeErrors> times;
   int failures = 0;
   std::optional<ExitCode> firstCode;
+  std::string firstMessage;
+  std::exception_ptr first;
 };
-MeasuredCase measureCase(const ErrorsOptions& options, const std::string& path, std::ostream& out,
-                         std::ostream& err);
+MeasuredCase measureCase(const ErrorsOptions& options, const std::string& path, std::ostream& out);
 
 void setupErrors(CLI::App& app);
 void runErrors(const ErrorsOptions& options, std::ostream& out, std::ostream& err);

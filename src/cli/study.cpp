@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/interrupt.hpp"
 #include "study/builtin.hpp"
 #include "study/run.hpp"
 #include "study/spec.hpp"
@@ -32,7 +33,10 @@ void setupStudy(CLI::App& app) {
                 "make the cases and write DIR/jobs.txt (a shell command a line) instead of "
                 "running them; a later `wctgv study SPEC DIR` collects");
   sub->add_option("--print", o->print, "print a built-in study's spec and exit");
-  sub->callback([o]() { runStudy(*o, std::cout); });
+  sub->callback([o]() {
+    installInterruptHandlers();
+    runStudy(*o, std::cout);
+  });
 }
 
 void runStudy(const StudyOptions& o, std::ostream& out) {
@@ -84,7 +88,10 @@ void setupRunCase(CLI::App& app) {
   sub->add_option("--threads", o->threads, "OpenMP threads of an SPH run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sub->callback([o]() { runRunCase(*o, std::cout); });
+  sub->callback([o]() {
+    installInterruptHandlers();
+    runRunCase(*o, std::cout);
+  });
 }
 
 void runRunCase(const RunCaseOptions& o, std::ostream& out) {

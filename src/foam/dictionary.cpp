@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/text.hpp"
 
 namespace wctgv::foam {
 namespace {
@@ -29,16 +30,16 @@ bool parseDouble(std::string_view s, double& value) {
 std::string describe(const Token& t) {
   switch (t.kind) {
     case Token::Kind::String:
-      return "\"" + t.text + "\"";
+      return "\"" + printable(t.text) + "\"";
     default:
-      return "'" + t.text + "'";
+      return "'" + printable(t.text) + "'";
   }
 }
 
 std::string joined(const std::vector<Token>& tokens) {
   std::string s;
   for (const auto& t : tokens) s += (s.empty() ? "" : " ") + t.text;
-  return s;
+  return printable(s, 80);
 }
 
 }  // namespace
@@ -110,7 +111,10 @@ bool Tokenizer::next(Token& token) {
   return true;
 }
 
-Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line) {
+Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line, int nesting) {
+  if (nesting > kMaxDepth)
+    throw InputError(tokens.file(), line,
+                     "dictionaries nested more than " + std::to_string(kMaxDepth) + " deep");
   Dictionary d;
   d.file_ = tokens.file();
   d.line_ = line;
@@ -130,7 +134,7 @@ Dictionary Dictionary::parseEntries(Tokenizer& tokens, bool top, long line) {
     if (!tokens.next(v))
       throw InputError(d.file_, e.line, "entry '" + e.key + "': expected a value, got end of file");
     if (v.kind == Token::Kind::Punct && v.text == "{") {
-      e.dict = std::make_shared<Dictionary>(parseEntries(tokens, false, v.line));
+      e.dict = std::make_shared<Dictionary>(parseEntries(tokens, false, v.line, nesting + 1));
     } else {
       int depth = 0;
       for (;;) {
@@ -177,7 +181,8 @@ const Dictionary::Entry& Dictionary::require(const std::string& key) const {
 }
 
 std::string where(const Dictionary& dict, const Dictionary::Entry& entry) {
-  return dict.file() + ":" + std::to_string(entry.line) + ": entry '" + entry.key + "': ";
+  return dict.file() + ":" + std::to_string(entry.line) + ": entry '" + printable(entry.key) +
+         "': ";
 }
 
 double Dictionary::scalar(const std::string& key) const {

@@ -3,12 +3,14 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 extern char** environ;
 
@@ -36,18 +38,26 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
   return pid;
 }
 
-std::pair<pid_t, int> wait(pid_t pid) {
+std::pair<pid_t, int> wait(pid_t pid, const std::function<void()>& onInterrupt) {
   int status = 0;
-  pid_t done;
-  do {
-    done = ::waitpid(pid, &status, 0);
-  } while (done < 0 && errno == EINTR);
-  if (done < 0) throw ExternalError(std::string("waitpid: ") + std::strerror(errno));
-  return {done, status};
+  bool passedOn = false;
+  for (;;) {
+    // The handlers restart system calls (SA_RESTART), so a blocking wait would not see a signal.
+    const pid_t done = ::waitpid(pid, &status, onInterrupt ? WNOHANG : 0);
+    if (done > 0) return {done, status};
+    if (done < 0 && errno != EINTR)
+      throw ExternalError(std::string("waitpid: ") + std::strerror(errno));
+    if (onInterrupt && !passedOn && interruptSignal()) {
+      passedOn = true;
+      onInterrupt();
+    }
+    if (onInterrupt && done == 0) ::usleep(20000);
+  }
 }
 
 int run(const std::vector<std::string>& argv, const std::string& logPath, const std::string& cwd) {
-  return wait(spawn(argv, logPath, cwd)).second;
+  const pid_t pid = spawn(argv, logPath, cwd);
+  return wait(pid, [pid] { ::kill(pid, SIGINT); }).second;
 }
 
 bool succeeded(int status) {

@@ -4,6 +4,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,11 @@ namespace wctgv::study {
 // ours), in `cwd` when not empty. ExternalError naming the program when it cannot be started.
 pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
             const std::string& cwd = "");
-// Waits for `pid` (or for any child when -1); returns the pid and its wait status.
-std::pair<pid_t, int> wait(pid_t pid = -1);
-// Runs to completion; the wait status.
+// Waits for `pid` (or for any child when -1); returns the pid and its wait status. With
+// `onInterrupt`, polls: when SIGINT/SIGTERM has arrived (core/interrupt.hpp) it calls it once,
+// to pass the signal on to the children, and keeps waiting for them to end.
+std::pair<pid_t, int> wait(pid_t pid = -1, const std::function<void()>& onInterrupt = {});
+// Runs to completion; the wait status. A SIGINT/SIGTERM received meanwhile is passed on.
 int run(const std::vector<std::string>& argv, const std::string& logPath,
         const std::string& cwd = "");
 

@@ -248,8 +248,9 @@ void renderReport(const std::string& studyDir, const std::string& outDir) {
   if (!fs::exists(script)) throw IoError(script + ": not found (set WCTGV_SCRIPTS_DIR)");
   // Debian's interpreter, where matplotlib is, before any other python3 on PATH (pyenv's here).
   const char* env = std::getenv("WCTGV_PYTHON");
-  const std::string python =
-      env && *env ? env : fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string python = env && *env                      ? env
+                             : fs::exists("/usr/bin/python3") ? "/usr/bin/python3"
+                                                              : "python3";
   const int status = wait(spawn({python, script, studyDir, outDir}, "")).second;
   if (!succeeded(status))
     throw ExternalError(script + " " + describe(status) +

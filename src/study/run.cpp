@@ -14,6 +14,7 @@
 #include "cli/sph.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/interrupt.hpp"
 #include "core/text.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/dictionary.hpp"
@@ -64,12 +65,6 @@ double lastLoggedTime(const std::string& logPath) {
   return t;
 }
 
-std::string firstLine(const std::string& s) {
-  std::string line = s.substr(0, s.find('\n'));
-  const std::string prefix = "wctgv: error: ";
-  return line.rfind(prefix, 0) == 0 ? line.substr(prefix.size()) : line;
-}
-
 // What an unfinished run left behind goes, so a rerun starts clean: written times but 0,
 // processor directories, the results.
 void clearOpenfoamRun(const std::string& casePath) {
@@ -99,7 +94,7 @@ RunRecord runOpenfoam(const std::string& casePath, const Scene& scene, const Run
   if (o.processes > 1) {
     writeDecomposeParDict(casePath, o.processes);
     const int status = run({"decomposePar", "-force"}, casePath + "/log.decomposePar", casePath);
-    if (interrupted(status)) throw ExternalError(casePath + ": decomposePar interrupted");
+    if (interrupted(status)) throw Interrupted(casePath + ": decomposePar interrupted");
     if (!succeeded(status))
       throw ExternalError(casePath + ": decomposePar " + describe(status) + " (log: " + casePath +
                           "/log.decomposePar)");
@@ -118,23 +113,22 @@ RunRecord runOpenfoam(const std::string& casePath, const Scene& scene, const Run
   const int status = run(argv, logPath, casePath);
   r.wallSeconds = clock.wall();
   r.cpuSeconds = clock.cpu();
-  if (interrupted(status)) throw ExternalError(casePath + ": " + solver + " interrupted");
+  // No record: the run is made again, from a clean state, when the study resumes.
+  if (interrupted(status) || interruptSignal())
+    throw Interrupted(casePath + ": " + solver + " interrupted");
   if (!succeeded(status)) {
     r.ok = false;
     r.message = solver + " " + describe(status) + " (log: " + logPath + ")";
     r.failedAt = scene.scales.fromTime(lastLoggedTime(logPath));
   }
 
-  cli::ErrorsOptions eo;
-  std::ostringstream errors;
-  const auto measured = cli::measureCase(eo, casePath, log, errors);
-  log << errors.str();
+  const auto measured = cli::measureCase(cli::ErrorsOptions{}, casePath, log);
+  if (measured.failures > 0) log << "wctgv: error: " << measured.firstMessage << "\n";
   if (measured.failures > 0 && r.ok) {
     // A solver that ends well but wrote NaN has blown up too; any other failure is the reader's.
-    if (measured.firstCode != ExitCode::Numerical)
-      throw Error(*measured.firstCode, firstLine(errors.str()));
+    if (measured.firstCode != ExitCode::Numerical) std::rethrow_exception(measured.first);
     r.ok = false;
-    r.message = firstLine(errors.str());
+    r.message = measured.firstMessage;
   }
   if (!measured.times.empty()) {
     r.reachedTime = measured.times.back().time;

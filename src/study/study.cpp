@@ -1,5 +1,7 @@
 #include "study/study.hpp"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/interrupt.hpp"
 #include "core/json.hpp"
 #include "core/text.hpp"
 #include "foam/case_writer.hpp"
@@ -144,6 +147,9 @@ std::string Job::command() const {
 }
 
 std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& o) {
+  // Every case's scene is checked before anything is made: a value bad in one combination fails
+  // with nothing written.
+  std::vector<Case> cases = expand(spec);
   const std::string specCopy = dir + "/study.dict";
   if (fs::exists(specCopy)) {
     if (readFile(specCopy) != spec.text) {
@@ -161,8 +167,6 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
   fs::create_directories(casesDir(dir), ec);
   if (ec) throw IoError(casesDir(dir) + ": cannot create: " + ec.message());
   if (!fs::exists(specCopy)) writeFileAtomic(specCopy, spec.text);
-
-  std::vector<Case> cases = expand(spec);
   for (const Case& c : cases) {
     const std::string path = casesDir(dir) + "/" + c.name;
     if (fs::exists(foam::sceneDictPath(path))) {
@@ -204,7 +208,7 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
   std::map<pid_t, std::size_t> running;
   int free = cores, failures = 0;
   std::size_t next = 0, done = 0;
-  while (done < jobs.size()) {
+  while (!running.empty() || next < jobs.size()) {
     // A job wider than the machine runs alone rather than never.
     while (next < jobs.size() && (std::min(jobs[next].slots, cores) <= free)) {
       const Job& j = jobs[next];
@@ -212,7 +216,12 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
       free -= std::min(j.slots, cores);
       ++next;
     }
-    const auto [pid, status] = wait();
+    // Ctrl-C: the runs get it too (in a terminal, or passed on here) and stop between steps
+    // without a record, so the study resumes them; no new run starts.
+    const auto [pid, status] = wait(-1, [&running] {
+      for (const auto& [child, job] : running) ::kill(child, SIGINT);
+    });
+    if (interruptSignal()) next = jobs.size();
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const Job& j = jobs[it->second];
@@ -233,6 +242,7 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     }
     out.flush();
   }
+  throwIfInterrupted("study");
   return failures;
 }
 

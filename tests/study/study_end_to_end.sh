@@ -107,4 +107,27 @@ for ra, rb in zip(a, b):
     for k in ("U_L2", "p_L2", "omega_L2"):
         assert abs(float(ra[k]) - float(rb[k])) <= 1e-6 * abs(float(ra[k])) + 1e-12, (k, ra[k], rb[k])
 EOF
+# Ctrl-C during a study: it passes the signal on, stops with exit 130 leaving no record for an
+# unfinished run, and a rerun makes just those and finishes.
+sed 's/endTime 0.1; writeInterval 0.05;/endTime 2; writeInterval 0.5;/; s/cells (16 32)/cells (32)/' \
+  "$tmp/tiny.dict" >"$tmp/long.dict"
+"$wctgv" study "$tmp/long.dict" "$tmp/i" --cores 2 >"$tmp/int.log" 2>&1 &
+pid=$!
+for _ in $(seq 100); do
+  [ -n "$(ls "$tmp"/i/cases/*/log.sonicLiquidFoam 2>/dev/null)" ] && break
+  sleep 0.1
+done
+sleep 1
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -eq 130 ] || fail "interrupted study: exit $rc (expected 130): $(cat "$tmp/int.log")"
+grep -q "study: interrupted by SIGINT" "$tmp/int.log" || fail "interrupted study said: $(cat "$tmp/int.log")"
+unfinished=$(for c in "$tmp"/i/cases/*; do for r in wctgv wctgv-sph; do
+  [ -e "$c/postProcessing/$r/run" ] || echo "$c $r"; done; done | wc -l)
+[ "$unfinished" -ge 1 ] || fail "every run finished before the interrupt"
+"$wctgv" study "$tmp/long.dict" "$tmp/i" >"$tmp/resume.log" 2>&1 || fail "resume: $(cat "$tmp/resume.log")"
+grep -q "2 cases, $unfinished runs to make" "$tmp/resume.log" || fail "resume: $(cat "$tmp/resume.log")"
+[ "$(grep -l "^status *ok;" "$tmp"/i/cases/*/postProcessing/*/run | wc -l)" -eq 4 ] ||
+  fail "after the resume not every run is ok"
 echo "study end to end: ok"
