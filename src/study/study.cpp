@@ -138,6 +138,158 @@ struct Run {
 
 const char* orderNorms[] = {"U_L2", "p_L2", "pMeanFree_L2", "omega_L2", "ke_relerr"};
 
+// Every run the cases call for, with its record and errors.csv where it has finished.
+std::vector<Run> readRuns(const std::vector<Case>& cases, const std::string& dir) {
+  std::vector<Run> runs;
+  for (const Case& c : cases) {
+    const std::string path = casesDir(dir) + "/" + c.name;
+    for (SolverKind kind : {SolverKind::Openfoam, SolverKind::Sph}) {
+      if (!(kind == SolverKind::Openfoam ? c.openfoam : c.sph)) continue;
+      Run r{&c, kind, solverName(c.scene, kind), "missing", {}, {}};
+      if (const auto rec = readRunRecord(path, kind)) {
+        r.record = *rec;
+        r.status = rec->ok ? "ok" : "failed";
+        r.errors = readErrorsCsv(resultsDir(path, kind) + "/errors.csv");
+      }
+      runs.push_back(std::move(r));
+    }
+  }
+
+  return runs;
+}
+
+// results.csv: every run's every time, with its parameters.
+std::string resultsCsv(const std::vector<Run>& runs) {
+  const auto paramKeys = paramsOf(Scene{});
+  std::vector<std::string> errorColumns;
+  for (const auto& r : runs)
+    if (!r.errors.columns.empty()) errorColumns = r.errors.columns;
+  std::string csv = "case,solver,status,wall_s,cpu_s";
+  for (const auto& p : paramKeys) csv += "," + p.key;
+  for (const auto& c : errorColumns) csv += "," + c;
+  csv += "\n";
+  for (const auto& r : runs) {
+    std::string prefix = r.c->name + "," + r.solver + "," + r.status + "," +
+                         shortestText(r.record.wallSeconds) + "," +
+                         shortestText(r.record.cpuSeconds);
+    for (const auto& p : paramsOf(r.c->scene)) prefix += "," + p.text;
+    for (std::size_t i = 0; i < r.errors.rows.size(); ++i) {
+      csv += prefix;
+      for (const auto& c : errorColumns) {
+        const double v = r.errors.at(i, c);
+        csv += "," + (std::isfinite(v) ? shortestText(v) : std::string("nan"));
+      }
+      csv += "\n";
+    }
+  }
+  return csv;
+}
+
+// Observed orders, as JSON objects: runs of one solver alike in all but cells, all at the same
+// final time. Prints a line per group.
+std::string ordersJson(const std::vector<Run>& runs, std::ostream& out) {
+  std::map<std::string, std::vector<const Run*>> groups;
+  for (const auto& r : runs) {
+    if (r.status != "ok" || r.errors.rows.empty()) continue;
+    std::string key = r.solver;
+    for (const auto& [k, v] : r.c->varied)
+      if (k != "cells") key += "|" + k + "=" + v;
+    groups[key].push_back(&r);
+  }
+  std::string orders;
+  for (const auto& [key, members] : groups) {
+    if (members.size() < 2) continue;
+    const double t = members[0]->record.reachedTime;
+    bool sameTime = true, distinctCells = false;
+    for (const Run* m : members) {
+      sameTime = sameTime && std::abs(m->record.reachedTime - t) <= 1e-9 * std::max(1.0, t);
+      distinctCells = distinctCells || m->c->scene.cells != members[0]->c->scene.cells;
+    }
+    if (!sameTime || !distinctCells) continue;
+    std::string fixed;
+    for (const auto& [k, v] : members[0]->c->varied)
+      if (k != "cells") {
+        const auto params = paramsOf(members[0]->c->scene);
+        const auto it = std::find_if(params.begin(), params.end(),
+                                     [&k = k](const Param& p) { return p.key == k; });
+        fixed += (fixed.empty() ? "" : ", ") + json::quote(k) + ": " +
+                 (it == params.end() ? json::quote(v) : it->json);
+      }
+    std::string line;
+    for (const char* norm : orderNorms) {
+      std::vector<double> h, e;
+      std::string cellsList, errorsList;
+      for (const Run* m : members) {
+        const double v = std::abs(m->errors.at(m->errors.rows.size() - 1, norm));
+        h.push_back(1.0 / m->c->scene.cells);
+        e.push_back(v);
+        cellsList += (cellsList.empty() ? "" : ", ") + std::to_string(m->c->scene.cells);
+        errorsList += (errorsList.empty() ? "" : ", ") + json::number(v);
+      }
+      if (std::any_of(e.begin(), e.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }))
+        continue;
+      const double q = metrics::observedOrder(h, e);
+      orders += std::string(orders.empty() ? "" : ",\n") +
+                "    {\"solver\": " + json::quote(members[0]->solver) + ", \"fixed\": {" + fixed +
+                "}, \"norm\": " + json::quote(norm) + ", \"order\": " + json::number(q) +
+                ", \"cells\": [" + cellsList + "], \"errors\": [" + errorsList + "]}";
+      line += std::string(line.empty() ? "" : ", ") + norm + " " +
+              shortestText(std::round(q * 100) / 100);
+    }
+    if (!line.empty())
+      out << "orders (" << members[0]->solver << (fixed.empty() ? "" : ", ") << fixed
+          << "): " << line << "\n";
+  }
+
+  return orders;
+}
+
+std::string summaryJson(const Spec& spec, const std::string& command, const std::vector<Run>& runs,
+                        const std::string& orders) {
+  std::string s = "{\n  \"study\": " + json::quote(spec.name) +
+                  ",\n  \"title\": " + json::quote(spec.title) +
+                  ",\n  \"command\": " + json::quote(command) + ",\n  \"figures\": [";
+  for (std::size_t i = 0; i < spec.figures.size(); ++i)
+    s += (i ? ", " : "") + json::quote(spec.figures[i]);
+  s += "],\n  \"vary\": [";
+  for (std::size_t i = 0; i < spec.vary.size(); ++i)
+    s += (i ? ", " : "") + json::quote(spec.vary[i].key);
+  s += "],\n  \"runs\": [\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const Run& r = runs[k];
+    const RunRecord& rec = r.record;
+    s += "    {\"case\": " + json::quote(r.c->name) +
+         ", \"dir\": " + json::quote("cases/" + r.c->name) +
+         ", \"solver\": " + json::quote(r.solver) + ", \"status\": " + json::quote(r.status) +
+         ", \"message\": " + json::quote(rec.message) +
+         ", \"failedAt\": " + json::number(r.status == "failed" ? rec.failedAt : std::nan("")) +
+         ", \"reachedTime\": " + json::number(rec.reachedTime) +
+         ", \"wall_s\": " + json::number(r.status == "missing" ? std::nan("") : rec.wallSeconds) +
+         ", \"cpu_s\": " + json::number(r.status == "missing" ? std::nan("") : rec.cpuSeconds) +
+         ", \"acousticNoise\": " + json::number(rec.acousticNoise) +
+         ", \"acousticNoiseMeanFree\": " + json::number(rec.acousticNoiseMeanFree) +
+         ",\n     \"params\": {";
+    const auto params = paramsOf(r.c->scene);
+    for (std::size_t i = 0; i < params.size(); ++i)
+      s += (i ? ", " : "") + json::quote(params[i].key) + ": " + params[i].json;
+    s += "},\n     \"errorsCsv\": " +
+         json::quote(resultsDir("cases/" + r.c->name, r.kind) + "/errors.csv") +
+         ",\n     \"latest\": ";
+    if (r.errors.rows.empty()) {
+      s += "null";
+    } else {
+      s += "{";
+      for (std::size_t i = 0; i < r.errors.columns.size(); ++i)
+        s += (i ? ", " : "") + json::quote(r.errors.columns[i]) + ": " +
+             json::number(r.errors.rows.back()[i]);
+      s += "}";
+    }
+    s += "}" + std::string(k + 1 < runs.size() ? "," : "") + "\n";
+  }
+  s += "  ],\n  \"orders\": [\n" + orders + "\n  ]\n}\n";
+  return s;
+}
+
 }  // namespace
 
 std::string Job::command() const {
@@ -248,143 +400,9 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
 
 void collect(const Spec& spec, const std::vector<Case>& cases, const std::string& dir,
              const std::string& command, std::ostream& out) {
-  std::vector<Run> runs;
-  for (const Case& c : cases) {
-    const std::string path = casesDir(dir) + "/" + c.name;
-    for (SolverKind kind : {SolverKind::Openfoam, SolverKind::Sph}) {
-      if (!(kind == SolverKind::Openfoam ? c.openfoam : c.sph)) continue;
-      Run r{&c, kind, solverName(c.scene, kind), "missing", {}, {}};
-      if (const auto rec = readRunRecord(path, kind)) {
-        r.record = *rec;
-        r.status = rec->ok ? "ok" : "failed";
-        r.errors = readErrorsCsv(resultsDir(path, kind) + "/errors.csv");
-      }
-      runs.push_back(std::move(r));
-    }
-  }
-
-  // results.csv: every run's every time, with its parameters.
-  const auto paramKeys = paramsOf(Scene{});
-  std::vector<std::string> errorColumns;
-  for (const auto& r : runs)
-    if (!r.errors.columns.empty()) errorColumns = r.errors.columns;
-  std::string csv = "case,solver,status,wall_s,cpu_s";
-  for (const auto& p : paramKeys) csv += "," + p.key;
-  for (const auto& c : errorColumns) csv += "," + c;
-  csv += "\n";
-  for (const auto& r : runs) {
-    std::string prefix = r.c->name + "," + r.solver + "," + r.status + "," +
-                         shortestText(r.record.wallSeconds) + "," +
-                         shortestText(r.record.cpuSeconds);
-    for (const auto& p : paramsOf(r.c->scene)) prefix += "," + p.text;
-    for (std::size_t i = 0; i < r.errors.rows.size(); ++i) {
-      csv += prefix;
-      for (const auto& c : errorColumns) {
-        const double v = r.errors.at(i, c);
-        csv += "," + (std::isfinite(v) ? shortestText(v) : std::string("nan"));
-      }
-      csv += "\n";
-    }
-  }
-  writeFileAtomic(dir + "/results.csv", csv);
-
-  // Observed orders: runs of one solver alike in all but cells, all at the same final time.
-  std::map<std::string, std::vector<const Run*>> groups;
-  for (const auto& r : runs) {
-    if (r.status != "ok" || r.errors.rows.empty()) continue;
-    std::string key = r.solver;
-    for (const auto& [k, v] : r.c->varied)
-      if (k != "cells") key += "|" + k + "=" + v;
-    groups[key].push_back(&r);
-  }
-  std::string orders;
-  for (const auto& [key, members] : groups) {
-    if (members.size() < 2) continue;
-    const double t = members[0]->record.reachedTime;
-    bool sameTime = true, distinctCells = false;
-    for (const Run* m : members) {
-      sameTime = sameTime && std::abs(m->record.reachedTime - t) <= 1e-9 * std::max(1.0, t);
-      distinctCells = distinctCells || m->c->scene.cells != members[0]->c->scene.cells;
-    }
-    if (!sameTime || !distinctCells) continue;
-    std::string fixed;
-    for (const auto& [k, v] : members[0]->c->varied)
-      if (k != "cells") {
-        const auto params = paramsOf(members[0]->c->scene);
-        const auto it = std::find_if(params.begin(), params.end(),
-                                     [&k = k](const Param& p) { return p.key == k; });
-        fixed += (fixed.empty() ? "" : ", ") + json::quote(k) + ": " +
-                 (it == params.end() ? json::quote(v) : it->json);
-      }
-    std::string line;
-    for (const char* norm : orderNorms) {
-      std::vector<double> h, e;
-      std::string cellsList, errorsList;
-      for (const Run* m : members) {
-        const double v = std::abs(m->errors.at(m->errors.rows.size() - 1, norm));
-        h.push_back(1.0 / m->c->scene.cells);
-        e.push_back(v);
-        cellsList += (cellsList.empty() ? "" : ", ") + std::to_string(m->c->scene.cells);
-        errorsList += (errorsList.empty() ? "" : ", ") + json::number(v);
-      }
-      if (std::any_of(e.begin(), e.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }))
-        continue;
-      const double q = metrics::observedOrder(h, e);
-      orders += std::string(orders.empty() ? "" : ",\n") +
-                "    {\"solver\": " + json::quote(members[0]->solver) + ", \"fixed\": {" + fixed +
-                "}, \"norm\": " + json::quote(norm) + ", \"order\": " + json::number(q) +
-                ", \"cells\": [" + cellsList + "], \"errors\": [" + errorsList + "]}";
-      line += std::string(line.empty() ? "" : ", ") + norm + " " +
-              shortestText(std::round(q * 100) / 100);
-    }
-    if (!line.empty())
-      out << "orders (" << members[0]->solver << (fixed.empty() ? "" : ", ") << fixed
-          << "): " << line << "\n";
-  }
-
-  std::string s = "{\n  \"study\": " + json::quote(spec.name) +
-                  ",\n  \"title\": " + json::quote(spec.title) +
-                  ",\n  \"command\": " + json::quote(command) + ",\n  \"figures\": [";
-  for (std::size_t i = 0; i < spec.figures.size(); ++i)
-    s += (i ? ", " : "") + json::quote(spec.figures[i]);
-  s += "],\n  \"vary\": [";
-  for (std::size_t i = 0; i < spec.vary.size(); ++i)
-    s += (i ? ", " : "") + json::quote(spec.vary[i].key);
-  s += "],\n  \"runs\": [\n";
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const Run& r = runs[k];
-    const RunRecord& rec = r.record;
-    s += "    {\"case\": " + json::quote(r.c->name) +
-         ", \"dir\": " + json::quote("cases/" + r.c->name) +
-         ", \"solver\": " + json::quote(r.solver) + ", \"status\": " + json::quote(r.status) +
-         ", \"message\": " + json::quote(rec.message) +
-         ", \"failedAt\": " + json::number(r.status == "failed" ? rec.failedAt : std::nan("")) +
-         ", \"reachedTime\": " + json::number(rec.reachedTime) +
-         ", \"wall_s\": " + json::number(r.status == "missing" ? std::nan("") : rec.wallSeconds) +
-         ", \"cpu_s\": " + json::number(r.status == "missing" ? std::nan("") : rec.cpuSeconds) +
-         ", \"acousticNoise\": " + json::number(rec.acousticNoise) +
-         ", \"acousticNoiseMeanFree\": " + json::number(rec.acousticNoiseMeanFree) +
-         ",\n     \"params\": {";
-    const auto params = paramsOf(r.c->scene);
-    for (std::size_t i = 0; i < params.size(); ++i)
-      s += (i ? ", " : "") + json::quote(params[i].key) + ": " + params[i].json;
-    s += "},\n     \"errorsCsv\": " +
-         json::quote(resultsDir("cases/" + r.c->name, r.kind) + "/errors.csv") +
-         ",\n     \"latest\": ";
-    if (r.errors.rows.empty()) {
-      s += "null";
-    } else {
-      s += "{";
-      for (std::size_t i = 0; i < r.errors.columns.size(); ++i)
-        s += (i ? ", " : "") + json::quote(r.errors.columns[i]) + ": " +
-             json::number(r.errors.rows.back()[i]);
-      s += "}";
-    }
-    s += "}" + std::string(k + 1 < runs.size() ? "," : "") + "\n";
-  }
-  s += "  ],\n  \"orders\": [\n" + orders + "\n  ]\n}\n";
-  writeFileAtomic(dir + "/summary.json", s);
-
+  const std::vector<Run> runs = readRuns(cases, dir);
+  writeFileAtomic(dir + "/results.csv", resultsCsv(runs));
+  writeFileAtomic(dir + "/summary.json", summaryJson(spec, command, runs, ordersJson(runs, out)));
   int ok = 0, failed = 0, missing = 0;
   for (const auto& r : runs) (r.status == "ok" ? ok : r.status == "failed" ? failed : missing)++;
   out << dir << ": " << runs.size() << " runs (" << ok << " ok, " << failed << " failed, "
