@@ -32,6 +32,11 @@ class CellList {
   template <class F>
   void forNeighbours(std::size_t i, const std::vector<double>& x, const std::vector<double>& y,
                      double r2max, F&& f) const;
+  // The same about any point (px, py) of the unit square: every particle j closer than
+  // sqrt(r2max), (dx, dy) = (px, py) - x_j.
+  template <class F>
+  void forNear(double px, double py, const std::vector<double>& x, const std::vector<double>& y,
+               double r2max, F&& f) const;
 
   // Calls g(i) for every particle, cell by cell (neighbours stay in cache), cells in parallel.
   template <class G>
@@ -63,6 +68,22 @@ void CellList::forNeighbours(std::size_t i, const std::vector<double>& x,
       const double dx = periodicDelta(xi - x[j]), dy = periodicDelta(yi - y[j]);
       const double r2 = dx * dx + dy * dy;
       if (r2 < r2max && j != i) f(j, dx, dy, r2);
+    }
+  }
+}
+
+template <class F>
+void CellList::forNear(double px, double py, const std::vector<double>& x,
+                       const std::vector<double>& y, double r2max, F&& f) const {
+  int around[9];
+  neighbourCells(cellOf(px, py), around);
+  for (int k = 0; k < 9; ++k) {
+    const auto c = static_cast<std::size_t>(around[k]);
+    for (std::int32_t b = start_[c]; b < start_[c + 1]; ++b) {
+      const auto j = static_cast<std::size_t>(order_[static_cast<std::size_t>(b)]);
+      const double dx = periodicDelta(px - x[j]), dy = periodicDelta(py - y[j]);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < r2max) f(j, dx, dy, r2);
     }
   }
 }

@@ -14,6 +14,7 @@
 #include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/fv_mesh.hpp"
+#include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/operators.hpp"
 #include "sph/output.hpp"
@@ -23,41 +24,6 @@
 
 namespace wctgv::study {
 namespace {
-
-// Particles binned on the unit torus for kernel sums at arbitrary points.
-class PointIndex {
- public:
-  PointIndex(const std::vector<double>& x, const std::vector<double>& y, double radius)
-      : x_(x), y_(y), n_(std::max(1, static_cast<int>(1.0 / radius))), bins_(n_ * n_) {
-    for (std::size_t i = 0; i < x.size(); ++i) bins_[bin(x[i], y[i])].push_back(i);
-  }
-  // fn(j, dx, dy, r2) with (dx, dy) = point - x_j, nearest periodic image, for every particle
-  // of the 3 x 3 bins around the point.
-  template <class F>
-  void forNear(double px, double py, F&& fn) const {
-    const int bi = cell(px), bj = cell(py);
-    for (int dj = -1; dj <= 1; ++dj)
-      for (int di = -1; di <= 1; ++di) {
-        const auto& b = bins_[static_cast<std::size_t>(wrap(bj + dj) * n_ + wrap(bi + di))];
-        for (std::size_t j : b) {
-          const double dx = px - x_[j] - std::round(px - x_[j]);
-          const double dy = py - y_[j] - std::round(py - y_[j]);
-          fn(j, dx, dy, dx * dx + dy * dy);
-        }
-      }
-  }
-
- private:
-  int cell(double v) const { return wrap(static_cast<int>(std::floor((v - std::floor(v)) * n_))); }
-  int wrap(int k) const { return ((k % n_) + n_) % n_; }
-  std::size_t bin(double x, double y) const {
-    return static_cast<std::size_t>(cell(y) * n_ + cell(x));
-  }
-  const std::vector<double>& x_;
-  const std::vector<double>& y_;
-  int n_;
-  std::vector<std::vector<std::size_t>> bins_;
-};
 
 struct Grid {
   int n = 0;
@@ -137,7 +103,8 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Grid
   exact.evaluate(t, q.x.data(), q.y.data(), n, {nullptr, nullptr, ep.data(), nullptr, ew.data()});
   const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
   const double R2 = kernel.radius() * kernel.radius();
-  const PointIndex index(q.x, q.y, kernel.radius());
+  sph::CellList cells(kernel.radius());
+  cells.build(q.x, q.y);
   for (std::size_t i = 0; i < n; ++i) volume[i] = q.m[i] / q.rho[i];
   const auto curl = sph::vorticity(q.x, q.y, q.u, q.v, volume, kernel.h());
   std::vector<double> errP(n), errW(n);
@@ -149,8 +116,7 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Grid
   omega.assign(g.x.size(), std::nan(""));
   for (std::size_t k = 0; k < g.x.size(); ++k) {
     double sw = 0, sp = 0, so = 0;
-    index.forNear(g.x[k], g.y[k], [&](std::size_t j, double, double, double r2) {
-      if (r2 >= R2) return;
+    cells.forNear(g.x[k], g.y[k], q.x, q.y, R2, [&](std::size_t j, double, double, double r2) {
       const double w = kernel.value(std::sqrt(r2)) * volume[j];
       sw += w;
       sp += w * errP[j];
@@ -174,27 +140,24 @@ std::string scriptsDir() {
 bool writeContourData(const std::string& studyDir, const std::string& outDir, std::ostream& out) {
   const std::string specPath = studyDir + "/study.dict";
   const Spec spec = parseSpec(readFile(specPath), specPath);
-  const Case* best = nullptr;
   const auto cases = expand(spec);
   auto finished = [&](const Case& c, SolverKind k) {
+    if (!(k == SolverKind::Openfoam ? c.openfoam : c.sph)) return false;
     const auto r = readRunRecord(studyDir + "/cases/" + c.name, k);
     return r && r->ok;
   };
-  auto score = [](const Case& c) {
-    return 2 * c.scene.cells + (c.scene.initialState == analytic::InitialState::WeaklyCompressible);
-  };
+  // A case both solvers finished beats one; then the finer, then the wc initial state.
+  const Case* best = nullptr;
+  long bestRank = -1;
   for (const Case& c : cases) {
-    const bool any = (c.openfoam && finished(c, SolverKind::Openfoam)) ||
-                     (c.sph && finished(c, SolverKind::Sph));
-    const bool both =
-        c.openfoam && c.sph && finished(c, SolverKind::Openfoam) && finished(c, SolverKind::Sph);
-    if (!any) continue;
-    // Both solvers beat one; then finer, then wc.
-    const auto rank = [&](const Case& x, bool b) { return (b ? 1 << 30 : 0) + score(x); };
-    if (!best || rank(c, both) > rank(*best, best->openfoam && best->sph &&
-                                                 finished(*best, SolverKind::Openfoam) &&
-                                                 finished(*best, SolverKind::Sph)))
+    const int done = finished(c, SolverKind::Openfoam) + finished(c, SolverKind::Sph);
+    if (done == 0) continue;
+    const long rank = (done == 2 ? 1L << 30 : 0L) + 2L * c.scene.cells +
+                      (c.scene.initialState == analytic::InitialState::WeaklyCompressible);
+    if (rank > bestRank) {
       best = &c;
+      bestRank = rank;
+    }
   }
   if (!best) return false;
   const std::string path = studyDir + "/cases/" + best->name;
@@ -208,13 +171,12 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
   std::vector<std::string> solvers;
   std::vector<std::vector<double>> columns;
   std::vector<double> p, w;
-  if (best->openfoam && finished(*best, SolverKind::Openfoam) &&
-      openfoamFields(path, scene, t, g, p, w)) {
+  if (finished(*best, SolverKind::Openfoam) && openfoamFields(path, scene, t, g, p, w)) {
     solvers.push_back(solverName(scene, SolverKind::Openfoam));
     columns.push_back(p);
     columns.push_back(w);
   }
-  if (best->sph && finished(*best, SolverKind::Sph) && sphFields(path, scene, t, g, p, w)) {
+  if (finished(*best, SolverKind::Sph) && sphFields(path, scene, t, g, p, w)) {
     solvers.push_back("sph");
     columns.push_back(p);
     columns.push_back(w);
