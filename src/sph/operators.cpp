@@ -4,7 +4,7 @@
 
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
-#include "sph/velocity_gradient.hpp"
+#include "sph/renormalisation.hpp"
 
 namespace wctgv::sph {
 

@@ -6,7 +6,7 @@
 namespace wctgv::sph {
 
 // The vorticity dv/dx - du/dy at each particle from the renormalised velocity gradient
-// (velocity_gradient.hpp), Wendland C2 of smoothing length h on the unit torus.
+// (renormalisation.hpp), Wendland C2 of smoothing length h on the unit torus.
 std::vector<double> vorticity(const std::vector<double>& x, const std::vector<double>& y,
                               const std::vector<double>& u, const std::vector<double>& v,
                               const std::vector<double>& volume, double h);

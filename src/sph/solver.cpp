@@ -6,7 +6,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
-#include "sph/velocity_gradient.hpp"
+#include "sph/renormalisation.hpp"
 
 namespace wctgv::sph {
 namespace {
@@ -64,22 +64,17 @@ Solver::Solver(const Scene& scene)
 void Solver::densityGradients(const Particles& s) {
   const double R2 = kernel_.radius() * kernel_.radius();
   cells_.forEachParticle([&](std::size_t i) {
-    double bxx = 0, bxy = 0, byx = 0, byy = 0, gx = 0, gy = 0;
+    RenormalisationMatrix b;
+    double gx = 0, gy = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       const double f = kernel_.gradientOverR(std::sqrt(r2)) * s.m[j] / s.rho[j];
       const double wx = dx * f, wy = dy * f;  // grad_i W_ij V_j
-      // B = sum grad W (x) r_ji with r_ji = -(dx, dy)
-      bxx -= wx * dx;
-      bxy -= wx * dy;
-      byx -= wy * dx;
-      byy -= wy * dy;
+      b.add(wx, wy, dx, dy);
       gx += (s.rho[j] - s.rho[i]) * wx;
       gy += (s.rho[j] - s.rho[i]) * wy;
     });
     // <grad rho>^L = B^-1 sum (rho_j - rho_i) grad W V_j: exact for linear fields.
-    const double det = bxx * byy - bxy * byx;
-    gradRhoX_[i] = (byy * gx - bxy * gy) / det;
-    gradRhoY_[i] = (-byx * gx + bxx * gy) / det;
+    b.solve(gx, gy, gradRhoX_[i], gradRhoY_[i]);
   });
 }
 
