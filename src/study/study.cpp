@@ -44,36 +44,25 @@ struct Param {
   std::string key, text, json;
 };
 
+// The scene as its wctgvDict spells it (sph.<key> inside the sph block), so results carry every
+// parameter under the name a spec varies it by, and no second list of keys exists. `solver` is
+// left out: the run's own solver column names it.
 std::vector<Param> paramsOf(const Scene& s) {
+  const foam::Dictionary d = foam::Dictionary::parse(foam::sceneDictText(s), "wctgvDict");
   std::vector<Param> p;
-  auto num = [&p](const char* key, double v) {
-    p.push_back({key, shortestText(v), json::number(v)});
+  auto add = [&p](const std::string& key, const foam::Token& t) {
+    if (t.kind == foam::Token::Kind::Number)
+      p.push_back({key, t.text, std::isfinite(t.number) ? t.text : "null"});  // inf: inviscid
+    else
+      p.push_back({key, t.text, json::quote(t.text)});
   };
-  auto word = [&p](const char* key, const std::string& v) {
-    p.push_back({key, v, json::quote(v)});
-  };
-  num("cells", s.cells);
-  num("mach", s.scales.mach);
-  if (s.scales.isInviscid())
-    p.push_back({"reynolds", "inf", "null"});
-  else
-    num("reynolds", s.scales.reynolds);
-  word("initialState", analytic::toString(s.initialState));
-  word("viscousForm", analytic::toString(s.viscousForm));
-  word("cellValue", toString(s.cellValue));
-  word("format", toString(s.format));
-  num("endTime", s.endTime);
-  num("writeInterval", s.writeInterval);
-  num("courant", s.courant);
-  num("sph.delta", s.sph.delta);
-  word("sph.diffusion", toString(s.sph.diffusion));
-  word("sph.continuity", toString(s.sph.continuity));
-  num("sph.hOverDx", s.sph.hOverDx);
-  num("sph.courant", s.sph.courant);
-  word("sph.shifting", s.sph.shifting ? "true" : "false");
-  num("sph.shiftR", s.sph.shiftR);
-  num("sph.shiftN", s.sph.shiftN);
-  num("sph.densityBand", s.sph.densityBand);
+  for (const auto& e : d.entries()) {
+    if (e.key == "FoamFile" || e.key == "solver") continue;
+    if (e.dict)
+      for (const auto& se : e.dict->entries()) add(e.key + "." + se.key, se.value.at(0));
+    else
+      add(e.key, e.value.at(0));
+  }
   return p;
 }
 
