@@ -79,13 +79,14 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err,
   const auto& s = scene.scales;
   const std::string outDir = o.casePath + "/sph/";
   const long writes = std::lround(scene.endTime / scene.writeInterval);
-  std::vector<metrics::TimeErrors> times;
+  std::vector<metrics::TimeErrors> own;
+  std::vector<metrics::TimeErrors>& times = measured ? *measured : own;
+  times.clear();
 
   auto record = [&](double t) {
     const std::string name = sph::timeName(s.toTime(t));
     sph::writeParticles(outDir + name, solver.particles(), s, t);
     times.push_back(measure(scene, solver.particles(), t, name));
-    if (measured) *measured = times;
   };
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&start] {

@@ -68,8 +68,7 @@ void runStudy(const StudyOptions& o, std::ostream& out) {
       << (jobs.empty() ? " (all finished)" : "") << "\n";
   out.flush();
   const int failures = study::runJobs(jobs, so, out);
-  study::collect(spec, cases, o.dir,
-                 o.command.empty() ? "wctgv study " + o.spec + " " + o.dir : o.command, out);
+  study::collect(spec, cases, o.dir, "wctgv study " + o.spec + " " + o.dir, out);
   out << "report: wctgv report " << o.dir << "\n";
   if (failures > 0)
     throw ExternalError(std::to_string(failures) +

@@ -16,8 +16,7 @@ struct StudyOptions {
   std::string spec, dir;
   int cores = 0, sphThreads = 1;
   bool force = false, emitJobs = false;
-  std::string print;    // --print NAME: the built-in spec's text
-  std::string command;  // the command line, recorded in summary.json
+  std::string print;  // --print NAME: the built-in spec's text
 };
 
 struct RunCaseOptions {
