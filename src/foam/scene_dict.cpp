@@ -1,5 +1,6 @@
 #include "foam/scene_dict.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,7 +21,7 @@ std::string sceneDictText(const Scene& s) {
        "// dimensional values derived from it.\n\n";
   auto line = [&t](const char* key, const std::string& value, const char* comment) {
     std::string k(key);
-    k.resize(16, ' ');
+    k.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
     std::string v = value + ";";
     v.resize(24, ' ');
     t += k + v + "// " + comment + "\n";
@@ -54,6 +55,9 @@ std::string sceneDictText(const Scene& s) {
   sub("hOverDx", number(p.hOverDx), "smoothing length / particle spacing");
   sub("courant", number(p.courant), "RK4 acoustic Courant number h-based");
   sub("shifting", p.shifting ? "true" : "false", "particle shifting (delta-plus-SPH)");
+  sub("pressureGradient", toString(p.pressureGradient), "symmetric or consistent");
+  sub("holdVolume", p.holdVolume ? "true" : "false", "pin sum(m/rho) to the domain's area");
+  sub("shiftStrength", number(p.shiftStrength), "shifting: du = -S h U0 sum(...)");
   sub("shiftR", number(p.shiftR), "shifting: R of 1 + R (W/W(dx))^n");
   sub("shiftN", number(p.shiftN), "shifting: n");
   sub("densityBand", number(p.densityBand), "stop when |rho - 1| exceeds it");
@@ -104,7 +108,8 @@ Scene sceneFromDict(const Dictionary& d) {
   const Dictionary* sph = d.find("sph") ? &d.subDict("sph") : nullptr;  // absent: the defaults
   if (sph) {
     sph->rejectUnknown({"delta", "diffusion", "continuity", "hOverDx", "courant", "shifting",
-                        "shiftR", "shiftN", "densityBand"});
+                        "shiftR", "shiftN", "densityBand", "pressureGradient", "shiftStrength",
+                        "holdVolume"});
     SphParams& p = s.sph;
     p.delta = sph->scalar("delta");
     p.diffusion = check(*sph, "diffusion", [&] {
@@ -115,14 +120,23 @@ Scene sceneFromDict(const Dictionary& d) {
     });
     p.hOverDx = sph->scalar("hOverDx");
     p.courant = sph->scalar("courant");
-    const std::string shifting = sph->word("shifting");
-    if (shifting != "true" && shifting != "false")
-      throw InputError(where(*sph, sph->require("shifting")) + "expected true or false, got '" +
-                       shifting + "'");
-    p.shifting = shifting == "true";
+    auto flag = [&](const char* key) {
+      const std::string w = sph->word(key);
+      if (w != "true" && w != "false")
+        throw InputError(where(*sph, sph->require(key)) + "expected true or false, got '" + w +
+                         "'");
+      return w == "true";
+    };
+    p.shifting = flag("shifting");
+    if (sph->find("holdVolume")) p.holdVolume = flag("holdVolume");
     p.shiftR = sph->scalar("shiftR");
     p.shiftN = sph->scalar("shiftN");
     p.densityBand = sph->scalar("densityBand");
+    if (sph->find("pressureGradient"))
+      p.pressureGradient = check(*sph, "pressureGradient", [&] {
+        return parsePressureGradient(sph->word("pressureGradient"), "sph.pressureGradient");
+      });
+    if (sph->find("shiftStrength")) p.shiftStrength = sph->scalar("shiftStrength");
     try {
       p.validate();
     } catch (const InvalidParameter& e) {

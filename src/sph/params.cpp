@@ -36,6 +36,16 @@ Continuity parseContinuity(const std::string& text, const std::string& what) {
   throw UsageError(what + ": expected standard or renormalised, got '" + text + "'");
 }
 
+const char* toString(PressureGradient k) {
+  return k == PressureGradient::Symmetric ? "symmetric" : "consistent";
+}
+
+PressureGradient parsePressureGradient(const std::string& text, const std::string& what) {
+  if (text == "symmetric") return PressureGradient::Symmetric;
+  if (text == "consistent") return PressureGradient::Consistent;
+  throw UsageError(what + ": expected symmetric or consistent, got '" + text + "'");
+}
+
 void SphParams::validate() const {
   auto require = [](bool ok, const char* key, const std::string& message) {
     if (!ok) throw InvalidParameter(key, message);
@@ -48,6 +58,8 @@ void SphParams::validate() const {
           "sph.courant: expected a value in (0, 2], got " + shortestText(courant));
   require(shiftR >= 0.0 && std::isfinite(shiftR), "shiftR",
           "sph.shiftR: expected a finite value >= 0, got " + shortestText(shiftR));
+  require(shiftStrength >= 0.0 && shiftStrength <= 100.0, "shiftStrength",
+          "sph.shiftStrength: expected a value in [0, 100], got " + shortestText(shiftStrength));
   require(shiftN > 0.0 && std::isfinite(shiftN), "shiftN",
           "sph.shiftN: expected a finite value > 0, got " + shortestText(shiftN));
   require(densityBand > 0.0 && densityBand < 1.0, "densityBand",

@@ -19,8 +19,16 @@ enum class Continuity {
   Renormalised,  // trace(B_i^-1 sum_j (u_j - u_i) (x) grad_i W_ij V_j), exact for linear u
 };
 
+// The pressure gradient of the momentum equation.
+enum class PressureGradient {
+  Symmetric,   // sum (p_i + p_j) grad W V_j: conserves momentum exactly, O((kh)^2) smoothing error
+  Consistent,  // B^-1 sum (p~_j - p~_i) grad W V_j, p~ = p - a lap p: O((kh)^4) on the lattice
+};
+
 const char* toString(DensityDiffusion d);
 const char* toString(Continuity c);
+const char* toString(PressureGradient k);
+PressureGradient parsePressureGradient(const std::string& text, const std::string& what);
 Continuity parseContinuity(const std::string& text, const std::string& what);
 DensityDiffusion parseDensityDiffusion(const std::string& text, const std::string& what);
 
@@ -29,7 +37,10 @@ struct SphParams {
   // Antuono et al. 2010, large enough to damp the spurious pressure noise, small enough that its
   // O(h^2) dissipation stays below the viscous one at Re = 100.
   double delta = 0.1;
-  DensityDiffusion diffusion = DensityDiffusion::MolteniColagrossi;
+  // Antuono's form: Molteni-Colagrossi's term is a Laplacian of the smooth density at O(h^0), a
+  // pressure diffusion delta h c0 lap p that radiates sound from t = 0; Antuono's subtracts it,
+  // leaving O(h^2). Its gradient pass is the one the consistent pressure gradient needs anyway.
+  DensityDiffusion diffusion = DensityDiffusion::Antuono;
   // Renormalised by default: on the lattice that the vortex shears, the standard divergence is
   // not zero for the (linear, divergence-free) local strain, so the particles' total volume
   // sum(m/rho) shrinks (0.17% by t = 0.1 on 50^2, then the run degrades: -18% kinetic energy at
@@ -42,8 +53,21 @@ struct SphParams {
   // Acoustic Courant number of RK4, dt = courant h / (c0 + U0); the viscous limit
   // dt <= 0.125 h^2 / nu applies too.
   double courant = 0.5;
-  // Particle shifting (delta-plus-SPH, Sun et al. 2017): off by default, for long inviscid runs.
-  bool shifting = false;
+  // Consistent: the symmetric sum's O((kh)^2) smoothing error of grad p shifts the discrete
+  // equilibrium of the initial state, and its p_i sum grad W V_j term turns the particle
+  // rearrangements at the hyperbolic points into pressure spikes there (docs/sph.md). The
+  // difference form is exact for linear p but conserves momentum only to O(h^4) on the lattice.
+  PressureGradient pressureGradient = PressureGradient::Consistent;
+  // Pin the particles' volume sum(m/rho) to the domain's: it sets the mean pressure,
+  // (1 - volume) / eps, which the non-conservative divergence and ALE terms let drift.
+  bool holdVolume = true;
+  // Particle shifting (delta-plus-SPH, Sun et al. 2019): the shifting velocity
+  // du_i = -shiftStrength h U0 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j moves the particles
+  // with u + du, and the fields follow with du . grad (consistent, ALE). On by default: without
+  // it the lattice that the vortex stretches at its hyperbolic points breaks up by t ~ 0.2.
+  // The strength 16 (8x Sun et al.'s 2) keeps the stretched lattice regular enough there.
+  bool shifting = true;
+  double shiftStrength = 16.0;
   double shiftR = 0.2;  // the tensile-instability term 1 + R (W / W(dx))^n
   double shiftN = 4.0;
   // Stop when |rho - 1| exceeds this (dimensionless): a sane band for Ma <= 0.3.

@@ -55,6 +55,39 @@ Solver::Solver(const Scene& scene)
   pressure_.assign(count, 0.0);
   resize(count, k_.x, k_.y, k_.u, k_.v, k_.rho);
   resize(count, acc_.x, acc_.y, acc_.u, acc_.v, acc_.rho);
+  // The fourth-order pressure gradient. On the lattice the momentum's pressure sum acts on a
+  // mode of wavenumber k as b (1 - k^2 M4 / (6 b)) grad p, b = -sum x^2 (1/r) dW/dr dx^2 and
+  // M4 = -sum x^4 (1/r) dW/dr dx^2 (0.96% at 100^2, h/dx 2: the O((kh)^2) smoothing error that
+  // radiates sound from t = 0), and Brookshaw's Laplacian as -b k^2. So the sum taken of
+  // p~ = p - a lap p with a = M4 / (6 b^2), divided by b (B^-1 on the lattice), leaves
+  // O((kh)^4).
+  //
+  // The viscous Laplacian likewise: Morris' sum with W_h has an O((kh)^2) smoothing error
+  // (-0.95% on the vortex at 50^2), Richardson's 2 L(h/sqrt2) / b1 - L(h) / b, each sum
+  // normalised by its kernel's b on the lattice, leaves O((kh)^4) (-1.8e-4 at 50^2).
+  const WendlandC2 narrow(h / std::sqrt(2.0));
+  double b = 0, b1 = 0, m4 = 0;
+  const int m = static_cast<int>(std::ceil(kernel_.radius() / dx));
+  for (int j = -m; j <= m; ++j)
+    for (int i = -m; i <= m; ++i) {
+      const double x = i * dx, r = std::hypot(x, j * dx);
+      const double g = kernel_.gradientOverR(r) * dx * dx;
+      b -= x * x * g;
+      b1 -= x * x * narrow.gradientOverR(r) * dx * dx;
+      m4 -= x * x * x * x * g;
+    }
+  if (scene.sph.pressureGradient == PressureGradient::Consistent) {
+    deconvolution_ = m4 / (6.0 * b * b) * c0_ * c0_;
+    lapRho_.assign(count, 0.0);
+  }
+  // (1/r) dW/dr is G t^3 for W_h (t = 1 - q/2) and 4 G t1^3 for W_{h/sqrt2} (t1 = 1 - q/sqrt2).
+  const double G = -5.0 * 7.0 / (4.0 * M_PI * h * h * h * h);
+  viscousWide_ = -G / b;
+  viscousNarrow_ = 2.0 * 4.0 * G / b1;
+  if (scene.sph.shifting) {
+    shiftU_.assign(count, 0.0);
+    shiftV_.assign(count, 0.0);
+  }
   if (scene.sph.diffusion == DensityDiffusion::Antuono && scene.sph.delta > 0) {
     gradRhoX_.assign(count, 0.0);
     gradRhoY_.assign(count, 0.0);
@@ -63,26 +96,65 @@ Solver::Solver(const Scene& scene)
 
 void Solver::densityGradients(const Particles& s) {
   const double R2 = kernel_.radius() * kernel_.radius();
+  const bool gradient = !gradRhoX_.empty(), laplacian = !lapRho_.empty();
   cells_.forEachParticle([&](std::size_t i) {
     RenormalisationMatrix b;
-    double gx = 0, gy = 0;
+    double gx = 0, gy = 0, lap = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
-      const double f = kernel_.gradientOverR(std::sqrt(r2)) * s.m[j] / s.rho[j];
+      const double f = kernel_.gradientOverR(std::sqrt(r2)) * volume_[j];
       const double wx = dx * f, wy = dy * f;  // grad_i W_ij V_j
+      const double d = s.rho[j] - s.rho[i];
       b.add(wx, wy, dx, dy);
-      gx += (s.rho[j] - s.rho[i]) * wx;
-      gy += (s.rho[j] - s.rho[i]) * wy;
+      gx += d * wx;
+      gy += d * wy;
+      lap -= 2.0 * d * f;  // Brookshaw: 2 sum (rho_i - rho_j) r_ij . grad W / r^2 V_j
     });
     // <grad rho>^L = B^-1 sum (rho_j - rho_i) grad W V_j: exact for linear fields.
-    b.solve(gx, gy, gradRhoX_[i], gradRhoY_[i]);
+    if (gradient) b.solve(gx, gy, gradRhoX_[i], gradRhoY_[i]);
+    if (laplacian) lapRho_[i] = lap;
   });
 }
 
-template <bool Viscous, DensityDiffusion Diffusion, bool Renormalised>
+void Solver::shiftingVelocity(const Particles& s) {
+  // du_i = -S h U0 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j (Sun et al. 2019, S = 2 there
+  // with U0 = Ma c0), at most U0 / 2. n = 4 is multiplied out: pow() per pair cost 16% of a run.
+  const double R2 = kernel_.radius() * kernel_.radius(), h = kernel_.h();
+  const double w0 = kernel_.value(1.0 / scene_.cells);
+  const double C = scene_.sph.shiftStrength * h, bound = 0.5;
+  const double R = scene_.sph.shiftR, n = scene_.sph.shiftN;
+  const bool fourth = n == 4.0;
+  const double* V = volume_.data();
+  cells_.forEachParticle([&](std::size_t i) {
+    double sx = 0, sy = 0;
+    cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
+      const double r = std::sqrt(r2);
+      const double w = kernel_.value(r) / w0, w2 = w * w;
+      const double f =
+          (1.0 + R * (fourth ? w2 * w2 : std::pow(w, n))) * kernel_.gradientOverR(r) * V[j];
+      sx += dx * f;
+      sy += dy * f;
+    });
+    double ux = -C * sx, uy = -C * sy;
+    const double len = std::sqrt(ux * ux + uy * uy);
+    if (len > bound) {
+      ux *= bound / len;
+      uy *= bound / len;
+    }
+    shiftU_[i] = ux;
+    shiftV_[i] = uy;
+  });
+}
+
+template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
 void Solver::pairLoop(const Particles& s, Rate& r) {
   const double R2 = kernel_.radius() * kernel_.radius();
-  const double K = 8.0 * nu_;  // 2 (d + 2) nu
+  const double K = -2.0 * nu_;  // Morris: nu lap u = -2 nu sum (u_j - u_i) (1/r) dW/dr V_j
+  const double invH = 1.0 / kernel_.h();
   const double diffusion = scene_.sph.delta * kernel_.h() * c0_;
+  const bool renormalised = scene_.sph.continuity == Continuity::Renormalised;
+  const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
+  // The pressure sum is of p_i + p_j (symmetric) or p_j - p_i (consistent).
+  const double ownPressure = consistent ? -1.0 : 1.0;
   std::vector<std::uint64_t>& pairs = pairsPerParticle_;
   // Per-particle volume and pressure once per evaluation, not once per pair: the division and
   // the state equation leave the inner loop.
@@ -90,27 +162,29 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
   const double* P = pressure_.data();
   cells_.forEachParticle([&](std::size_t i) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
-    const double pi = P[i];
-    double div = 0, ax = 0, ay = 0, vx = 0, vy = 0, diff = 0;
-    VelocityGradient gradient;  // the renormalised divergence's sums
+    const double pi = ownPressure * P[i];
+    double ax = 0, ay = 0, vx = 0, vy = 0, diff = 0, grx = 0, gry = 0;
+    VelocityGradient gradient;  // sum u_ji (x) grad W V_j and B
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
-      const double f = kernel_.gradientOverR(std::sqrt(r2)) * V[j];
+      const double dist = std::sqrt(r2);
+      const double f = kernel_.gradientOverR(dist) * V[j];
       const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
       const double du = s.u[j] - ui, dv = s.v[j] - vi;
-      if constexpr (Renormalised) {
-        gradient.add(du, dv, gx, gy, dx, dy);
-      } else {
-        div += du * gx + dv * gy;
+      gradient.add(du, dv, gx, gy, dx, dy);
+      if constexpr (Shifting) {
+        grx += (s.rho[j] - rhoi) * gx;
+        gry += (s.rho[j] - rhoi) * gy;
       }
       const double pij = pi + P[j];
       ax -= pij * gx;
       ay -= pij * gy;
       if constexpr (Viscous) {
-        const double piij = -(du * dx + dv * dy) / r2;  // u_ji . r_ji / |r_ji|^2
-        vx += piij * gx;
-        vy += piij * gy;
+        const double q = dist * invH, t = 1.0 - 0.5 * q, t1 = std::max(0.0, 1.0 - M_SQRT1_2 * q);
+        const double kv = (viscousWide_ * t * t * t + viscousNarrow_ * t1 * t1 * t1) * V[j];
+        vx += du * kv;
+        vy += dv * kv;
       }
       if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
         diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
@@ -120,14 +194,55 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
       }
     });
     pairs[i] = count;
-    if constexpr (Renormalised) div = gradient.divergence();
-    r.rho[i] = -rhoi * div + diffusion * diff;
-    r.u[i] = (ax + K * vx) / rhoi;
-    r.v[i] = (ay + K * vy) / rhoi;
-    r.x[i] = ui;
-    r.y[i] = vi;
+    const double div = renormalised ? gradient.divergence() : gradient.gux + gradient.gvy;
+    double drho = -rhoi * div + diffusion * diff;
+    if (consistent) {
+      // -B^-1 sum (p~_j - p~_i) grad W V_j: exact for linear p on any particle distribution.
+      gradient.b.solve(ax, ay, ax, ay);
+    }
+    double dudt = (ax + K * vx) / rhoi, dvdt = (ay + K * vy) / rhoi;
+    double xdot = ui, ydot = vi;
+    if constexpr (Shifting) {
+      // The particle moves with u + du; each field f it carries changes by du . grad f on top
+      // of its Lagrangian rate (the ALE terms), with renormalised gradients.
+      const double su = shiftU_[i], sv = shiftV_[i];
+      double fx, fy;
+      gradient.b.solve(gradient.gux, gradient.guy, fx, fy);
+      dudt += su * fx + sv * fy;
+      gradient.b.solve(gradient.gvx, gradient.gvy, fx, fy);
+      dvdt += su * fx + sv * fy;
+      gradient.b.solve(grx, gry, fx, fy);
+      drho += su * fx + sv * fy;
+      xdot += su;
+      ydot += sv;
+    }
+    r.rho[i] = drho;
+    r.u[i] = dudt;
+    r.v[i] = dvdt;
+    r.x[i] = xdot;
+    r.y[i] = ydot;
   });
   for (std::uint64_t c : pairs) pairs_ += c;
+}
+
+void Solver::holdVolume(const Particles& s, Rate& r) const {
+  // On the torus the velocity divergence integrates to zero, so the particles' volume
+  // sum m/rho stays 1; the discrete rates (the renormalised divergence is not conservative, the
+  // ALE and diffusion terms are not exactly) let it drift, and the mean pressure with it by
+  // (1 - volume) / eps. The volume-weighted mean of d(ln rho)/dt is removed: d(sum m/rho)/dt = 0.
+  // A serial sum: the same bits whatever the thread count.
+  double rate = 0, volume = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    rate += volume_[i] * r.rho[i] / s.rho[i];
+    volume += volume_[i];
+  }
+  const double c = rate / volume;
+  const auto n = static_cast<long>(s.size());
+#pragma omp parallel for schedule(static)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    r.rho[i] -= c * s.rho[i];
+  }
 }
 
 void Solver::rates(const Particles& s, Rate& r) {
@@ -142,25 +257,36 @@ void Solver::rates(const Particles& s, Rate& r) {
   }
   const bool viscous = nu_ > 0;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
-  if (d == DensityDiffusion::Antuono) densityGradients(s);
+  if (d == DensityDiffusion::Antuono || deconvolution_ > 0) densityGradients(s);
+  if (deconvolution_ > 0) {
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < n; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      pressure_[i] -= deconvolution_ * lapRho_[i];
+    }
+  }
+  // The shifting velocity is taken at the start of each step and held over its stages.
+  const bool shifting = scene_.sph.shifting;
+  if (shifting && &s == &p_) shiftingVelocity(s);
   // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
-  if (scene_.sph.continuity == Continuity::Renormalised)
+  if (shifting)
     dispatch<true>(viscous, d, s, r);
   else
     dispatch<false>(viscous, d, s, r);
+  if (scene_.sph.holdVolume) holdVolume(s, r);
 }
 
-template <bool Renormalised>
+template <bool Shifting>
 void Solver::dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r) {
   using D = DensityDiffusion;
   if (viscous) {
-    if (d == D::None) pairLoop<true, D::None, Renormalised>(s, r);
-    if (d == D::MolteniColagrossi) pairLoop<true, D::MolteniColagrossi, Renormalised>(s, r);
-    if (d == D::Antuono) pairLoop<true, D::Antuono, Renormalised>(s, r);
+    if (d == D::None) pairLoop<true, D::None, Shifting>(s, r);
+    if (d == D::MolteniColagrossi) pairLoop<true, D::MolteniColagrossi, Shifting>(s, r);
+    if (d == D::Antuono) pairLoop<true, D::Antuono, Shifting>(s, r);
   } else {
-    if (d == D::None) pairLoop<false, D::None, Renormalised>(s, r);
-    if (d == D::MolteniColagrossi) pairLoop<false, D::MolteniColagrossi, Renormalised>(s, r);
-    if (d == D::Antuono) pairLoop<false, D::Antuono, Renormalised>(s, r);
+    if (d == D::None) pairLoop<false, D::None, Shifting>(s, r);
+    if (d == D::MolteniColagrossi) pairLoop<false, D::MolteniColagrossi, Shifting>(s, r);
+    if (d == D::Antuono) pairLoop<false, D::Antuono, Shifting>(s, r);
   }
 }
 
@@ -200,38 +326,6 @@ void Solver::check(const Particles& s, double t) const {
                              "): rho = " + shortestText(s.rho[i]) + " is outside [" +
                              shortestText(1 - band) + ", " + shortestText(1 + band) + "]",
                          t);
-  }
-}
-
-void Solver::shift() {
-  // delta-plus-SPH shifting: dr_i = -C h^2 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j,
-  // C = 4 courant Ma (Sun et al. 2017, (2h)^2 CFL Ma), bounded by 0.1 dx per step.
-  cells_.build(p_.x, p_.y);
-  const double R2 = kernel_.radius() * kernel_.radius(), h = kernel_.h();
-  const double dx0 = 1.0 / scene_.cells, w0 = kernel_.value(dx0);
-  const double C = 4.0 * h * h * scene_.sph.courant * scene_.scales.mach;
-  const double bound = 0.1 * dx0, R = scene_.sph.shiftR, n = scene_.sph.shiftN;
-  cells_.forEachParticle([&](std::size_t i) {
-    double sx = 0, sy = 0;
-    cells_.forNeighbours(i, p_.x, p_.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
-      const double r = std::sqrt(r2);
-      const double f = (1.0 + R * std::pow(kernel_.value(r) / w0, n)) * kernel_.gradientOverR(r) *
-                       p_.m[j] / p_.rho[j];
-      sx += dx * f;
-      sy += dy * f;
-    });
-    double ddx = -C * sx, ddy = -C * sy;
-    const double len = std::sqrt(ddx * ddx + ddy * ddy);
-    if (len > bound) {
-      ddx *= bound / len;
-      ddy *= bound / len;
-    }
-    next_.x[i] = p_.x[i] + ddx;
-    next_.y[i] = p_.y[i] + ddy;
-  });
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    p_.x[i] = next_.x[i] - std::floor(next_.x[i]);
-    p_.y[i] = next_.y[i] - std::floor(next_.y[i]);
   }
 }
 
@@ -292,7 +386,6 @@ void Solver::advance(double tEnd, const std::function<void()>& onStep) {
     std::swap(p_.rho, next_.rho);
     ++steps_;
     t_ = tEnd - static_cast<double>(steps - step - 1) * dt;
-    if (scene_.sph.shifting) shift();
     if (onStep) onStep();
   }
   t_ = tEnd;

@@ -1,25 +1,37 @@
 // A delta-SPH solver for the weakly-compressible Taylor–Green vortex, dimensionless, on the
 // periodic unit square (rho0 = 1, c0 = 1/Ma, nu = 1/Re).
 //
-//   continuity  d rho_i/dt = -rho_i <div u>_i + delta h c0 sum_j psi_ij . grad_i W_ij V_j,
+//   continuity  d rho_i/dt = -rho_i <div u>_i + delta h c0 sum_j psi_ij . grad_i W_ij V_j
+//                            + du_i . <grad rho>_i - c rho_i
 //               <div u>_i  = tr(B_i^-1 sum_j u_ji (x) grad_i W_ij V_j),  B_i = sum_j grad_i W_ij
 //               (x) r_ji (renormalised, the default; standard: sum_j u_ji . grad_i W_ij V_j)
-//   momentum    d u_i/dt  = -(1/rho_i) sum_j (p_i + p_j) grad_i W_ij V_j
-//                            + K (rho0/rho_i) sum_j pi_ij grad_i W_ij V_j,  K = 2 (d + 2) nu
-//   state       p = c0^2 (rho - rho0),   V_j = m_j / rho_j,   pi_ij = u_ji . r_ji / |r_ji|^2
+//   momentum    d u_i/dt  = -(1/rho_i) B_i^-1 sum_j (p~_j - p~_i) grad_i W_ij V_j
+//                            + (nu/rho_i) <lap u>_i + du_i . <grad u>_i,
+//               <lap u>_i  = 2 L_i(h/sqrt2) / b1 - L_i(h) / b  (Richardson on Morris' Laplacian
+//               L_i(h) = 2 sum_j u_ij (r_ij . grad_i W_ij(h)) / |r_ij|^2 V_j, b: its lattice
+//               moment) (consistent, the default; symmetric: -(1/rho_i) sum_j (p_i + p_j) grad W
+//               V_j)
+//   position    d x_i/dt  = u_i + du_i   (du: the shifting velocity, held over a step)
+//   state       p = c0^2 (rho - rho0),   V_j = m_j / rho_j
+//
+// p~ = p - a lap p with Brookshaw's Laplacian and a from the kernel's moments on the lattice,
+// which cancels the O((kh)^2) smoothing error of the pressure gradient there; c removes the
+// volume-weighted mean of d(ln rho)/dt, so that sum m/rho stays the domain's area (holdVolume).
+// The viscous term is (mu/rho) lap u, the viscous form D of the WC-TGV. Morris' Laplacian rather
+// than Monaghan's u_ji . r_ji / r^2 form: that one's integrand has a kink at r = 0, so its lattice
+// sum is off by an orientation-dependent 4% (+3.8% on the vortex, -4% on an axis-aligned shear).
+// Wendland C2 kernel, RK4 in time.
 //
 // delta-SPH: Antuono, Colagrossi, Marrone, Molteni, Comput. Phys. Commun. 181 (2010) 532;
 // Antuono et al., Comput. Phys. Commun. 183 (2012) 2570. psi_ij is 2 (rho_j - rho_i) r_ji /
 // |r_ji|^2 (Molteni & Colagrossi, Comput. Phys. Commun. 180 (2009) 861), minus
-// (<grad rho>_i^L + <grad rho>_j^L) in Antuono's form with renormalised gradients. The viscous
-// term is Monaghan's (Rep. Prog. Phys. 68 (2005) 1703), whose coefficient K = 8 nu in 2D gives
-// (mu/rho) lap u: the viscous form D of the WC-TGV. Wendland C2 kernel, RK4 in time. Optional
-// particle shifting after each step after Sun, Colagrossi, Marrone, Zhang, J. Comput. Phys. 340
-// (2017) 439 (delta-plus-SPH), without the ALE correction of the fields. The renormalisation
-// matrix B is that of Randles & Libersky (1996) and Bonet & Lok (1999); used only in the
-// divergence, the momentum equation keeps its exact conservation.
+// (<grad rho>_i^L + <grad rho>_j^L) in Antuono's form with renormalised gradients. Viscous term:
+// Morris, Fox, Zhu, J. Comput. Phys. 136 (1997) 214. Shifting in the time integration with its ALE
+// terms: Sun, Colagrossi, Marrone, Antuono, Zhang, Comput. Methods Appl. Mech. Engrg. 348 (2019)
+// 912 (consistent delta-plus-SPH). Renormalisation: Randles & Libersky (1996), Bonet & Lok (1999).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -61,16 +73,21 @@ class Solver {
     std::vector<double> x, y, u, v, rho;
   };
   void rates(const Particles& s, Rate& r);
-  template <bool Renormalised>
+  template <bool Shifting>
   void dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r);
-  template <bool Viscous, DensityDiffusion Diffusion, bool Renormalised>
+  template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
   void pairLoop(const Particles& s, Rate& r);
+  void holdVolume(const Particles& s, Rate& r) const;
   void densityGradients(const Particles& s);
-  void shift();
+  void shiftingVelocity(const Particles& s);
   void check(const Particles& s, double t) const;
 
   Scene scene_;
   WendlandC2 kernel_;
+  // The consistent pressure gradient's p~ = p - a c0^2 lap rho (deconvolution_ = a c0^2).
+  double deconvolution_ = 0;
+  // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
+  double viscousWide_ = 0, viscousNarrow_ = 0;
   CellList cells_;
   Particles p_;
   double t_ = 0, dt_ = 0, c0_ = 0, nu_ = 0;
@@ -79,8 +96,10 @@ class Solver {
   Particles stage_, next_;
   Rate k_, acc_;
   std::vector<double> gradRhoX_, gradRhoY_;      // Antuono's renormalised density gradients
+  std::vector<double> lapRho_;                   // Brookshaw's Laplacian, for p~
   std::vector<std::uint64_t> pairsPerParticle_;  // counted per particle: no reduction races
   std::vector<double> volume_, pressure_;        // m/rho and c0^2 (rho - 1) of the stage
+  std::vector<double> shiftU_, shiftV_;          // the shifting velocity, fixed over a step
 };
 
 }  // namespace wctgv::sph

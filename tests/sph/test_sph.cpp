@@ -107,9 +107,10 @@ Scene scene(int n, double reynolds) {
 }
 
 // RMS error of du/dt at t = 0 against the inviscid Lagrangian acceleration -grad p / rho.
-double accelerationError(int n) {
+double accelerationError(int n, PressureGradient gradient = PressureGradient::Consistent) {
   Scene s = scene(n, std::numeric_limits<double>::infinity());
   s.sph.delta = 0.0;
+  s.sph.pressureGradient = gradient;
   Solver solver(s);
   std::vector<double> drho, du, dv;
   solver.derivatives(drho, du, dv);
@@ -127,14 +128,26 @@ double accelerationError(int n) {
   return std::sqrt(e2 / n2);
 }
 
-TEST(Solver, AccelerationConvergesAtSecondOrderOnTheLattice) {
-  const double coarse = accelerationError(32), fine = accelerationError(64);
+TEST(Solver, SymmetricPressureGradientConvergesAtSecondOrderOnTheLattice) {
+  const double coarse = accelerationError(32, PressureGradient::Symmetric);
+  const double fine = accelerationError(64, PressureGradient::Symmetric);
+  // Measured 8.37e-2 -> 2.22e-2: the kernel's O((kh)^2) smoothing error.
   EXPECT_LT(fine, 0.03);
   EXPECT_GT(std::log(coarse / fine) / std::log(2.0), 1.8) << coarse << " -> " << fine;
 }
 
+TEST(Solver, ConsistentPressureGradientConvergesAtFourthOrderOnTheLattice) {
+  const double coarse = accelerationError(32), fine = accelerationError(64);
+  // Measured 7.15e-3 -> 4.75e-4 (order 3.9): the deconvolved pressure cancels the O((kh)^2) term.
+  EXPECT_LT(fine, 1e-3);
+  EXPECT_GT(std::log(coarse / fine) / std::log(2.0), 3.5) << coarse << " -> " << fine;
+}
+
 TEST(Solver, MassIsExactAndMomentumConservedToRoundOff) {
   Scene s = scene(24, 100);
+  // The symmetric pressure sum conserves momentum pair by pair; the consistent one only to
+  // O(h^4) in general (on the vortex, whose momentum is zero by symmetry, also to round-off).
+  s.sph.pressureGradient = PressureGradient::Symmetric;
   s.writeInterval = 0.02;
   Solver solver(s);
   const auto& p = solver.particles();
@@ -154,9 +167,8 @@ TEST(Solver, MassIsExactAndMomentumConservedToRoundOff) {
   EXPECT_LT(std::abs(my) / scale, 1e-13);
 }
 
-TEST(Solver, KineticEnergyDecayWithShiftingAtRe100) {
+TEST(Solver, KineticEnergyDecayAtRe100) {
   Scene s = scene(50, 100);
-  s.sph.shifting = true;
   Solver solver(s);
   solver.advance(0.5);
   const auto& p = solver.particles();
@@ -166,30 +178,34 @@ TEST(Solver, KineticEnergyDecayWithShiftingAtRe100) {
     mass += p.m[i];
   }
   const double exact = 0.25 * std::exp(-16.0 * M_PI * M_PI * 0.01 * 0.5);
-  // Measured -2.6% at 50 x 50 and -1.7% at 100 x 100 (README).
-  EXPECT_NEAR(ke / mass / exact - 1.0, 0.0, 0.03);
+  // Measured +0.61% at 50 x 50 and +0.41% at 100 x 100 (docs/sph.md).
+  EXPECT_NEAR(ke / mass / exact - 1.0, 0.0, 0.01);
 }
 
-// sum(m/rho) is the particles' volume, 1 on the unit torus: the renormalised divergence keeps
-// it where the standard one lets it shrink as the vortex shears the lattice.
-double volumeDriftAt(Continuity continuity, double t) {
+// sum(m/rho) is the particles' volume, 1 on the unit torus. Measured (32^2, Re 100, t = 0.1):
+// -1.6e-3 with the standard divergence and -6.9e-5 with the renormalised one when left alone;
+// below 1e-11 for both with holdVolume.
+double volumeDriftAt(Continuity continuity, bool holdVolume) {
   Scene s = scene(32, 100);
-  s.writeInterval = t;
+  s.writeInterval = 0.1;
   s.sph.continuity = continuity;
+  s.sph.holdVolume = holdVolume;
   Solver solver(s);
-  solver.advance(t);
+  solver.advance(0.1);
   const auto& p = solver.particles();
   double volume = 0;
   for (std::size_t i = 0; i < p.size(); ++i) volume += p.m[i] / p.rho[i];
   return volume - 1.0;
 }
 
-TEST(Solver, RenormalisedContinuityHoldsTheParticleVolume) {
-  const double standard = volumeDriftAt(Continuity::Standard, 0.1);
-  const double renormalised = volumeDriftAt(Continuity::Renormalised, 0.1);
-  // Measured (32^2, t = 0.1): -1.7e-3 standard, about -4e-5 renormalised.
+TEST(Solver, TheParticleVolumeHoldsAsTheVortexShearsTheLattice) {
+  const double standard = volumeDriftAt(Continuity::Standard, false);
+  const double renormalised = volumeDriftAt(Continuity::Renormalised, false);
   EXPECT_LT(standard, -1e-3);
   EXPECT_LT(std::abs(renormalised), 2e-4) << "standard: " << standard;
+  EXPECT_GT(std::abs(renormalised), 1e-5) << "the drift holdVolume removes";
+  EXPECT_LT(std::abs(volumeDriftAt(Continuity::Standard, true)), 1e-10);
+  EXPECT_LT(std::abs(volumeDriftAt(Continuity::Renormalised, true)), 1e-10);
 }
 
 TEST(Solver, ADensityOutsideTheBandStopsWithTimeStepAndParticle) {
@@ -250,8 +266,7 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
   o.casePath = tmp / "c";
   std::ostringstream out, err;
   cli::runSph(o, out, err);
-  EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2, delta 0.1 (molteniColagrossi)"),
-            std::string::npos)
+  EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2, delta 0.1 (antuono)"), std::string::npos)
       << out.str();
   for (const char* f :
        {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
