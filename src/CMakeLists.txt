@@ -22,11 +22,20 @@ add_library(wctgv_core
   metrics/fv_mesh.cpp
   metrics/norms.cpp
   sph/cell_list.cpp
+  sph/neighbour_list.cpp
+  sph/pair_kernels.cpp
+  sph/pair_kernels_avx512.cpp
+  sph/pair_kernels_avx2.cpp
+  sph/pair_kernels_generic.cpp
   sph/operators.cpp
   sph/params.cpp
   sph/output.cpp
   sph/solver.cpp
 )
+# One source, three instruction sets; pair_kernels.cpp picks one at run time (x86-64 only).
+set_source_files_properties(sph/pair_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                            "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
+set_source_files_properties(sph/pair_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)
 target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB)

@@ -20,6 +20,7 @@ add_executable(wctgv_tests
   fuzz/fuzz_entry.cpp
   fuzz/test_fuzz_replay.cpp
   metrics/test_case_errors.cpp
+  sph/test_pair_kernels.cpp
   sph/test_reproducibility.cpp
   sph/test_sph.cpp
   study/test_spec.cpp

@@ -6,6 +6,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "sph/pair_kernels.hpp"
 #include "sph/renormalisation.hpp"
 
 namespace wctgv::sph {
@@ -22,8 +23,15 @@ void resize(std::size_t n, std::vector<double>& a, std::vector<double>& b, std::
 
 }  // namespace
 
-Solver::Solver(const Scene& scene)
-    : scene_(scene), kernel_(scene.sph.hOverDx / scene.cells), cells_(kernel_.radius()) {
+// The neighbour list's skin: at most ~1.5 U0 dt = 0.07 h a step, so a rebuild every few steps.
+constexpr double skinOverH = 0.25;
+
+Solver::Solver(const Scene& scene, Engine engine)
+    : scene_(scene),
+      kernel_(scene.sph.hOverDx / scene.cells),
+      engine_(engine),
+      cells_(kernel_.radius()),
+      list_(kernel_.radius(), skinOverH * kernel_.h()) {
   scene_.validate();
   const auto n = static_cast<std::size_t>(scene.cells);
   const double dx = 1.0 / scene.cells;
@@ -245,7 +253,85 @@ void Solver::holdVolume(const Particles& s, Rate& r) const {
   }
 }
 
+std::size_t Solver::bytes() const {
+  std::size_t doubles = 0;
+  for (const Particles* q : {&p_, &stage_, &next_})
+    doubles += q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() +
+               q->rho.capacity() + q->m.capacity();
+  for (const Rate* q : {&k_, &acc_})
+    doubles +=
+        q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
+  for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_})
+    doubles += a->capacity();
+  return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +
+         list_.bytes();
+}
+
+const char* Solver::instructionSet() const {
+  return kernels::best().isa;
+}
+
+void Solver::vectorRates(const Particles& s, Rate& r) {
+  list_.update(s.x, s.y);
+  const double c2 = c0_ * c0_;
+  const auto n = static_cast<long>(s.size());
+#pragma omp parallel for schedule(static)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    volume_[i] = s.m[i] / s.rho[i];
+    pressure_[i] = c2 * (s.rho[i] - 1.0);
+  }
+  const kernels::Table& k = kernels::best();
+  const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
+                          s.rho.data(), volume_.data(), pressure_.data()};
+  const kernels::Neighbours nb{list_.start().data(), list_.index().data()};
+  const double h = kernel_.h();
+  const kernels::Kernel w{kernel_.radius() * kernel_.radius(), 1.0 / h,
+                          -5.0 * 7.0 / (4.0 * M_PI * h * h * h * h), 7.0 / (4.0 * M_PI * h * h)};
+  const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
+  const auto count = s.size();
+  if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
+    const bool grad = d == DensityDiffusion::Antuono;
+    k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
+                         grad ? gradRhoY_.data() : nullptr,
+                         deconvolution_ > 0 ? lapRho_.data() : nullptr);
+  }
+  if (deconvolution_ > 0) {
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < n; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      pressure_[i] -= deconvolution_ * lapRho_[i];
+    }
+  }
+  const bool shifting = scene_.sph.shifting;
+  if (shifting && &s == &p_)
+    k.shiftingVelocity(count, f, nb, w, scene_.sph.shiftStrength * h, scene_.sph.shiftR,
+                       scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), 0.5, shiftU_.data(),
+                       shiftV_.data());
+  const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
+  const kernels::RateTerms terms{nu_ > 0,
+                                 shifting,
+                                 scene_.sph.continuity == Continuity::Renormalised,
+                                 consistent,
+                                 d,
+                                 -2.0 * nu_,
+                                 viscousWide_,
+                                 viscousNarrow_,
+                                 scene_.sph.delta * h * c0_,
+                                 consistent ? -1.0 : 1.0,
+                                 gradRhoX_.data(),
+                                 gradRhoY_.data(),
+                                 shiftU_.data(),
+                                 shiftV_.data()};
+  k.rates(count, f, nb, w, terms,
+          kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
+                         pairsPerParticle_.data()});
+  for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
+  if (scene_.sph.holdVolume) holdVolume(s, r);
+}
+
 void Solver::rates(const Particles& s, Rate& r) {
+  if (engine_ == Engine::Vector) return vectorRates(s, r);
   cells_.build(s.x, s.y);
   const double c2 = c0_ * c0_;
   const auto n = static_cast<long>(s.size());

@@ -39,6 +39,7 @@
 #include "core/scene.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
+#include "sph/neighbour_list.hpp"
 
 namespace wctgv::sph {
 
@@ -47,11 +48,16 @@ struct Particles {
   std::size_t size() const { return x.size(); }
 };
 
+// Which implementation of the passes: `vector` (the neighbour list and the vectorised kernels
+// of pair_kernels.hpp, the default) or `reference` (the cell list walked pair by pair, scalar:
+// the engine the vector one is tested against, and the benchmark's baseline).
+enum class Engine { Vector, Reference };
+
 class Solver {
  public:
   // Particles on the N x N lattice of the scene's mesh (cell centres), initial state from the
   // analytic solution (the scene's initial state), masses m = rho(0) dx^2.
-  explicit Solver(const Scene& scene);
+  explicit Solver(const Scene& scene, Engine engine = Engine::Vector);
 
   const Particles& particles() const { return p_; }
   double time() const { return t_; }
@@ -59,6 +65,10 @@ class Solver {
   double timeStep() const { return dt_; }
   double smoothingLength() const { return kernel_.h(); }
   std::uint64_t pairInteractions() const { return pairs_; }  // within the kernel radius, so far
+  long neighbourListBuilds() const { return list_.builds(); }
+  // The solver's own arrays and neighbour list, for the benchmark's bytes per particle.
+  std::size_t bytes() const;
+  const char* instructionSet() const;  // of the vector engine's kernels
 
   // Advances to exactly tEnd (a whole number of steps of timeStep() from now; the scene's write
   // interval is one). NumericalError naming time, step and particle on NaN/Inf, a density
@@ -73,6 +83,7 @@ class Solver {
     std::vector<double> x, y, u, v, rho;
   };
   void rates(const Particles& s, Rate& r);
+  void vectorRates(const Particles& s, Rate& r);
   template <bool Shifting>
   void dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r);
   template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
@@ -88,7 +99,9 @@ class Solver {
   double deconvolution_ = 0;
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
+  Engine engine_;
   CellList cells_;
+  NeighbourList list_;
   Particles p_;
   double t_ = 0, dt_ = 0, c0_ = 0, nu_ = 0;
   long steps_ = 0;

@@ -1,0 +1,70 @@
+// The SPH passes over the neighbour list, written so that the compiler vectorises their inner
+// loop over a particle's neighbours (`omp simd` with gathers, no branches: pairs beyond the
+// radius contribute zeros). The same source is compiled for AVX-512, AVX2 and baseline x86-64
+// (pair_kernels_*.cpp) and the best one the running CPU supports is chosen once, at run time, so
+// one binary is fast on this machine and still runs on one without AVX-512.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "sph/params.hpp"
+
+namespace wctgv::sph::kernels {
+
+struct Fields {
+  const double *x, *y, *u, *v, *rho, *V, *P;  // V = m/rho, P = the pressure the momentum sums
+};
+
+struct Neighbours {
+  const std::int32_t *start, *index;
+};
+
+// Wendland C2 with smoothing length h: (1/r) dW/dr = G t^3, W = A t^4 (2 q + 1), t = 1 - q/2.
+struct Kernel {
+  double R2, invH, G, A;
+};
+
+struct RateTerms {
+  bool viscous, shifting, renormalised, consistent;
+  DensityDiffusion diffusion;
+  double K, viscousWide, viscousNarrow;  // nu lap u = K sum u_ji (wide t^3 + narrow t1^3) V_j
+  double diffusionCoefficient;           // delta h c0
+  double ownPressure;                    // p_i + p_j (1) or p_j - p_i (-1)
+  const double *gradRhoX, *gradRhoY;     // Antuono's (or null)
+  const double *shiftU, *shiftV;         // the shifting velocity (or null)
+};
+
+struct Rates {
+  double *rho, *u, *v, *x, *y;
+  std::uint64_t* pairs;  // per particle, pairs within the radius
+};
+
+struct Table {
+  const char* isa;
+  void (*rates)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, const RateTerms&,
+                const Rates&);
+  // <grad rho>^L (renormalised) and Brookshaw's lap rho; a null output is skipped.
+  void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
+                             double* gradX, double* gradY, double* lap);
+  // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
+  void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
+                           double R, double e, double w0, double bound, double* su, double* sv);
+};
+
+// The fastest table the running CPU supports.
+const Table& best();
+
+namespace avx512 {
+Table table();
+bool supported();
+}  // namespace avx512
+namespace avx2 {
+Table table();
+bool supported();
+}  // namespace avx2
+namespace generic {
+Table table();
+}
+
+}  // namespace wctgv::sph::kernels
