@@ -61,10 +61,10 @@ add_test(NAME verification.sonicLiquidFoam.noise COMMAND ${PROJECT_SOURCE_DIR}/s
   --cells 64 --max-ratio 0.5)
 set_tests_properties(verification.sonicLiquidFoam.noise PROPERTIES LABELS "verification;openfoam"
   TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
-# The particle solver's own O((kh)^2) noise hides the classic state's O(Ma) one at Mach 0.1 below
-# ~200^2 (README): at Mach 0.3 and 64^2 the wc state shows, measured ratio 0.71.
+# The benchmark's headline with the particle solver at its defaults, Mach 0.1, 64^2: measured
+# noise 2.0e-3 (wc) against 8.9e-3 (classic), ratio 0.23 (docs/sph.md).
 add_test(NAME verification.sph.noise COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-noise
-  --solver sph --mach 0.3 --cells 64 --max-ratio 0.8)
+  --solver sph --mach 0.1 --cells 64 --max-ratio 0.3)
 set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"
   TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
 

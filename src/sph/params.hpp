@@ -48,8 +48,11 @@ struct SphParams {
   // holds to 4e-5 and the acoustic noise falls 35x. The matrix B_i is summed in the same pair
   // loop, so it costs a few flops a pair, not another pass (README, `wctgv sph`).
   Continuity continuity = Continuity::Renormalised;
-  // Smoothing length over particle spacing; the kernel reaches 2h. 2 gives ~50 neighbours.
-  double hOverDx = 2.0;
+  // Smoothing length over particle spacing; the kernel reaches 2h (~80 neighbours at 2.5). 2.5
+  // rather than 2: where the vortex stretches the lattice the sums over 2h stay resolved; at
+  // 100^2, Re 100, t = 1 the kinetic-energy error is -0.27% against +0.63% at 2, for 1.25x the
+  // work (1.56x the pairs, 0.8x the steps).
+  double hOverDx = 2.5;
   // Acoustic Courant number of RK4, dt = courant h / (c0 + U0); the viscous limit
   // dt <= 0.125 h^2 / nu applies too.
   double courant = 0.5;

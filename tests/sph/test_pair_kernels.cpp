@@ -52,7 +52,11 @@ TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
     vector.advance(0.05);
     reference.advance(0.05);
     ASSERT_EQ(vector.steps(), reference.steps());
-    EXPECT_EQ(vector.pairInteractions(), reference.pairInteractions());
+    // Lattice pairs at exactly the radius have zero weight and fall either side of it by
+    // round-off (24 of 1.95e6 at 24^2, h/dx 2.5).
+    EXPECT_NEAR(static_cast<double>(vector.pairInteractions()),
+                static_cast<double>(reference.pairInteractions()),
+                1e-4 * static_cast<double>(reference.pairInteractions()));
     // Measured 2.2e-14 to 4.4e-14: the same sums in another order.
     EXPECT_LT(difference(vector.particles(), reference.particles()), 1e-10)
         << toString(s.sph.diffusion) << " " << toString(s.sph.pressureGradient);

@@ -131,15 +131,16 @@ double accelerationError(int n, PressureGradient gradient = PressureGradient::Co
 TEST(Solver, SymmetricPressureGradientConvergesAtSecondOrderOnTheLattice) {
   const double coarse = accelerationError(32, PressureGradient::Symmetric);
   const double fine = accelerationError(64, PressureGradient::Symmetric);
-  // Measured 8.37e-2 -> 2.22e-2: the kernel's O((kh)^2) smoothing error.
-  EXPECT_LT(fine, 0.03);
+  // Measured 1.26e-1 -> 3.31e-2 (h/dx 2.5): the kernel's O((kh)^2) smoothing error.
+  EXPECT_LT(fine, 0.04);
   EXPECT_GT(std::log(coarse / fine) / std::log(2.0), 1.8) << coarse << " -> " << fine;
 }
 
 TEST(Solver, ConsistentPressureGradientConvergesAtFourthOrderOnTheLattice) {
   const double coarse = accelerationError(32), fine = accelerationError(64);
-  // Measured 7.15e-3 -> 4.75e-4 (order 3.9): the deconvolved pressure cancels the O((kh)^2) term.
-  EXPECT_LT(fine, 1e-3);
+  // Measured 1.65e-2 -> 1.14e-3 (h/dx 2.5, order 3.9): the deconvolved pressure cancels the
+  // O((kh)^2) term.
+  EXPECT_LT(fine, 1.5e-3);
   EXPECT_GT(std::log(coarse / fine) / std::log(2.0), 3.5) << coarse << " -> " << fine;
 }
 
@@ -178,8 +179,8 @@ TEST(Solver, KineticEnergyDecayAtRe100) {
     mass += p.m[i];
   }
   const double exact = 0.25 * std::exp(-16.0 * M_PI * M_PI * 0.01 * 0.5);
-  // Measured +0.61% at 50 x 50 and +0.41% at 100 x 100 (docs/sph.md).
-  EXPECT_NEAR(ke / mass / exact - 1.0, 0.0, 0.01);
+  // Measured -0.02% at 50 x 50 (h/dx 2.5; -2.6% with the scheme before, docs/sph.md).
+  EXPECT_NEAR(ke / mass / exact - 1.0, 0.0, 0.005);
 }
 
 // sum(m/rho) is the particles' volume, 1 on the unit torus. Measured (32^2, Re 100, t = 0.1):
