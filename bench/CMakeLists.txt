@@ -1,1 +1,4 @@
-# Benchmarks come with the issues that set speed goals.
+# Micro-benchmarks (google-benchmark): speed goals live here, never in timed tests.
+find_package(benchmark REQUIRED)
+add_executable(wctgv_bench bench_pair_kernel.cpp)
+target_link_libraries(wctgv_bench PRIVATE wctgv_core benchmark::benchmark)
