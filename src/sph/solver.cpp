@@ -271,9 +271,13 @@ const char* Solver::instructionSet() const {
   return kernels::best().isa;
 }
 
-void Solver::vectorRates(const Particles& s, Rate& r) {
-  list_.update(s.x, s.y);
-  const double c2 = c0_ * c0_;
+void Solver::rates(const Particles& s, Rate& r) {
+  const bool vector = engine_ == Engine::Vector;
+  if (vector)
+    list_.update(s.x, s.y);
+  else
+    cells_.build(s.x, s.y);
+  const double c2 = c0_ * c0_, h = kernel_.h();
   const auto n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < n; ++li) {
@@ -285,65 +289,20 @@ void Solver::vectorRates(const Particles& s, Rate& r) {
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
   const kernels::Neighbours nb{list_.start().data(), list_.index().data()};
-  const double h = kernel_.h();
   const kernels::Kernel w{kernel_.radius() * kernel_.radius(), 1.0 / h,
                           -5.0 * 7.0 / (4.0 * M_PI * h * h * h * h), 7.0 / (4.0 * M_PI * h * h)};
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
-    const bool grad = d == DensityDiffusion::Antuono;
-    k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
-                         grad ? gradRhoY_.data() : nullptr,
-                         deconvolution_ > 0 ? lapRho_.data() : nullptr);
-  }
-  if (deconvolution_ > 0) {
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < n; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      pressure_[i] -= deconvolution_ * lapRho_[i];
+    if (vector) {
+      const bool grad = d == DensityDiffusion::Antuono;
+      k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
+                           grad ? gradRhoY_.data() : nullptr,
+                           deconvolution_ > 0 ? lapRho_.data() : nullptr);
+    } else {
+      densityGradients(s);
     }
   }
-  const bool shifting = scene_.sph.shifting;
-  if (shifting && &s == &p_)
-    k.shiftingVelocity(count, f, nb, w, scene_.sph.shiftStrength * h, scene_.sph.shiftR,
-                       scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), 0.5, shiftU_.data(),
-                       shiftV_.data());
-  const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
-  const kernels::RateTerms terms{nu_ > 0,
-                                 shifting,
-                                 scene_.sph.continuity == Continuity::Renormalised,
-                                 consistent,
-                                 d,
-                                 -2.0 * nu_,
-                                 viscousWide_,
-                                 viscousNarrow_,
-                                 scene_.sph.delta * h * c0_,
-                                 consistent ? -1.0 : 1.0,
-                                 gradRhoX_.data(),
-                                 gradRhoY_.data(),
-                                 shiftU_.data(),
-                                 shiftV_.data()};
-  k.rates(count, f, nb, w, terms,
-          kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
-                         pairsPerParticle_.data()});
-  for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
-  if (scene_.sph.holdVolume) holdVolume(s, r);
-}
-
-void Solver::rates(const Particles& s, Rate& r) {
-  if (engine_ == Engine::Vector) return vectorRates(s, r);
-  cells_.build(s.x, s.y);
-  const double c2 = c0_ * c0_;
-  const auto n = static_cast<long>(s.size());
-#pragma omp parallel for schedule(static)
-  for (long li = 0; li < n; ++li) {
-    const auto i = static_cast<std::size_t>(li);
-    volume_[i] = s.m[i] / s.rho[i];
-    pressure_[i] = c2 * (s.rho[i] - 1.0);
-  }
-  const bool viscous = nu_ > 0;
-  const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
-  if (d == DensityDiffusion::Antuono || deconvolution_ > 0) densityGradients(s);
   if (deconvolution_ > 0) {
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < n; ++li) {
@@ -353,12 +312,40 @@ void Solver::rates(const Particles& s, Rate& r) {
   }
   // The shifting velocity is taken at the start of each step and held over its stages.
   const bool shifting = scene_.sph.shifting;
-  if (shifting && &s == &p_) shiftingVelocity(s);
-  // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
-  if (shifting)
-    dispatch<true>(viscous, d, s, r);
-  else
-    dispatch<false>(viscous, d, s, r);
+  if (shifting && &s == &p_) {
+    if (vector)
+      k.shiftingVelocity(count, f, nb, w, scene_.sph.shiftStrength * h, scene_.sph.shiftR,
+                         scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), 0.5, shiftU_.data(),
+                         shiftV_.data());
+    else
+      shiftingVelocity(s);
+  }
+  if (vector) {
+    const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
+    const kernels::RateTerms terms{nu_ > 0,
+                                   shifting,
+                                   scene_.sph.continuity == Continuity::Renormalised,
+                                   consistent,
+                                   d,
+                                   -2.0 * nu_,
+                                   viscousWide_,
+                                   viscousNarrow_,
+                                   scene_.sph.delta * h * c0_,
+                                   consistent ? -1.0 : 1.0,
+                                   gradRhoX_.data(),
+                                   gradRhoY_.data(),
+                                   shiftU_.data(),
+                                   shiftV_.data()};
+    k.rates(count, f, nb, w, terms,
+            kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
+                           pairsPerParticle_.data()});
+    for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
+  } else if (shifting) {
+    // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
+    dispatch<true>(nu_ > 0, d, s, r);
+  } else {
+    dispatch<false>(nu_ > 0, d, s, r);
+  }
   if (scene_.sph.holdVolume) holdVolume(s, r);
 }
 

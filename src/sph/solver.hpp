@@ -83,7 +83,6 @@ class Solver {
     std::vector<double> x, y, u, v, rho;
   };
   void rates(const Particles& s, Rate& r);
-  void vectorRates(const Particles& s, Rate& r);
   template <bool Shifting>
   void dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r);
   template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
