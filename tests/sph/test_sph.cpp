@@ -184,7 +184,7 @@ TEST(Solver, KineticEnergyDecayAtRe100) {
 }
 
 // sum(m/rho) is the particles' volume, 1 on the unit torus. Measured (32^2, Re 100, t = 0.1):
-// -1.6e-3 with the standard divergence and -6.9e-5 with the renormalised one when left alone;
+// -5.2e-4 with the standard divergence and -3.6e-5 with the renormalised one when left alone;
 // below 1e-11 for both with holdVolume.
 double volumeDriftAt(Continuity continuity, bool holdVolume) {
   Scene s = scene(32, 100);
@@ -202,8 +202,8 @@ double volumeDriftAt(Continuity continuity, bool holdVolume) {
 TEST(Solver, TheParticleVolumeHoldsAsTheVortexShearsTheLattice) {
   const double standard = volumeDriftAt(Continuity::Standard, false);
   const double renormalised = volumeDriftAt(Continuity::Renormalised, false);
-  EXPECT_LT(standard, -1e-3);
-  EXPECT_LT(std::abs(renormalised), 2e-4) << "standard: " << standard;
+  EXPECT_LT(standard, -3e-4);
+  EXPECT_LT(std::abs(renormalised), 1e-4) << "standard: " << standard;
   EXPECT_GT(std::abs(renormalised), 1e-5) << "the drift holdVolume removes";
   EXPECT_LT(std::abs(volumeDriftAt(Continuity::Standard, true)), 1e-10);
   EXPECT_LT(std::abs(volumeDriftAt(Continuity::Renormalised, true)), 1e-10);
@@ -267,7 +267,7 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
   o.casePath = tmp / "c";
   std::ostringstream out, err;
   cli::runSph(o, out, err);
-  EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2, delta 0.1 (antuono)"), std::string::npos)
+  EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2.5, delta 0.1 (antuono)"), std::string::npos)
       << out.str();
   for (const char* f :
        {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
