@@ -53,9 +53,10 @@ SOLVER_LINESTYLE = {"sonicLiquidFoam": "-", "rhoPimpleFoam": "-.", "sph": "--"}
 SOLVER_MARKER = {"sonicLiquidFoam": "o", "rhoPimpleFoam": "s", "sph": "^"}
 INIT_COLOUR = {"classic": "tab:blue", "wc": "tab:red"}  # as the benchmark's figure
 KEY_SHORT = {"mach": "Ma", "reynolds": "Re", "cells": "N"}
-CONV_NORMS = ["U_L2", "p_L2", "pMeanFree_L2", "omega_L2", "ke_relerr"]
-NORM_COLOUR = dict(zip(CONV_NORMS, ["tab:blue", "tab:orange", "tab:green", "tab:purple",
-                                    "tab:brown"]))
+# The norms to draw come from summary.json's "orderNorms" (the toolkit's norm table), coloured in
+# this order.
+NORM_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink",
+                "tab:olive", "tab:cyan", "tab:grey", "tab:red"]
 DL = "[dimensionless]"
 
 
@@ -242,6 +243,11 @@ class Study:
         self.name, self.command = s["study"], s["command"]
         self.title = s.get("title") or f"wctgv study: {self.name}"
         self.figures, self.vary, self.orders = s["figures"], vary, orders
+        norms = s.get("orderNorms") or []
+        if not isinstance(norms, list) or not all(isinstance(n, dict) and
+                                                  isinstance(n.get("name"), str) for n in norms):
+            raise InputError(path, "expected \"orderNorms\" to be a list of objects with a name")
+        self.order_norms = norms
         self.runs = [Run(r, i, path) for i, r in enumerate(s["runs"])]
         self._read_results()
 
@@ -614,7 +620,8 @@ def fig_convergence(study, sec):
 def convergence_panel(study, ax, solver, grp, rest):
     h = np.array([1.0 / r.p("cells") for r in grp])
     ref = None
-    for norm in CONV_NORMS:
+    for k, spec in enumerate(study.order_norms):
+        norm = spec["name"]
         e = np.array([abs(num(r.last(norm))) for r in grp])
         good = np.isfinite(e) & (e > 0)
         if good.sum() < 2:
@@ -622,9 +629,9 @@ def convergence_panel(study, ax, solver, grp, rest):
         o = next((o for o in study.orders if o.get("solver") == solver and
                   o.get("norm") in (norm, "|" + norm + "|") and
                   fixed_matches(o.get("fixed") or {}, grp[0])), None)
-        name = "|ke_relerr|" if norm == "ke_relerr" else norm
+        name = f"|{norm}|" if spec.get("kind") == "relerr" else norm  # a signed error
         lab = name + (f": order {o['order']:.2f}" if o and finite(o.get("order")) else "")
-        ax.loglog(h[good], e[good], marker="o", ms=5, color=NORM_COLOUR[norm], lw=1.3, label=lab)
+        ax.loglog(h[good], e[good], marker="o", ms=5, color=NORM_COLOURS[k % len(NORM_COLOURS)], lw=1.3, label=lab)
         if ref is None:
             ref = (h[good], e[good])
     if ref is not None:

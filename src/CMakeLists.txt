@@ -1,9 +1,8 @@
 add_library(wctgv_core
-  analytic/scaling.cpp
   analytic/wctgv_solution.cpp
   core/fs.cpp
   core/interrupt.cpp
-  core/scene.cpp
+  core/process.cpp
   foam/case_reader.cpp
   foam/case_writer.cpp
   foam/dictionary.cpp
@@ -20,17 +19,34 @@ add_library(wctgv_core
   metrics/convergence.cpp
   metrics/error_table.cpp
   metrics/fv_mesh.cpp
+  metrics/norm_table.cpp
   metrics/norms.cpp
+  run/openfoam_runner.cpp
+  run/record.cpp
+  run/runners.cpp
+  run/sph_runner.cpp
+  scene/openfoam.cpp
+  scene/scales.cpp
+  scene/scene.cpp
+  scene/sph_params.cpp
   sph/cell_list.cpp
   sph/operators.cpp
-  sph/params.cpp
   sph/output.cpp
   sph/solver.cpp
+  study/builtin.cpp
+  study/report.cpp
+  study/spec.cpp
+  study/study.cpp
 )
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)
-target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
+
+# `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
+target_compile_definitions(wctgv_core PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 # The subcommands, as a library so that tests drive them without a process.
 add_library(wctgv_cli
@@ -41,16 +57,8 @@ add_library(wctgv_cli
   cli/sph.cpp
   cli/report.cpp
   cli/study.cpp
-  study/builtin.cpp
-  study/process.cpp
-  study/report.cpp
-  study/run.cpp
-  study/spec.cpp
-  study/study.cpp
 )
 target_link_libraries(wctgv_cli PUBLIC wctgv_core CLI11::CLI11)
-# `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
-target_compile_definitions(wctgv_cli PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(wctgv cli/main.cpp)
 target_link_libraries(wctgv PRIVATE wctgv_cli)

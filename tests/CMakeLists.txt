@@ -4,7 +4,7 @@ include(GoogleTest)
 add_executable(wctgv_tests
   analytic/test_solution.cpp
   analytic/test_identities.cpp
-  analytic/test_scaling.cpp
+  scene/test_scales.cpp
   cli/test_errors_command.cpp
   cli/test_bad_input_matrix.cpp
   cli/test_init_command.cpp
@@ -22,6 +22,7 @@ add_executable(wctgv_tests
   metrics/test_case_errors.cpp
   sph/test_reproducibility.cpp
   sph/test_sph.cpp
+  run/test_runner.cpp
   study/test_spec.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -26,10 +26,4 @@ double parseReynolds(const std::string& text) {
   return value;
 }
 
-std::string formatNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.15g", value);
-  return buffer;
-}
-
 }  // namespace wctgv::cli

@@ -9,7 +9,5 @@ namespace wctgv::cli {
 double parseNumber(const std::string& text, const std::string& flag);
 // "inf" (inviscid) or a number > 0; UsageError naming --reynolds otherwise.
 double parseReynolds(const std::string& text);
-// printf("%.15g"): the precision every CSV the toolkit prints uses.
-std::string formatNumber(double value);
 
 }  // namespace wctgv::cli

@@ -1,6 +1,7 @@
 #include "cli/errors.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -11,11 +12,12 @@
 
 #include "cli/common.hpp"
 #include "core/error.hpp"
-#include "foam/case_reader.hpp"
+#include "core/text.hpp"
 #include "foam/scene_dict.hpp"
-#include "metrics/case_errors.hpp"
 #include "metrics/convergence.hpp"
-#include "metrics/error_table.hpp"
+#include "metrics/norm_table.hpp"
+#include "run/runner.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::cli {
 namespace {
@@ -26,7 +28,7 @@ bool sceneFlagsGiven(const ErrorsOptions& o) {
          o.pRef != 0.0;
 }
 
-Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::PolyMesh& mesh) {
+Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, long meshCells) {
   const std::string dict = foam::sceneDictPath(casePath);
   if (std::filesystem::exists(dict)) {
     if (sceneFlagsGiven(o))
@@ -51,34 +53,26 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, const foam::P
   s.initialState = analytic::parseInitialState(o.init.empty() ? "wc" : o.init.c_str(), "--init");
   // Without the scene we cannot know how cells were initialised: compare with centre values.
   s.cellValue = parseCellValue(o.cellValue.empty() ? "centre" : o.cellValue, "--cell-value");
-  s.cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(mesh.cells))));
+  s.cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(meshCells))));
   s.validate();
   return s;
 }
 
-// "--require-order NORM=MIN": the index of NORM among the table's norms and MIN.
-std::pair<int, double> requiredOrder(const std::string& req) {
-  static const char* names[] = {"U_L2",   "U_Linf",   "p_L2",      "pMeanFree_L2",
-                                "rho_L2", "omega_L2", "ke_relerr", "pCentre_relerr"};
+// "--require-order NORM=MIN": NORM, one of the convergence columns, and MIN.
+std::pair<const metrics::Column*, double> requiredOrder(const std::string& req) {
   const auto eq = req.find('=');
-  const std::string norm = req.substr(0, eq);
-  int k = 0;
-  while (k < 8 && norm != names[k]) ++k;
+  const metrics::Column* norm = metrics::findColumn(req.substr(0, eq));
   char* end = nullptr;
   const double min = eq == std::string::npos ? NAN : std::strtod(req.c_str() + eq + 1, &end);
-  if (k == 8 || eq == std::string::npos || end == req.c_str() + eq + 1 || *end != '\0' ||
-      !std::isfinite(min))
-    throw UsageError(
-        "--require-order: expected NORM=MIN with NORM one of U_L2, U_Linf, p_L2, "
-        "pMeanFree_L2, rho_L2, omega_L2, ke_relerr, pCentre_relerr; got '" +
-        req + "'");
-  return {k, min};
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << std::setprecision(4) << std::scientific << v;
-  return s.str();
+  if (!norm || !norm->convergence || eq == std::string::npos || end == req.c_str() + eq + 1 ||
+      *end != '\0' || !std::isfinite(min)) {
+    std::string names;
+    for (const auto* c : metrics::convergenceColumns())
+      names += (names.empty() ? "" : ", ") + c->name;
+    throw UsageError("--require-order: expected NORM=MIN with NORM one of " + names + "; got '" +
+                     req + "'");
+  }
+  return {norm, min};
 }
 
 }  // namespace
@@ -105,48 +99,6 @@ void setupErrors(CLI::App& app) {
   sub->callback([o]() { runErrors(*o, std::cout, std::cerr); });
 }
 
-MeasuredCase measureCase(const ErrorsOptions& o, const std::string& path, std::ostream& out) {
-  const foam::CaseReader reader(path);
-  MeasuredCase r{path, sceneOf(o, path, reader.mesh()), {}, 0, std::nullopt, {}, nullptr};
-  const metrics::FvMesh fv(reader.mesh());
-  const auto times = foam::selectTimes(reader.times(), o.time);
-  for (const auto& t : times) {
-    try {
-      metrics::FieldSet f;
-      f.U = reader.field(t, "U").values;
-      f.p = reader.field(t, "p").values;
-      if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
-      r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
-                                            t.name, path + "/" + t.name));
-    } catch (const Error& e) {
-      // Reported once by the caller, as one line: the first failure, and how many more.
-      ++r.failures;
-      if (!r.firstCode) {
-        r.firstCode = e.code();
-        r.firstMessage = e.what();
-        r.first = std::current_exception();
-      }
-    }
-  }
-  // A run where every time failed must not replace the results of an earlier, good one.
-  if (!r.times.empty())
-    metrics::writeErrorFiles(path, "wctgv", toString(r.scene.solver), r.scene, r.times);
-  out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
-      << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
-      << fmt(metrics::acousticNoise(r.scene, r.times)) << " -> "
-      << (r.times.empty() ? std::string("nothing written")
-                          : path + "/postProcessing/wctgv/errors.csv")
-      << "\n";
-  out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
-         "pCentre_relerr\n";
-  for (const auto& t : r.times)
-    out << "  " << std::left << std::setw(11) << t.timeName << ' ' << fmt(t.U.l2) << "  "
-        << fmt(t.p.l2) << "  " << fmt(t.pMeanFree.l2) << "   "
-        << (t.hasRho ? fmt(t.rho.l2) : std::string("-         ")) << "  " << fmt(t.omega.l2) << "  "
-        << fmt(t.keRelError) << "  " << fmt(t.pCentreRelError) << '\n';
-  return r;
-}
-
 void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/) {
   // What can be checked before anything is measured is checked first, so that a bad flag or a
   // missing case leaves no errors.csv written for the cases before it.
@@ -157,14 +109,18 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
     std::error_code ec;
     if (!std::filesystem::is_directory(path, ec)) throw IoError(path + ": no such case directory");
   }
-  std::vector<MeasuredCase> results;
+  const run::Runner& openfoam = run::runner("openfoam", "errors");
+  run::MeasureOptions mo;
+  mo.times = o.time;
+  mo.scene = [&o](const std::string& path, long cells) { return sceneOf(o, path, cells); };
+  std::vector<run::Measured> results;
   int failures = 0;
   std::optional<ExitCode> firstCode;
   std::string firstMessage;
   std::exception_ptr first;  // rethrown as it is when it was the only failure
   for (const std::string& path : o.cases) {
-    results.push_back(measureCase(o, path, out));
-    const MeasuredCase& r = results.back();
+    results.push_back(openfoam.measure(path, mo, out));
+    const run::Measured& r = results.back();
     failures += r.failures;
     if (!firstCode && r.firstCode) {
       firstCode = r.firstCode;
@@ -186,41 +142,23 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
                          formatNumber(r.times.back().time) + ", " + results[0].path + " at " +
                          formatNumber(results[0].times.back().time) + " (use --time)");
     }
-    const char* names[] = {"U_L2",   "U_Linf",   "p_L2",      "pMeanFree_L2",
-                           "rho_L2", "omega_L2", "ke_relerr", "pCentre_relerr"};
-    auto value = [](const metrics::TimeErrors& t, int k) {
-      switch (k) {
-        case 0:
-          return t.U.l2;
-        case 1:
-          return t.U.linf;
-        case 2:
-          return t.p.l2;
-        case 3:
-          return t.pMeanFree.l2;
-        case 4:
-          return t.hasRho ? t.rho.l2 : NAN;
-        case 5:
-          return t.omega.l2;
-        case 6:
-          return std::abs(t.keRelError);
-        default:
-          return std::abs(t.pCentreRelError);
-      }
+    const auto norms = metrics::convergenceColumns();
+    auto value = [](const metrics::TimeErrors& t, const metrics::Column* c) {
+      return std::abs(c->value(t));
     };
     out << "\nconvergence at t = " << formatNumber(last[0]->time) << " (dimensionless)\n  N     ";
-    for (const char* n : names) out << std::left << std::setw(15) << n;
+    for (const auto* c : norms) out << std::left << std::setw(15) << c->name;
     out << '\n';
     for (std::size_t i = 0; i < results.size(); ++i) {
       out << "  " << std::left << std::setw(6) << results[i].scene.cells;
-      for (int k = 0; k < 8; ++k) out << std::setw(15) << fmt(value(*last[i], k));
+      for (const auto* c : norms) out << std::setw(15) << scientificText(value(*last[i], c));
       out << '\n';
     }
     out << "  order ";
     std::vector<double> orders;
-    for (int k = 0; k < 8; ++k) {
+    for (const auto* c : norms) {
       std::vector<double> e;
-      for (const auto* t : last) e.push_back(value(*t, k));
+      for (const auto* t : last) e.push_back(value(*t, c));
       orders.push_back(metrics::observedOrder(h, e));
       std::ostringstream s;
       s << std::fixed << std::setprecision(2) << orders.back();
@@ -228,9 +166,10 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
     }
     out << '\n';
     for (const std::string& req : o.requireOrder) {
-      const auto [k, min] = requiredOrder(req);
-      const std::string norm = names[k];
-      const double q = orders[static_cast<std::size_t>(k)];
+      const auto [column, min] = requiredOrder(req);
+      const std::string& norm = column->name;
+      const double q = orders[static_cast<std::size_t>(
+          std::find(norms.begin(), norms.end(), column) - norms.begin())];
       if (!(q >= min))
         throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) +
                           ", required >= " + formatNumber(min));

@@ -2,15 +2,9 @@
 // several cases of one study, the observed convergence order of each norm.
 #pragma once
 
-#include <exception>
 #include <iosfwd>
-#include <optional>
 #include <string>
 #include <vector>
-
-#include "core/error.hpp"
-#include "core/scene.hpp"
-#include "metrics/case_errors.hpp"
 
 namespace CLI {
 class App;
@@ -27,20 +21,6 @@ struct ErrorsOptions {
   std::string mach, reynolds, viscous, init, cellValue;
   double length = 1.0, velocity = 1.0, density = 1.0, pRef = 0.0;
 };
-
-// One case: its selected times measured and its errors files written (unless every time failed).
-// A time that cannot be measured is counted and the first such failure kept; the others are
-// still measured.
-struct MeasuredCase {
-  std::string path;
-  Scene scene;
-  std::vector<metrics::TimeErrors> times;
-  int failures = 0;
-  std::optional<ExitCode> firstCode;
-  std::string firstMessage;
-  std::exception_ptr first;
-};
-MeasuredCase measureCase(const ErrorsOptions& options, const std::string& path, std::ostream& out);
 
 void setupErrors(CLI::App& app);
 void runErrors(const ErrorsOptions& options, std::ostream& out, std::ostream& err);

@@ -7,8 +7,9 @@
 
 #include "cli/common.hpp"
 #include "core/interrupt.hpp"
-#include "core/scene.hpp"
+#include "core/text.hpp"
 #include "foam/case_writer.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::cli {
 

@@ -4,23 +4,28 @@
 #include <iosfwd>
 #include <string>
 
+#include "scene/scene.hpp"
+
 namespace CLI {
 class App;
 }
 
 namespace wctgv::cli {
 
+// The defaults are the Scene's own (scene/scene.hpp), so `wctgv init` writes Scene{}.
 struct InitOptions {
   std::string casePath;
-  int cells = 64;
-  double mach = 0.1;
-  std::string reynolds = "100";
-  std::string init = "wc";
-  std::string solver = "sonicLiquidFoam";
-  std::string cellValue = "average";
-  double length = 1.0, velocity = 1.0, density = 1.0, pRef = 0.0;
-  double endTime = 1.0, writeInterval = 0.1, courant = 0.2;
-  std::string format = "ascii";
+  int cells = Scene{}.cells;
+  double mach = Scene{}.scales.mach;
+  std::string reynolds = defaultText("reynolds");
+  std::string init = defaultText("initialState");
+  std::string solver = defaultText("solver");
+  std::string cellValue = defaultText("cellValue");
+  double length = Scene{}.scales.length, velocity = Scene{}.scales.velocity,
+         density = Scene{}.scales.density, pRef = Scene{}.scales.pRef;
+  double endTime = Scene{}.endTime, writeInterval = Scene{}.writeInterval,
+         courant = Scene{}.courant;
+  std::string format = defaultText("format");
   bool force = false;
 };
 

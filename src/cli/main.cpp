@@ -1,5 +1,6 @@
-// The wctgv executable: a thin layer of CLI11 subcommands over the library. main maps the error
-// tree to exit codes so callers can tell what kind of failure happened.
+// The wctgv executable: the CLI11 subcommands of cli/, each its flags and its printing over the
+// library. main maps the error tree to exit codes so callers can tell what kind of failure
+// happened.
 #include <CLI/CLI.hpp>
 #include <iostream>
 

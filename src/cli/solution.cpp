@@ -5,10 +5,11 @@
 #include <memory>
 #include <vector>
 
-#include "analytic/scaling.hpp"
 #include "analytic/wctgv_solution.hpp"
 #include "cli/common.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
+#include "scene/scales.hpp"
 
 namespace wctgv::cli {
 
@@ -33,7 +34,7 @@ void setupSolution(CLI::App& app) {
 }
 
 void runSolution(const SolutionOptions& o, std::ostream& out) {
-  analytic::Scales scales;
+  Scales scales;
   scales.mach = o.mach;
   scales.reynolds = parseReynolds(o.reynolds);
   scales.validate();

@@ -5,6 +5,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "scene/scene.hpp"
+
 namespace CLI {
 class App;
 }
@@ -13,9 +15,9 @@ namespace wctgv::cli {
 
 struct SolutionOptions {
   double x = 0.5, y = 0.5, t = 0.0;
-  double mach = 0.1;
-  std::string reynolds = "100";
-  std::string viscous = "D";
+  double mach = Scales{}.mach;
+  std::string reynolds = defaultText("reynolds");
+  std::string viscous = defaultText("viscousForm");
   bool classic = false;
   int grid = 0;  // 0: the single point (x, y)
 };

@@ -4,9 +4,6 @@
 
 #include <iosfwd>
 #include <string>
-#include <vector>
-
-#include "metrics/case_errors.hpp"
 
 namespace CLI {
 class App;
@@ -21,8 +18,6 @@ struct SphOptions {
 };
 
 void setupSph(CLI::App& app);
-// `measured`, when given, receives the errors of every written time (also when it throws).
-void runSph(const SphOptions& options, std::ostream& out, std::ostream& err,
-            std::vector<metrics::TimeErrors>* measured = nullptr);
+void runSph(const SphOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace wctgv::cli

@@ -7,8 +7,8 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
+#include "run/runner.hpp"
 #include "study/builtin.hpp"
-#include "study/run.hpp"
 #include "study/spec.hpp"
 #include "study/study.hpp"
 
@@ -94,14 +94,15 @@ void setupRunCase(CLI::App& app) {
 }
 
 void runRunCase(const RunCaseOptions& o, std::ostream& out) {
-  const auto kind = study::parseSolverKind(o.solver, "--solver");
-  study::RunOptions ro;
+  const run::Runner& runner = run::runner(o.solver, "--solver");
+  run::RunOptions ro;
   ro.processes = o.processes;
   ro.threads = o.threads;
-  const auto r = study::runCase(o.casePath, kind, ro, out);
+  run::Quiet quiet;
+  const auto r = run::runCase(runner, o.casePath, ro, quiet, out).record;
   out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
       << r.wallSeconds << " s wall, " << r.cpuSeconds << " s CPU -> "
-      << study::resultsDir(o.casePath, kind) << "/run\n";
+      << runner.resultsDir(o.casePath) << "/run\n";
 }
 
 }  // namespace wctgv::cli

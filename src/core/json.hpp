@@ -1,34 +1,28 @@
-// The few JSON pieces the toolkit writes (summary.json files): strings and numbers, the latter
-// null when not finite, as JSON has no NaN.
+// JSON, read and written with nlohmann/json. Objects keep their keys in the order they were set
+// (ordered_json), so a file reads in the order it was written. Numbers go through number(): JSON
+// has no NaN or infinity, so those are null, and a whole number is written as one (100, not
+// 100.0), as the shortest text of core/text.hpp writes it.
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
-
-#include "core/text.hpp"
 
 namespace wctgv::json {
 
-inline std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[(c >> 4) & 0xf];
-      out += hex[c & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+using Json = nlohmann::ordered_json;
+
+inline Json number(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  if (v == std::floor(v) && std::abs(v) < 9007199254740992.0 && !(v == 0 && std::signbit(v)))
+    return static_cast<std::int64_t>(v);
+  return v;
 }
 
-inline std::string number(double v) {
-  return std::isfinite(v) ? shortestText(v) : "null";
+// Two-space indented, with a final newline: how every JSON file of the toolkit is laid out.
+inline std::string dump(const Json& j) {
+  return j.dump(2) + "\n";
 }
 
 }  // namespace wctgv::json

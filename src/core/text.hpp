@@ -1,8 +1,10 @@
-// Numbers as text: the shortest decimal that reads back to exactly the same double
-// (std::to_chars), for messages and files alike.
+// Numbers as text, the one place they are formatted: the shortest decimal that reads back to
+// exactly the same double (std::to_chars) for messages and files, and printf's %.15g for the
+// tables printed on the terminal.
 #pragma once
 
 #include <charconv>
+#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -30,6 +32,20 @@ inline std::string printable(std::string_view text, std::size_t max = 40) {
 inline std::string shortestText(double value) {
   char buffer[32];
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+}
+
+// printf("%.15g"): what the command-line output and the CSV that `wctgv solution` prints use.
+inline std::string formatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.15g", value);
+  return buffer;
+}
+
+// printf("%.4e"): the columns of the tables printed on the terminal.
+inline std::string scientificText(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4e", value);
+  return buffer;
 }
 
 }  // namespace wctgv

@@ -13,7 +13,7 @@
 #include <map>
 #include <string>
 
-#include "core/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::foam {
 

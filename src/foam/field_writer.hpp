@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "scene/openfoam.hpp"
 
 namespace wctgv::foam {
 

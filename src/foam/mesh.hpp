@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "scene/openfoam.hpp"
 
 namespace wctgv::foam {
 

@@ -1,5 +1,6 @@
 #include "foam/scene_dict.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -7,126 +8,100 @@
 #include "foam/format.hpp"
 
 namespace wctgv::foam {
+namespace {
+
+// "key             value;                  // doc"
+template <class S>
+void writeFields(std::string& t, const std::vector<Field<S>>& table, const S& s,
+                 const std::string& indent) {
+  for (const auto& f : table) {
+    std::string k = f.key;
+    k.resize(16, ' ');
+    std::string v = f.text(s) + ";";
+    v.resize(24, ' ');
+    t += indent + k + v + "// " + f.doc + "\n";
+  }
+}
+
+// Each entry of the table from `d`, with the same checks as for flags, reported at the entry's
+// line; `prefix` ("sph.") names the block in messages.
+template <class S>
+void readFields(const Dictionary& d, const std::vector<Field<S>>& table, S& s,
+                const std::string& prefix) {
+  for (const auto& f : table) {
+    const char* key = f.key.c_str();
+    switch (f.kind) {
+      case FieldKind::Number: {
+        const auto& e = d.require(key);
+        if (f.infinity && e.value.size() == 1 && e.value[0].kind == Token::Kind::Word &&
+            e.value[0].text == "inf")
+          f.setNumber(s, std::numeric_limits<double>::infinity());
+        else
+          f.setNumber(s, d.scalar(key));
+        break;
+      }
+      case FieldKind::Integer:
+        f.setNumber(s, static_cast<double>(std::max(-1L, std::min(d.integer(key), 1L << 30))));
+        break;
+      case FieldKind::Switch: {
+        const std::string word = d.word(key);
+        if (word != "true" && word != "false")
+          throw InputError(where(d, d.require(key)) + "expected true or false, got '" + word + "'");
+        f.setNumber(s, word == "true" ? 1.0 : 0.0);
+        break;
+      }
+      case FieldKind::Choice:
+        try {
+          f.setWord(s, d.word(key), prefix + f.key);
+        } catch (const UsageError& e) {
+          throw InputError(where(d, d.require(key)) + e.what());
+        }
+        break;
+    }
+  }
+}
+
+template <class S>
+std::vector<std::string> keysOf(const std::vector<Field<S>>& table) {
+  std::vector<std::string> keys;
+  for (const auto& f : table) keys.push_back(f.key);
+  return keys;
+}
+
+}  // namespace
 
 std::string sceneDictPath(const std::string& casePath) {
   return casePath + "/system/wctgvDict";
 }
 
 std::string sceneDictText(const Scene& s) {
-  const auto& c = s.scales;
   std::string t = header("dictionary", "system", "wctgvDict");
   t += "// The scene of this case, written by `wctgv init`. Every later wctgv step reads it from\n"
        "// here. Times are dimensionless (units of length/velocity); the OpenFOAM files hold the\n"
        "// dimensional values derived from it.\n\n";
-  auto line = [&t](const char* key, const std::string& value, const char* comment) {
-    std::string k(key);
-    k.resize(16, ' ');
-    std::string v = value + ";";
-    v.resize(24, ' ');
-    t += k + v + "// " + comment + "\n";
-  };
-  line("length", number(c.length), "L [m], side of the periodic square");
-  line("velocity", number(c.velocity), "U0 [m/s], peak velocity");
-  line("density", number(c.density), "rho0 [kg/m^3]");
-  line("pRef", number(c.pRef), "p_ref [Pa], pressure at rho = rho0");
-  line("mach", number(c.mach), "Ma = U0/c0");
-  line("reynolds", c.isInviscid() ? std::string("inf") : number(c.reynolds),
-       "Re = U0 L/nu, inf: inviscid");
-  line("viscousForm", analytic::toString(s.viscousForm), "D, N or K (shared/wctgv-solution.md)");
-  line("initialState", analytic::toString(s.initialState), "wc or classic");
-  line("cells", std::to_string(s.cells), "N: N x N cells");
-  line("cellValue", toString(s.cellValue), "average or centre");
-  line("solver", toString(s.solver), "OpenFOAM solver of the case");
-  line("format", toString(s.format), "ascii or binary");
-  line("endTime", number(s.endTime), "dimensionless");
-  line("writeInterval", number(s.writeInterval), "dimensionless");
-  line("courant", number(s.courant), "acoustic Courant number (c0 + U0) dt/dx");
-  const SphParams& p = s.sph;
+  writeFields(t, sceneFields(), s, "");
   t += "\n// The delta-SPH solver (`wctgv sph`) on the same scene; see "
        "src/sph/params.hpp.\nsph\n{\n";
-  auto sub = [&line, &t](const char* key, const std::string& value, const char* comment) {
-    t += "    ";
-    line(key, value, comment);
-  };
-  sub("delta", number(p.delta), "density diffusion coefficient, 0: none");
-  sub("diffusion", toString(p.diffusion), "none, molteniColagrossi or antuono");
-  sub("continuity", toString(p.continuity), "standard or renormalised divergence");
-  sub("hOverDx", number(p.hOverDx), "smoothing length / particle spacing");
-  sub("courant", number(p.courant), "RK4 acoustic Courant number h-based");
-  sub("shifting", p.shifting ? "true" : "false", "particle shifting (delta-plus-SPH)");
-  sub("shiftR", number(p.shiftR), "shifting: R of 1 + R (W/W(dx))^n");
-  sub("shiftN", number(p.shiftN), "shifting: n");
-  sub("densityBand", number(p.densityBand), "stop when |rho - 1| exceeds it");
+  writeFields(t, sphFields(), s.sph, "    ");
   t += "}\n";
   return t;
 }
 
 Scene sceneFromDict(const Dictionary& d) {
-  d.rejectUnknown({"FoamFile", "length", "velocity", "density", "pRef", "mach", "reynolds",
-                   "viscousForm", "initialState", "cells", "cellValue", "solver", "format",
-                   "endTime", "writeInterval", "courant", "sph"});
+  std::vector<std::string> keys = keysOf(sceneFields());
+  keys.insert(keys.begin(), "FoamFile");
+  keys.push_back("sph");
+  d.rejectUnknown(keys);
   Scene s;
-  auto& c = s.scales;
-  c.length = d.scalar("length");
-  c.velocity = d.scalar("velocity");
-  c.density = d.scalar("density");
-  c.pRef = d.scalar("pRef");
-  c.mach = d.scalar("mach");
-  const auto& re = d.require("reynolds");
-  if (re.value.size() == 1 && re.value[0].kind == Token::Kind::Word && re.value[0].text == "inf")
-    c.reynolds = std::numeric_limits<double>::infinity();
-  else
-    c.reynolds = d.scalar("reynolds");
-  // Choices and ranges: the same checks as for flags, reported at the entry's line.
-  auto check = [](const Dictionary& dict, const char* key, auto&& fn) {
+  readFields(d, sceneFields(), s, "");
+  if (d.find("sph")) {  // absent: the defaults
+    const Dictionary& sph = d.subDict("sph");
+    sph.rejectUnknown(keysOf(sphFields()));
+    readFields(sph, sphFields(), s.sph, "sph.");
     try {
-      return fn();
-    } catch (const UsageError& e) {
-      throw InputError(where(dict, dict.require(key)) + e.what());
-    }
-  };
-  auto entryCheck = [&](const char* key, auto&& fn) { return check(d, key, fn); };
-  s.viscousForm = entryCheck("viscousForm", [&] {
-    return analytic::parseViscousForm(d.word("viscousForm").c_str(), "viscousForm");
-  });
-  s.initialState = entryCheck("initialState", [&] {
-    return analytic::parseInitialState(d.word("initialState").c_str(), "initialState");
-  });
-  const long cells = d.integer("cells");
-  s.cells = static_cast<int>(std::max(-1L, std::min(cells, 1L << 30)));
-  s.cellValue =
-      entryCheck("cellValue", [&] { return parseCellValue(d.word("cellValue"), "cellValue"); });
-  s.solver = entryCheck("solver", [&] { return parseFoamSolver(d.word("solver"), "solver"); });
-  s.format = entryCheck("format", [&] { return parseFoamFormat(d.word("format"), "format"); });
-  s.endTime = d.scalar("endTime");
-  s.writeInterval = d.scalar("writeInterval");
-  s.courant = d.scalar("courant");
-  const Dictionary* sph = d.find("sph") ? &d.subDict("sph") : nullptr;  // absent: the defaults
-  if (sph) {
-    sph->rejectUnknown({"delta", "diffusion", "continuity", "hOverDx", "courant", "shifting",
-                        "shiftR", "shiftN", "densityBand"});
-    SphParams& p = s.sph;
-    p.delta = sph->scalar("delta");
-    p.diffusion = check(*sph, "diffusion", [&] {
-      return parseDensityDiffusion(sph->word("diffusion"), "sph.diffusion");
-    });
-    p.continuity = check(*sph, "continuity", [&] {
-      return parseContinuity(sph->word("continuity"), "sph.continuity");
-    });
-    p.hOverDx = sph->scalar("hOverDx");
-    p.courant = sph->scalar("courant");
-    const std::string shifting = sph->word("shifting");
-    if (shifting != "true" && shifting != "false")
-      throw InputError(where(*sph, sph->require("shifting")) + "expected true or false, got '" +
-                       shifting + "'");
-    p.shifting = shifting == "true";
-    p.shiftR = sph->scalar("shiftR");
-    p.shiftN = sph->scalar("shiftN");
-    p.densityBand = sph->scalar("densityBand");
-    try {
-      p.validate();
+      s.sph.validate();
     } catch (const InvalidParameter& e) {
-      throw InputError(where(*sph, sph->require(e.key())) + e.what());
+      throw InputError(where(sph, sph.require(e.key())) + e.what());
     }
   }
   try {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/scene.hpp"
 #include "foam/dictionary.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::foam {
 

@@ -167,8 +167,7 @@ TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
                           const std::string& timeName) {
   const std::size_t n = x.size();
   // The particle solver solves viscous form D whatever the scene's mesh solver does.
-  const analytic::Solution exact(analytic::Parameters{
-      scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
+  const analytic::Solution exact(scene.sphSolutionParameters());
   Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
   std::vector<double> eomega(n);

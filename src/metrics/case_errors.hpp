@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.hpp"
 #include "metrics/fv_mesh.hpp"
 #include "metrics/norms.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::metrics {
 

@@ -8,48 +8,26 @@
 #include "core/fs.hpp"
 #include "core/json.hpp"
 #include "foam/format.hpp"
+#include "metrics/norm_table.hpp"
 
 namespace wctgv::metrics {
 namespace {
 
-void addNorms(std::vector<std::string>& c, const std::string& field) {
-  for (const char* n : {"L1", "L2", "Linf", "L1rel", "L2rel", "Linfrel"})
-    c.push_back(field + "_" + n);
-}
-void addNorms(std::vector<double>& v, const Norms& n, bool present = true) {
-  for (double x : {n.l1, n.l2, n.linf, n.l1Rel, n.l2Rel, n.linfRel}) v.push_back(present ? x : NAN);
-}
 std::string num(double v) {
   return std::isfinite(v) ? foam::number(v) : std::string("nan");
-}
-using json::quote;
-std::string jsonNum(double v) {
-  return json::number(v);
 }
 
 }  // namespace
 
 std::vector<std::string> errorColumns() {
-  std::vector<std::string> c = {"time"};
-  for (const char* f : {"U", "p", "pMeanFree", "rho", "omega"}) addNorms(c, f);
-  for (const char* k : {"ke", "ke_exact", "ke_relerr", "pCentre", "pCentre_exact", "pCentre_relerr",
-                        "mass_drift", "speed_max", "speed_max_exact", "speed_L1rel_mean",
-                        "pMeanFree_L1rel_max", "pCentre_meanfree_relerr"})
-    c.push_back(k);
+  std::vector<std::string> c;
+  for (const Column& col : columns()) c.push_back(col.name);
   return c;
 }
 
 std::vector<double> errorRow(const TimeErrors& t) {
-  std::vector<double> v = {t.time};
-  addNorms(v, t.U);
-  addNorms(v, t.p);
-  addNorms(v, t.pMeanFree);
-  addNorms(v, t.rho, t.hasRho);
-  addNorms(v, t.omega, t.hasOmega);
-  for (double x :
-       {t.ke, t.keExact, t.keRelError, t.pCentre, t.pCentreExact, t.pCentreRelError, t.massDrift,
-        t.maxSpeed, t.maxSpeedExact, t.speedL1RelMean, t.pL1RelMax, t.pCentreMeanFreeRelError()})
-    v.push_back(x);
+  std::vector<double> v;
+  for (const Column& col : columns()) v.push_back(col.value(t));
   return v;
 }
 
@@ -69,40 +47,37 @@ std::string errorsCsv(const std::vector<TimeErrors>& times) {
 std::string summaryJson(const std::string& casePath, const std::string& solver, const Scene& scene,
                         const std::vector<TimeErrors>& times, double noise) {
   const auto& sc = scene.scales;
-  std::string s = "{\n";
-  s += "  \"case\": " + quote(casePath) + ",\n";
-  s += "  \"solver\": " + quote(solver) + ",\n";
-  s += "  \"scene\": {\"mach\": " + jsonNum(sc.mach) +
-       ", \"reynolds\": " + (sc.isInviscid() ? std::string("null") : jsonNum(sc.reynolds)) +
-       ", \"cells\": " + std::to_string(scene.cells) +
-       ", \"viscousForm\": " + quote(analytic::toString(scene.viscousForm)) +
-       ", \"initialState\": " + quote(analytic::toString(scene.initialState)) +
-       ", \"cellValue\": " + quote(toString(scene.cellValue)) + "},\n";
-  s += "  \"times\": " + std::to_string(times.size()) + ",\n";
-  s += "  \"acousticNoise\": " + jsonNum(noise) + ",\n";
-  s += "  \"acousticNoiseMeanFree\": " + jsonNum(acousticNoise(scene, times, true)) + ",\n";
+  json::Json s;
+  s["case"] = casePath;
+  s["solver"] = solver;
+  s["scene"] = {{"mach", json::number(sc.mach)},
+                {"reynolds", json::number(sc.reynolds)},  // inviscid: null
+                {"cells", scene.cells},
+                {"viscousForm", analytic::toString(scene.viscousForm)},
+                {"initialState", analytic::toString(scene.initialState)},
+                {"cellValue", toString(scene.cellValue)}};
+  s["times"] = times.size();
+  s["acousticNoise"] = json::number(noise);
+  s["acousticNoiseMeanFree"] = json::number(acousticNoise(scene, times, true));
   const auto cols = errorColumns();
   auto object = [&](const std::vector<double>& row) {
-    std::string o = "{";
-    for (std::size_t i = 0; i < cols.size(); ++i)
-      o += (i ? ", " : "") + quote(cols[i]) + ": " + jsonNum(row[i]);
-    return o + "}";
+    json::Json o = json::Json::object();
+    for (std::size_t i = 0; i < cols.size(); ++i) o[cols[i]] = json::number(row[i]);
+    return o;
   };
   if (!times.empty()) {
-    s += "  \"latest\": " + object(errorRow(times.back())) + ",\n";
+    s["latest"] = object(errorRow(times.back()));
     std::vector<double> worst(cols.size(), 0.0);
     for (const auto& t : times) {
       const auto row = errorRow(t);
       for (std::size_t i = 0; i < row.size(); ++i)
         if (std::isfinite(row[i])) worst[i] = std::max(worst[i], std::abs(row[i]));
     }
-    s += "  \"maxAbsOverTime\": " + object(worst) + ",\n";
+    s["maxAbsOverTime"] = object(worst);
   }
-  s += "  \"note\": " +
-       quote(sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
-                             : "viscous: the analytic solution carries an O(Ma^2/Re) model error") +
-       "\n}\n";
-  return s;
+  s["note"] = sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
+                              : "viscous: the analytic solution carries an O(Ma^2/Re) model error";
+  return json::dump(s);
 }
 
 void writeErrorFiles(const std::string& casePath, const std::string& name,

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.hpp"
 #include "metrics/case_errors.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::metrics {
 

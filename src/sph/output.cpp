@@ -12,16 +12,15 @@ namespace wctgv::sph {
 namespace {
 
 // The six dimensional arrays: x, y, u, v, p, rho.
-std::vector<std::vector<double>> dimensional(const Particles& p, const analytic::Scales& s) {
+std::vector<std::vector<double>> dimensional(const Particles& p, const Scales& s) {
   const std::size_t n = p.size();
   std::vector<std::vector<double>> a(6, std::vector<double>(n));
-  const double eps = s.eps();
   for (std::size_t i = 0; i < n; ++i) {
     a[0][i] = s.toLength(p.x[i]);
     a[1][i] = s.toLength(p.y[i]);
     a[2][i] = s.toVelocity(p.u[i]);
     a[3][i] = s.toVelocity(p.v[i]);
-    a[4][i] = s.toPressure((p.rho[i] - 1.0) / eps);
+    a[4][i] = s.toPressure(s.pressureOfDensity(p.rho[i]));
     a[5][i] = s.toDensity(p.rho[i]);
   }
   return a;
@@ -39,8 +38,7 @@ std::string timeName(double t) {
   return buffer;
 }
 
-void writeParticles(const std::string& finalDir, const Particles& p, const analytic::Scales& s,
-                    double time) {
+void writeParticles(const std::string& finalDir, const Particles& p, const Scales& s, double time) {
   // Built beside its final name and renamed there: a run killed mid-write leaves no time
   // directory with one file of two (and the next run sweeps the staging directory away).
   StagedDirectory stage(finalDir, true);
@@ -104,7 +102,7 @@ void writeParticles(const std::string& finalDir, const Particles& p, const analy
   stage.commit();
 }
 
-Particles readParticles(const std::string& file, const analytic::Scales& s, double& time) {
+Particles readParticles(const std::string& file, const Scales& s, double& time) {
   const std::string bin = readFile(file);
   const auto eol = bin.find('\n');
   char magic[16] = {};

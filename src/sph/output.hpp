@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "analytic/scaling.hpp"
+#include "scene/scales.hpp"
 #include "sph/solver.hpp"
 
 namespace wctgv::sph {
@@ -15,10 +15,9 @@ namespace wctgv::sph {
 std::string timeName(double dimensionalTime);
 
 // Writes both files under dir/, the directory as a whole atomically (staged beside it, renamed).
-void writeParticles(const std::string& dir, const Particles& p, const analytic::Scales& scales,
-                    double time);
+void writeParticles(const std::string& dir, const Particles& p, const Scales& scales, double time);
 
 // Reads `particles` back (dimensionless): for tests and restarts. InputError on a bad file.
-Particles readParticles(const std::string& file, const analytic::Scales& scales, double& time);
+Particles readParticles(const std::string& file, const Scales& scales, double& time);
 
 }  // namespace wctgv::sph

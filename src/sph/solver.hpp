@@ -24,7 +24,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "scene/scene.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 

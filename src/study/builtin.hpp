@@ -1,4 +1,4 @@
-// The built-in studies of issue 6 as spec texts: `wctgv study NAME DIR` runs one, and
+// The built-in studies as spec texts: `wctgv study NAME DIR` runs one, and
 // `wctgv study --print NAME` prints it to copy and edit.
 #pragma once
 

@@ -10,16 +10,17 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/json.hpp"
+#include "core/process.hpp"
 #include "core/text.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/fv_mesh.hpp"
+#include "run/record.hpp"
+#include "run/runner.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/operators.hpp"
 #include "sph/output.hpp"
-#include "study/process.hpp"
-#include "study/run.hpp"
 #include "study/spec.hpp"
 
 namespace wctgv::study {
@@ -97,8 +98,7 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Grid
   double time = 0;
   const sph::Particles q = sph::readParticles(file, scene.scales, time);
   const std::size_t n = q.size();
-  const analytic::Solution exact(analytic::Parameters{
-      scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
+  const analytic::Solution exact(scene.sphSolutionParameters());
   std::vector<double> ep(n), ew(n), volume(n);
   exact.evaluate(t, q.x.data(), q.y.data(), n, {nullptr, nullptr, ep.data(), nullptr, ew.data()});
   const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
@@ -110,7 +110,7 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Grid
   std::vector<double> errP(n), errW(n);
   for (std::size_t i = 0; i < n; ++i) {
     errW[i] = curl[i] - ew[i];
-    errP[i] = (q.rho[i] - 1.0) / scene.scales.eps() - ep[i];
+    errP[i] = scene.scales.pressureOfDensity(q.rho[i]) - ep[i];
   }
   p.assign(g.x.size(), std::nan(""));
   omega.assign(g.x.size(), std::nan(""));
@@ -141,16 +141,25 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
   const std::string specPath = studyDir + "/study.dict";
   const Spec spec = parseSpec(readFile(specPath), specPath);
   const auto cases = expand(spec);
-  auto finished = [&](const Case& c, SolverKind k) {
-    if (!(k == SolverKind::Openfoam ? c.openfoam : c.sph)) return false;
-    const auto r = readRunRecord(studyDir + "/cases/" + c.name, k);
-    return r && r->ok;
+  // How each solver's fields reach the grid; a solver without one has no contours.
+  using Sampler = bool (*)(const std::string&, const Scene&, double, const Grid&,
+                           std::vector<double>&, std::vector<double>&);
+  const std::vector<std::pair<std::string, Sampler>> samplers = {{"openfoam", openfoamFields},
+                                                                 {"sph", sphFields}};
+  auto record = [&](const Case& c, const run::Runner& r) {
+    return c.runs(r.name()) ? run::readRunRecord(r.resultsDir(studyDir + "/cases/" + c.name))
+                            : std::nullopt;
+  };
+  auto finished = [&](const Case& c, const run::Runner& r) {
+    const auto rec = record(c, r);
+    return rec && rec->ok;
   };
   // A case both solvers finished beats one; then the finer, then the wc initial state.
   const Case* best = nullptr;
   long bestRank = -1;
   for (const Case& c : cases) {
-    const int done = finished(c, SolverKind::Openfoam) + finished(c, SolverKind::Sph);
+    int done = 0;
+    for (const auto& [name, sampler] : samplers) done += finished(c, run::runner(name, "report"));
     if (done == 0) continue;
     const long rank = (done == 2 ? 1L << 30 : 0L) + 2L * c.scene.cells +
                       (c.scene.initialState == analytic::InitialState::WeaklyCompressible);
@@ -163,23 +172,22 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
   const std::string path = studyDir + "/cases/" + best->name;
   const Scene& scene = best->scene;
   double t = scene.endTime;
-  for (SolverKind k : {SolverKind::Openfoam, SolverKind::Sph})
-    if (const auto r = readRunRecord(path, k); r && r->ok) t = std::min(t, r->reachedTime);
+  for (const auto& [name, sampler] : samplers)
+    if (const auto r = record(*best, run::runner(name, "report")); r && r->ok)
+      t = std::min(t, r->reachedTime);
   const analytic::Solution exact(scene.solutionParameters());
   const Grid g = exactGrid(scene, exact, t);
 
   std::vector<std::string> solvers;
   std::vector<std::vector<double>> columns;
   std::vector<double> p, w;
-  if (finished(*best, SolverKind::Openfoam) && openfoamFields(path, scene, t, g, p, w)) {
-    solvers.push_back(solverName(scene, SolverKind::Openfoam));
-    columns.push_back(p);
-    columns.push_back(w);
-  }
-  if (finished(*best, SolverKind::Sph) && sphFields(path, scene, t, g, p, w)) {
-    solvers.push_back("sph");
-    columns.push_back(p);
-    columns.push_back(w);
+  for (const auto& [name, sampler] : samplers) {
+    const run::Runner& r = run::runner(name, "report");
+    if (finished(*best, r) && sampler(path, scene, t, g, p, w)) {
+      solvers.push_back(r.solverName(scene));
+      columns.push_back(p);
+      columns.push_back(w);
+    }
   }
   std::string csv = "x,y,p_exact,omega_exact";
   for (const auto& s : solvers) csv += ",p_" + s + ",omega_" + s;
@@ -192,14 +200,16 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
   }
   fs::create_directories(outDir + "/data");
   writeFileAtomic(outDir + "/data/contours.csv", csv);
-  std::string list;
-  for (const auto& s : solvers) list += (list.empty() ? "" : ", ") + json::quote(s);
-  writeFileAtomic(outDir + "/data/contours.json",
-                  "{\"case\": " + json::quote(best->name) + ", \"time\": " + json::number(t) +
-                      ", \"cells\": " + std::to_string(scene.cells) +
-                      ", \"file\": \"contours.csv\", \"solvers\": [" + list +
-                      "], \"note\": \"each solver's field is the exact point value plus its own "
-                      "error where it has its unknowns\"}\n");
+  const json::Json meta = {
+      {"case", best->name},
+      {"time", json::number(t)},
+      {"cells", scene.cells},
+      {"file", "contours.csv"},
+      {"solvers", solvers},
+      {"note",
+       "each solver's field is the exact point value plus its own error where it has its "
+       "unknowns"}};
+  writeFileAtomic(outDir + "/data/contours.json", json::dump(meta));
   out << "contours: " << best->name << " at t = " << shortestText(t) << " -> " << outDir
       << "/data/contours.csv\n";
   return true;
@@ -213,9 +223,9 @@ void renderReport(const std::string& studyDir, const std::string& outDir) {
   const std::string python = env && *env                      ? env
                              : fs::exists("/usr/bin/python3") ? "/usr/bin/python3"
                                                               : "python3";
-  const int status = wait(spawn({python, script, studyDir, outDir}, "")).second;
-  if (!succeeded(status))
-    throw ExternalError(script + " " + describe(status) +
+  const int status = process::wait(process::spawn({python, script, studyDir, outDir}, "")).second;
+  if (!process::succeeded(status))
+    throw ExternalError(script + " " + process::describe(status) +
                         " (python3 with matplotlib: scripts/setup installs it)");
 }
 

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "foam/scene_dict.hpp"
+#include "run/runner.hpp"
 #include "study/builtin.hpp"
 
 namespace wctgv::study {
@@ -14,8 +15,6 @@ namespace {
 using foam::Dictionary;
 using foam::Token;
 
-// The keys each solver ignores: varying one of them must not run the other solver again.
-const std::vector<std::string> openfoamOnly = {"courant", "cellValue", "solver", "format"};
 bool sphOnly(const std::string& key) {
   return key.rfind("sph.", 0) == 0;
 }
@@ -103,17 +102,20 @@ Spec parseSpec(std::string_view text, const std::string& file) {
     }
   }
 
+  const std::vector<std::string> runners = run::runnerNames();
   if (d.find("solvers")) {
-    s.openfoam = s.sph = false;
     for (const auto& t : listItems(d, d.require("solvers"))) {
-      if (t.text == "openfoam")
-        s.openfoam = true;
-      else if (t.text == "sph")
-        s.sph = true;
-      else
-        throw InputError(foam::where(d, d.require("solvers")) +
-                         "expected openfoam and/or sph, got '" + t.text + "'");
+      if (std::count(runners.begin(), runners.end(), t.text) == 0) {
+        std::string expected;
+        for (std::size_t i = 0; i < runners.size(); ++i)
+          expected += (i == 0 ? "" : i + 1 == runners.size() ? " and/or " : ", ") + runners[i];
+        throw InputError(foam::where(d, d.require("solvers")) + "expected " + expected + ", got '" +
+                         t.text + "'");
+      }
+      if (std::count(s.solvers.begin(), s.solvers.end(), t.text) == 0) s.solvers.push_back(t.text);
     }
+  } else {
+    s.solvers = runners;
   }
   if (d.find("processes")) {
     const long p = d.integer("processes");
@@ -148,7 +150,7 @@ std::vector<Case> expand(const Spec& spec) {
   for (;;) {
     Dictionary d = spec.scene;
     Case c;
-    bool openfoamOnlyAtFirst = true, sphOnlyAtFirst = true;
+    std::vector<bool> runs(spec.solvers.size(), true);
     for (std::size_t a = 0; a < spec.vary.size(); ++a) {
       const Axis& axis = spec.vary[a];
       const Token& value = axis.values[index[a]];
@@ -158,20 +160,20 @@ std::vector<Case> expand(const Spec& spec) {
       if (sphOnly(axis.key)) {
         e.key = axis.key.substr(4);
         d.subDictToChange("sph").set(e);
-        sphOnlyAtFirst = sphOnlyAtFirst && index[a] == 0;
       } else {
         e.key = axis.key;
         d.set(e);
-        if (std::count(openfoamOnly.begin(), openfoamOnly.end(), axis.key))
-          openfoamOnlyAtFirst = openfoamOnlyAtFirst && index[a] == 0;
       }
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        if (index[a] != 0 && !run::runner(spec.solvers[k], "solvers").reads(axis.key))
+          runs[k] = false;
       c.varied.emplace_back(axis.key, value.text);
       c.name += (c.name.empty() ? "" : "_") + safe(axis.key) + "-" + safe(value.text);
     }
-    c.openfoam = spec.openfoam && sphOnlyAtFirst;
-    c.sph = spec.sph && openfoamOnlyAtFirst;
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k]) c.solvers.push_back(spec.solvers[k]);
     if (c.name.empty()) c.name = "base";
-    if (c.openfoam || c.sph) {
+    if (!c.solvers.empty()) {
       c.scene = foam::sceneFromDict(d);
       cases.push_back(std::move(c));
     }
@@ -181,6 +183,10 @@ std::vector<Case> expand(const Spec& spec) {
     if (a == 0) break;
   }
   return cases;
+}
+
+bool Case::runs(const std::string& solver) const {
+  return std::count(solvers.begin(), solvers.end(), solver) > 0;
 }
 
 }  // namespace wctgv::study

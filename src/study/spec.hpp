@@ -17,8 +17,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scene.hpp"
 #include "foam/dictionary.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::study {
 
@@ -37,7 +37,7 @@ struct Spec {
   std::string name, title;
   foam::Dictionary scene;  // a default wctgvDict with the spec's scene {} laid over it
   std::vector<Axis> vary;
-  bool openfoam = true, sph = true;
+  std::vector<std::string> solvers;  // runner names (run/runner.hpp); all when not given
   int processes = 1;
   std::vector<std::string> figures;
 };
@@ -46,7 +46,8 @@ struct Case {
   std::string name;  // "mach-0.1_initialState-wc": the varied values, "base" when none
   Scene scene;
   std::vector<std::pair<std::string, std::string>> varied;  // key, value as written
-  bool openfoam = false, sph = false;                       // which solvers run it
+  std::vector<std::string> solvers;                         // the runners that run it
+  bool runs(const std::string& solver) const;
 };
 
 // InputError naming file, line and entry on anything malformed or unknown.
@@ -55,8 +56,8 @@ Spec parseSpec(std::string_view text, const std::string& file);
 Spec loadSpec(const std::string& nameOrPath);
 
 // Every combination of the varied values, the first axis varying slowest. A solver runs a case
-// only where the keys it ignores are at their first value (sph.* for OpenFOAM; courant,
-// cellValue, solver and format for SPH), so no run is made twice; a case neither runs is left out.
+// only where the keys it ignores (Runner::reads) are at their first value, so no run is made
+// twice; a case no solver runs is left out.
 std::vector<Case> expand(const Spec& spec);
 
 }  // namespace wctgv::study

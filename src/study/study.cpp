@@ -13,11 +13,12 @@
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
 #include "core/json.hpp"
+#include "core/process.hpp"
 #include "core/text.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/convergence.hpp"
-#include "study/process.hpp"
+#include "metrics/norm_table.hpp"
 
 namespace wctgv::study {
 namespace {
@@ -41,28 +42,22 @@ std::string shellQuote(const std::string& s) {
 
 // A scene parameter as results carry it: text for the CSV, a JSON value for the summary.
 struct Param {
-  std::string key, text, json;
+  std::string key, text;
+  json::Json json;
 };
 
-// The scene as its wctgvDict spells it (sph.<key> inside the sph block), so results carry every
-// parameter under the name a spec varies it by, and no second list of keys exists. `solver` is
-// left out: the run's own solver column names it.
+// The scene's parameters under their wctgvDict keys (sph.<key> inside the sph block), so results
+// carry every parameter under the name a spec varies it by. `solver` is left out: the run's own
+// solver column names it.
 std::vector<Param> paramsOf(const Scene& s) {
-  const foam::Dictionary d = foam::Dictionary::parse(foam::sceneDictText(s), "wctgvDict");
   std::vector<Param> p;
-  auto add = [&p](const std::string& key, const foam::Token& t) {
-    if (t.kind == foam::Token::Kind::Number)
-      p.push_back({key, t.text, std::isfinite(t.number) ? t.text : "null"});  // inf: inviscid
-    else
-      p.push_back({key, t.text, json::quote(t.text)});
+  auto add = [&p](const std::string& key, const auto& f, const auto& set) {
+    const bool number = f.kind == FieldKind::Number || f.kind == FieldKind::Integer;
+    p.push_back({key, f.text(set), number ? json::number(f.number(set)) : json::Json(f.text(set))});
   };
-  for (const auto& e : d.entries()) {
-    if (e.key == "FoamFile" || e.key == "solver") continue;
-    if (e.dict)
-      for (const auto& se : e.dict->entries()) add(e.key + "." + se.key, se.value.at(0));
-    else
-      add(e.key, e.value.at(0));
-  }
+  for (const auto& f : sceneFields())
+    if (f.key != "solver") add(f.key, f, s);
+  for (const auto& f : sphFields()) add("sph." + f.key, f, s.sph);
   return p;
 }
 
@@ -118,27 +113,25 @@ Table readErrorsCsv(const std::string& path) {
 
 struct Run {
   const Case* c;
-  SolverKind kind;
+  const run::Runner* runner;
   std::string solver;  // the name results carry
   std::string status;  // ok, failed, missing
-  RunRecord record;
+  run::RunRecord record;
   Table errors;
 };
-
-const char* orderNorms[] = {"U_L2", "p_L2", "pMeanFree_L2", "omega_L2", "ke_relerr"};
 
 // Every run the cases call for, with its record and errors.csv where it has finished.
 std::vector<Run> readRuns(const std::vector<Case>& cases, const std::string& dir) {
   std::vector<Run> runs;
   for (const Case& c : cases) {
     const std::string path = casesDir(dir) + "/" + c.name;
-    for (SolverKind kind : {SolverKind::Openfoam, SolverKind::Sph}) {
-      if (!(kind == SolverKind::Openfoam ? c.openfoam : c.sph)) continue;
-      Run r{&c, kind, solverName(c.scene, kind), "missing", {}, {}};
-      if (const auto rec = readRunRecord(path, kind)) {
+    for (const run::Runner* runner : run::runners()) {
+      if (!c.runs(runner->name())) continue;
+      Run r{&c, runner, runner->solverName(c.scene), "missing", {}, {}};
+      if (const auto rec = run::readRunRecord(runner->resultsDir(path))) {
         r.record = *rec;
         r.status = rec->ok ? "ok" : "failed";
-        r.errors = readErrorsCsv(resultsDir(path, kind) + "/errors.csv");
+        r.errors = readErrorsCsv(runner->resultsDir(path) + "/errors.csv");
       }
       runs.push_back(std::move(r));
     }
@@ -176,7 +169,7 @@ std::string resultsCsv(const std::vector<Run>& runs) {
 
 // Observed orders, as JSON objects: runs of one solver alike in all but cells, all at the same
 // final time. Prints a line per group.
-std::string ordersJson(const std::vector<Run>& runs, std::ostream& out) {
+json::Json ordersJson(const std::vector<Run>& runs, std::ostream& out) {
   std::map<std::string, std::vector<const Run*>> groups;
   for (const auto& r : runs) {
     if (r.status != "ok" || r.errors.rows.empty()) continue;
@@ -185,7 +178,7 @@ std::string ordersJson(const std::vector<Run>& runs, std::ostream& out) {
       if (k != "cells") key += "|" + k + "=" + v;
     groups[key].push_back(&r);
   }
-  std::string orders;
+  json::Json orders = json::Json::array();
   for (const auto& [key, members] : groups) {
     if (members.size() < 2) continue;
     const double t = members[0]->record.reachedTime;
@@ -195,88 +188,95 @@ std::string ordersJson(const std::vector<Run>& runs, std::ostream& out) {
       distinctCells = distinctCells || m->c->scene.cells != members[0]->c->scene.cells;
     }
     if (!sameTime || !distinctCells) continue;
-    std::string fixed;
+    json::Json fixed = json::Json::object();
+    std::string fixedText;
+    const auto params = paramsOf(members[0]->c->scene);
     for (const auto& [k, v] : members[0]->c->varied)
       if (k != "cells") {
-        const auto params = paramsOf(members[0]->c->scene);
         const auto it = std::find_if(params.begin(), params.end(),
                                      [&k = k](const Param& p) { return p.key == k; });
-        fixed += (fixed.empty() ? "" : ", ") + json::quote(k) + ": " +
-                 (it == params.end() ? json::quote(v) : it->json);
+        fixed[k] = it == params.end() ? json::Json(v) : it->json;
+        fixedText +=
+            (fixedText.empty() ? "" : ", ") + json::Json(k).dump() + ": " + fixed[k].dump();
       }
     std::string line;
-    for (const char* norm : orderNorms) {
+    for (const metrics::Column* norm : metrics::studyOrderColumns()) {
       std::vector<double> h, e;
-      std::string cellsList, errorsList;
+      json::Json cells = json::Json::array(), errors = json::Json::array();
       for (const Run* m : members) {
-        const double v = std::abs(m->errors.at(m->errors.rows.size() - 1, norm));
+        const double v = std::abs(m->errors.at(m->errors.rows.size() - 1, norm->name));
         h.push_back(1.0 / m->c->scene.cells);
         e.push_back(v);
-        cellsList += (cellsList.empty() ? "" : ", ") + std::to_string(m->c->scene.cells);
-        errorsList += (errorsList.empty() ? "" : ", ") + json::number(v);
+        cells.push_back(m->c->scene.cells);
+        errors.push_back(json::number(v));
       }
       if (std::any_of(e.begin(), e.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }))
         continue;
       const double q = metrics::observedOrder(h, e);
-      orders += std::string(orders.empty() ? "" : ",\n") +
-                "    {\"solver\": " + json::quote(members[0]->solver) + ", \"fixed\": {" + fixed +
-                "}, \"norm\": " + json::quote(norm) + ", \"order\": " + json::number(q) +
-                ", \"cells\": [" + cellsList + "], \"errors\": [" + errorsList + "]}";
-      line += std::string(line.empty() ? "" : ", ") + norm + " " +
+      orders.push_back({{"solver", members[0]->solver},
+                        {"fixed", fixed},
+                        {"norm", norm->name},
+                        {"order", json::number(q)},
+                        {"cells", cells},
+                        {"errors", errors}});
+      line += std::string(line.empty() ? "" : ", ") + norm->name + " " +
               shortestText(std::round(q * 100) / 100);
     }
     if (!line.empty())
-      out << "orders (" << members[0]->solver << (fixed.empty() ? "" : ", ") << fixed
+      out << "orders (" << members[0]->solver << (fixedText.empty() ? "" : ", ") << fixedText
           << "): " << line << "\n";
   }
-
   return orders;
 }
 
 std::string summaryJson(const Spec& spec, const std::string& command, const std::vector<Run>& runs,
-                        const std::string& orders) {
-  std::string s = "{\n  \"study\": " + json::quote(spec.name) +
-                  ",\n  \"title\": " + json::quote(spec.title) +
-                  ",\n  \"command\": " + json::quote(command) + ",\n  \"figures\": [";
-  for (std::size_t i = 0; i < spec.figures.size(); ++i)
-    s += (i ? ", " : "") + json::quote(spec.figures[i]);
-  s += "],\n  \"vary\": [";
-  for (std::size_t i = 0; i < spec.vary.size(); ++i)
-    s += (i ? ", " : "") + json::quote(spec.vary[i].key);
-  s += "],\n  \"runs\": [\n";
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const Run& r = runs[k];
-    const RunRecord& rec = r.record;
-    s += "    {\"case\": " + json::quote(r.c->name) +
-         ", \"dir\": " + json::quote("cases/" + r.c->name) +
-         ", \"solver\": " + json::quote(r.solver) + ", \"status\": " + json::quote(r.status) +
-         ", \"message\": " + json::quote(rec.message) +
-         ", \"failedAt\": " + json::number(r.status == "failed" ? rec.failedAt : std::nan("")) +
-         ", \"reachedTime\": " + json::number(rec.reachedTime) +
-         ", \"wall_s\": " + json::number(r.status == "missing" ? std::nan("") : rec.wallSeconds) +
-         ", \"cpu_s\": " + json::number(r.status == "missing" ? std::nan("") : rec.cpuSeconds) +
-         ", \"acousticNoise\": " + json::number(rec.acousticNoise) +
-         ", \"acousticNoiseMeanFree\": " + json::number(rec.acousticNoiseMeanFree) +
-         ",\n     \"params\": {";
-    const auto params = paramsOf(r.c->scene);
-    for (std::size_t i = 0; i < params.size(); ++i)
-      s += (i ? ", " : "") + json::quote(params[i].key) + ": " + params[i].json;
-    s += "},\n     \"errorsCsv\": " +
-         json::quote(resultsDir("cases/" + r.c->name, r.kind) + "/errors.csv") +
-         ",\n     \"latest\": ";
+                        const json::Json& orders) {
+  json::Json s;
+  s["study"] = spec.name;
+  s["title"] = spec.title;
+  s["command"] = command;
+  s["figures"] = spec.figures;
+  json::Json vary = json::Json::array();
+  for (const auto& a : spec.vary) vary.push_back(a.key);
+  s["vary"] = vary;
+  // The norms whose orders are given, for the report to draw without a list of its own.
+  json::Json norms = json::Json::array();
+  for (const metrics::Column* c : metrics::studyOrderColumns())
+    norms.push_back(
+        {{"name", c->name}, {"field", c->field}, {"kind", c->kind}, {"meaning", c->meaning}});
+  s["orderNorms"] = norms;
+  json::Json list = json::Json::array();
+  for (const Run& r : runs) {
+    const run::RunRecord& rec = r.record;
+    json::Json j;
+    j["case"] = r.c->name;
+    j["dir"] = "cases/" + r.c->name;
+    j["solver"] = r.solver;
+    j["status"] = r.status;
+    j["message"] = rec.message;
+    j["failedAt"] = json::number(r.status == "failed" ? rec.failedAt : std::nan(""));
+    j["reachedTime"] = json::number(rec.reachedTime);
+    j["wall_s"] = json::number(r.status == "missing" ? std::nan("") : rec.wallSeconds);
+    j["cpu_s"] = json::number(r.status == "missing" ? std::nan("") : rec.cpuSeconds);
+    j["acousticNoise"] = json::number(rec.acousticNoise);
+    j["acousticNoiseMeanFree"] = json::number(rec.acousticNoiseMeanFree);
+    json::Json params = json::Json::object();
+    for (const auto& p : paramsOf(r.c->scene)) params[p.key] = p.json;
+    j["params"] = params;
+    j["errorsCsv"] = r.runner->resultsDir("cases/" + r.c->name) + "/errors.csv";
     if (r.errors.rows.empty()) {
-      s += "null";
+      j["latest"] = nullptr;
     } else {
-      s += "{";
+      json::Json latest = json::Json::object();
       for (std::size_t i = 0; i < r.errors.columns.size(); ++i)
-        s += (i ? ", " : "") + json::quote(r.errors.columns[i]) + ": " +
-             json::number(r.errors.rows.back()[i]);
-      s += "}";
+        latest[r.errors.columns[i]] = json::number(r.errors.rows.back()[i]);
+      j["latest"] = latest;
     }
-    s += "}" + std::string(k + 1 < runs.size() ? "," : "") + "\n";
+    list.push_back(j);
   }
-  s += "  ],\n  \"orders\": [\n" + orders + "\n  ]\n}\n";
-  return s;
+  s["runs"] = list;
+  s["orders"] = orders;
+  return json::dump(s);
 }
 
 }  // namespace
@@ -325,21 +325,18 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
                              const std::string& dir, const StudyOptions& o) {
   const std::string exe =
       o.executable.empty() ? fs::read_symlink("/proc/self/exe").string() : o.executable;
+  run::RunOptions ro;
+  ro.processes = spec.processes;
+  ro.threads = o.sphThreads;
   std::vector<Job> jobs;
   for (const Case& c : cases) {
     const std::string path = fs::absolute(casesDir(dir) + "/" + c.name).lexically_normal().string();
-    if (c.openfoam && !readRunRecord(path, SolverKind::Openfoam))
-      jobs.push_back({path,
-                      SolverKind::Openfoam,
-                      spec.processes,
-                      {exe, "run-case", path, "--solver", "openfoam", "--processes",
-                       std::to_string(spec.processes)}});
-    if (c.sph && !readRunRecord(path, SolverKind::Sph))
-      jobs.push_back(
-          {path,
-           SolverKind::Sph,
-           o.sphThreads,
-           {exe, "run-case", path, "--solver", "sph", "--threads", std::to_string(o.sphThreads)}});
+    for (const run::Runner* runner : run::runners()) {
+      if (!c.runs(runner->name()) || run::readRunRecord(runner->resultsDir(path))) continue;
+      std::vector<std::string> argv = {exe, "run-case", path, "--solver", runner->name()};
+      for (auto& f : runner->flags(ro)) argv.push_back(std::move(f));
+      jobs.push_back({path, runner, runner->slots(ro), std::move(argv)});
+    }
   }
   return jobs;
 }
@@ -353,13 +350,13 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     // A job wider than the machine runs alone rather than never.
     while (next < jobs.size() && (std::min(jobs[next].slots, cores) <= free)) {
       const Job& j = jobs[next];
-      running[spawn(j.argv, j.casePath + "/log.run-" + toString(j.kind))] = next;
+      running[process::spawn(j.argv, j.casePath + "/log.run-" + j.runner->name())] = next;
       free -= std::min(j.slots, cores);
       ++next;
     }
     // Ctrl-C: the runs get it too (in a terminal, or passed on here) and stop between steps
     // without a record, so the study resumes them; no new run starts.
-    const auto [pid, status] = wait(-1, [&running] {
+    const auto [pid, status] = process::wait(-1, [&running] {
       for (const auto& [child, job] : running) ::kill(child, SIGINT);
     });
     if (interruptSignal()) next = jobs.size();
@@ -370,12 +367,14 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     free += std::min(j.slots, cores);
     ++done;
     const std::string name = fs::path(j.casePath).filename().string();
-    out << "[" << done << "/" << jobs.size() << "] " << name << " " << toString(j.kind) << ": ";
-    const auto record = succeeded(status) ? readRunRecord(j.casePath, j.kind) : std::nullopt;
+    out << "[" << done << "/" << jobs.size() << "] " << name << " " << j.runner->name() << ": ";
+    const auto record = process::succeeded(status)
+                            ? run::readRunRecord(j.runner->resultsDir(j.casePath))
+                            : std::nullopt;
     if (!record) {
       ++failures;
-      out << "no result, run-case " << describe(status) << " (log: " << j.casePath << "/log.run-"
-          << toString(j.kind) << ")\n";
+      out << "no result, run-case " << process::describe(status) << " (log: " << j.casePath
+          << "/log.run-" << j.runner->name() << ")\n";
     } else if (record->ok) {
       out << "ok in " << shortestText(std::round(record->wallSeconds * 100) / 100) << " s\n";
     } else {

@@ -6,7 +6,7 @@
 //   DIR/results.csv         a row per run and written time: parameters, times, every error
 //   DIR/summary.json        a record per run, observed orders; what `wctgv report` reads
 //
-// A run is finished when its record exists (study/run.hpp): a rerun of the study skips it, so an
+// A run is finished when its record exists (run/record.hpp): a rerun of the study skips it, so an
 // interrupted study resumes where it stopped.
 #pragma once
 
@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "study/run.hpp"
+#include "run/runner.hpp"
 #include "study/spec.hpp"
 
 namespace wctgv::study {
 
 struct Job {
   std::string casePath;
-  SolverKind kind;
+  const run::Runner* runner;
   int slots = 1;                  // cores it occupies
   std::vector<std::string> argv;  // `wctgv run-case ...`
   std::string command() const;    // argv as one shell-quoted line

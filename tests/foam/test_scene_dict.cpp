@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <regex>
 
 #include "core/error.hpp"
@@ -144,6 +145,84 @@ TEST(Scene, TimeStepFillsWriteIntervalsAndHonoursBothLimits) {
   // A viscous-dominated scene: dx^2 / (4 nu) binds.
   s.scales.reynolds = 0.01;
   EXPECT_LE(s.timeStep(), 0.25 / (32.0 * 32.0) * 0.01 * (1 + 1e-12));
+}
+
+// Another valid value of the field: what a round trip must carry.
+template <class S>
+void changeField(const Field<S>& f, S& s) {
+  static const std::map<std::string, std::string> otherWord = {
+      {"viscousForm", "N"},        {"initialState", "classic"}, {"cellValue", "centre"},
+      {"solver", "rhoPimpleFoam"}, {"format", "binary"},        {"diffusion", "antuono"},
+      {"continuity", "standard"}};
+  switch (f.kind) {
+    case FieldKind::Number:
+    case FieldKind::Integer: {
+      const double v = f.number(s);
+      f.setNumber(s, v == 0 ? 0.5 : 0.75 * v);
+      break;
+    }
+    case FieldKind::Switch:
+      f.setNumber(s, f.number(s) == 0 ? 1 : 0);
+      break;
+    case FieldKind::Choice:
+      ASSERT_TRUE(otherWord.count(f.key)) << f.key << ": give the test another value of it";
+      f.setWord(s, otherWord.at(f.key), f.key);
+      break;
+  }
+}
+
+TEST(SceneFields, EveryKeyRoundTripsThroughWctgvDict) {
+  for (const auto& f : sceneFields()) {
+    Scene a;
+    changeField(f, a);
+    ASSERT_NE(f.text(a), f.text(Scene{})) << f.key;
+    const Scene b = sceneFromDict(Dictionary::parse(sceneDictText(a), "wctgvDict"));
+    EXPECT_EQ(f.text(b), f.text(a)) << f.key;
+    EXPECT_EQ(sceneDictText(b), sceneDictText(a)) << f.key;
+  }
+  for (const auto& f : sphFields()) {
+    Scene a;
+    changeField(f, a.sph);
+    ASSERT_NE(f.text(a.sph), f.text(SphParams{})) << f.key;
+    const Scene b = sceneFromDict(Dictionary::parse(sceneDictText(a), "wctgvDict"));
+    EXPECT_EQ(f.text(b.sph), f.text(a.sph)) << "sph." << f.key;
+    EXPECT_EQ(sceneDictText(b), sceneDictText(a)) << "sph." << f.key;
+  }
+}
+
+TEST(SceneFields, TheDefaultsAreTheScenesAndWhatTheDictWrites) {
+  EXPECT_EQ(defaultText("reynolds"), "100");
+  EXPECT_EQ(defaultText("sph.delta"), "0.1");
+  const std::string text = sceneDictText(Scene{});
+  for (const auto& f : sceneFields())
+    EXPECT_NE(text.find("\n" + f.key), std::string::npos) << f.key;
+  for (const auto& f : sphFields())
+    EXPECT_NE(text.find("\n    " + f.key), std::string::npos) << f.key;
+}
+
+TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
+  const std::string text = sceneDictText(Scene{});
+  expectError<InputError>(
+      [&] { sceneFromDict(Dictionary::parse(text + "bogus 1;\n", "wctgvDict")); },
+      "entry 'bogus': unknown entry; expected one of: FoamFile, length, velocity, density, pRef, "
+      "mach, reynolds, viscousForm, initialState, cells, cellValue, solver, format, endTime, "
+      "writeInterval, courant, sph");
+  std::string sph = text;
+  sph.insert(sph.rfind('}'), "    bogus 1;\n");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(sph, "wctgvDict")); },
+                          "entry 'bogus': unknown entry; expected one of: delta, diffusion, "
+                          "continuity, hOverDx, courant, shifting, shiftR, shiftN, densityBand");
+}
+
+TEST(SceneFields, SphRangesAreCheckedWithTheKeyNamed) {
+  SphParams p;
+  p.hOverDx = 5;
+  expectError<InvalidParameter>([&] { p.validate(); },
+                                "sph.hOverDx: expected a value in [1, 4], got 5");
+  p = SphParams{};
+  p.shiftN = 0;
+  expectError<InvalidParameter>([&] { p.validate(); },
+                                "sph.shiftN: expected a finite value > 0, got 0");
 }
 
 }  // namespace

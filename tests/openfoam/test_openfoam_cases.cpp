@@ -8,11 +8,11 @@
 #include <string>
 
 #include "core/fs.hpp"
-#include "core/scene.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_reader.hpp"
 #include "metrics/case_errors.hpp"
+#include "scene/scene.hpp"
 #include "support/temp_dir.hpp"
 
 namespace wctgv::foam {

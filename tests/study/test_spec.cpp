@@ -5,7 +5,6 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "study/builtin.hpp"
-#include "study/run.hpp"
 #include "study/spec.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
@@ -37,20 +36,20 @@ TEST(Spec, ExpandsEveryCombinationAndRunsEachSolverOnlyOncePerDistinctScene) {
   ASSERT_EQ(cases.size(), 6u);
   int openfoam = 0, sph = 0;
   for (const auto& c : cases) {
-    openfoam += c.openfoam;
-    sph += c.sph;
+    openfoam += c.runs("openfoam");
+    sph += c.runs("sph");
     EXPECT_DOUBLE_EQ(c.scene.scales.mach, 0.2);
     EXPECT_TRUE(c.scene.sph.shifting);
   }
   EXPECT_EQ(openfoam, 4);  // cells x courant
   EXPECT_EQ(sph, 4);       // cells x diffusion
   EXPECT_EQ(cases[0].name, "cells-16_courant-0.2_sph.diffusion-molteniColagrossi");
-  EXPECT_TRUE(cases[0].openfoam && cases[0].sph);
+  EXPECT_TRUE(cases[0].runs("openfoam") && cases[0].runs("sph"));
   EXPECT_EQ(cases[1].name, "cells-16_courant-0.2_sph.diffusion-antuono");
-  EXPECT_TRUE(!cases[1].openfoam && cases[1].sph);
+  EXPECT_TRUE(!cases[1].runs("openfoam") && cases[1].runs("sph"));
   EXPECT_EQ(cases[1].scene.sph.diffusion, DensityDiffusion::Antuono);
   EXPECT_EQ(cases[2].name, "cells-16_courant-0.4_sph.diffusion-molteniColagrossi");
-  EXPECT_TRUE(cases[2].openfoam && !cases[2].sph);
+  EXPECT_TRUE(cases[2].runs("openfoam") && !cases[2].runs("sph"));
   EXPECT_DOUBLE_EQ(cases[2].scene.courant, 0.4);
   EXPECT_EQ(cases.back().scene.cells, 32);
 }
@@ -59,8 +58,8 @@ TEST(Spec, WithoutVaryIsOneCaseOfTheDefaults) {
   const auto cases = expand(parseSpec("solvers (sph);", "one.dict"));
   ASSERT_EQ(cases.size(), 1u);
   EXPECT_EQ(cases[0].name, "base");
-  EXPECT_FALSE(cases[0].openfoam);
-  EXPECT_TRUE(cases[0].sph);
+  EXPECT_FALSE(cases[0].runs("openfoam"));
+  EXPECT_TRUE(cases[0].runs("sph"));
   EXPECT_EQ(cases[0].scene.cells, Scene{}.cells);
 }
 
@@ -106,39 +105,6 @@ TEST(Spec, EveryBuiltInParsesAndExpands) {
   }
   // The headline study runs both initial states at every Mach and Reynolds number: 12 cases.
   EXPECT_EQ(expand(loadSpec("mach")).size(), 12u);
-}
-
-TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {
-  TempDir tmp;
-  const std::string c = tmp / "case";
-  EXPECT_FALSE(readRunRecord(c, SolverKind::Sph).has_value());
-  RunRecord r;
-  r.ok = false;
-  r.message = "sph: t = 0.5, step 12, particle 3: \"NaN\"";
-  r.failedAt = 0.5;
-  r.reachedTime = 0.4;
-  r.wallSeconds = 1.25;
-  r.cpuSeconds = 2.5;
-  r.acousticNoise = 0.01;
-  writeRunRecord(c, SolverKind::Sph, r);
-  const auto back = readRunRecord(c, SolverKind::Sph);
-  ASSERT_TRUE(back.has_value());
-  EXPECT_FALSE(back->ok);
-  EXPECT_EQ(back->message, "sph: t = 0.5, step 12, particle 3: 'NaN'");
-  EXPECT_EQ(back->failedAt, 0.5);
-  EXPECT_EQ(back->reachedTime, 0.4);
-  EXPECT_EQ(back->wallSeconds, 1.25);
-  EXPECT_EQ(back->cpuSeconds, 2.5);
-  EXPECT_EQ(back->acousticNoise, 0.01);
-  EXPECT_TRUE(std::isnan(back->acousticNoiseMeanFree));
-  EXPECT_FALSE(readRunRecord(c, SolverKind::Openfoam).has_value());
-
-  const std::string path = resultsDir(c, SolverKind::Sph) + "/run";
-  std::string text = readFile(path);
-  text.replace(text.find("status          failed"), 22, "status          maybe");
-  writeFileAtomic(path, text);
-  expectError<InputError>([&] { readRunRecord(c, SolverKind::Sph); },
-                          path + ":15: entry 'status': expected ok or failed, got 'maybe'");
 }
 
 }  // namespace

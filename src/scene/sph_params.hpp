@@ -1,9 +1,13 @@
 // The parameters of the delta-SPH solver, each with its default and why. They live in the
 // `sph { ... }` sub-dictionary of system/wctgvDict, which `wctgv init` writes with the defaults;
-// the reader rejects unknown keys.
+// the reader rejects unknown keys. A new parameter is a member here and its line in sphFields()
+// (sph_params.cpp): wctgvDict, its reader, range check and a study's columns follow from it.
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "scene/field.hpp"
 
 namespace wctgv {
 
@@ -32,10 +36,8 @@ struct SphParams {
   DensityDiffusion diffusion = DensityDiffusion::MolteniColagrossi;
   // Renormalised by default: on the lattice that the vortex shears, the standard divergence is
   // not zero for the (linear, divergence-free) local strain, so the particles' total volume
-  // sum(m/rho) shrinks (0.17% by t = 0.1 on 50^2, then the run degrades: -18% kinetic energy at
-  // t = 0.5, Re 100) and the mean pressure rises by c0^2 times that; renormalised, the volume
-  // holds to 4e-5 and the acoustic noise falls 35x. The matrix B_i is summed in the same pair
-  // loop, so it costs a few flops a pair, not another pass (README, `wctgv sph`).
+  // drifts and the mean pressure with it; the renormalised one is exact for linear u, at a few
+  // flops a pair (measurements: README, `wctgv sph`).
   Continuity continuity = Continuity::Renormalised;
   // Smoothing length over particle spacing; the kernel reaches 2h. 2 gives ~50 neighbours.
   double hOverDx = 2.0;
@@ -51,5 +53,8 @@ struct SphParams {
 
   void validate() const;  // InvalidParameter naming the key (sph.delta, ...)
 };
+
+// Every parameter, in wctgvDict's order.
+const std::vector<Field<SphParams>>& sphFields();
 
 }  // namespace wctgv

@@ -7,7 +7,7 @@
 
 #include <limits>
 
-namespace wctgv::analytic {
+namespace wctgv {
 
 struct Scales {
   double length = 1.0;    // L [m], side of the periodic square
@@ -15,7 +15,9 @@ struct Scales {
   double density = 1.0;   // rho0 [kg/m^3], density of the fluid at rest
   double pRef = 0.0;      // p_ref [Pa], pressure at which rho = rho0
   double mach = 0.1;      // Ma = U0/c0, in (0, 1)
-  double reynolds = std::numeric_limits<double>::infinity();  // U0 L / nu*; inf is inviscid
+  // U0 L / nu*; inf is inviscid. 100, the value of the benchmark (SPHERIC Test 22), is what
+  // `wctgv init`, `wctgv solution` and a study's scene start from.
+  double reynolds = 100.0;
 
   // UsageError naming the first parameter out of range.
   void validate() const;
@@ -23,6 +25,9 @@ struct Scales {
   double eps() const { return mach * mach; }
   double nu() const { return isInviscid() ? 0.0 : 1.0 / reynolds; }
   bool isInviscid() const { return reynolds == std::numeric_limits<double>::infinity(); }
+
+  // The state equation of the weakly-compressible model, dimensionless: p = (rho - 1) / eps.
+  double pressureOfDensity(double rho) const { return (rho - 1.0) / eps(); }
 
   double soundSpeed() const { return velocity / mach; }
   double compressibility() const { return 1.0 / (soundSpeed() * soundSpeed()); }  // psi [s^2/m^2]
@@ -46,4 +51,4 @@ struct Scales {
   double fromVorticity(double omega) const { return omega * length / velocity; }
 };
 
-}  // namespace wctgv::analytic
+}  // namespace wctgv

@@ -1,11 +1,11 @@
-#include "analytic/scaling.hpp"
+#include "scene/scales.hpp"
 
 #include <cmath>
 
 #include "core/error.hpp"
 #include "core/text.hpp"
 
-namespace wctgv::analytic {
+namespace wctgv {
 namespace {
 void require(bool ok, const char* key, const char* flag, const char* expected, double value) {
   if (!ok)
@@ -26,4 +26,4 @@ void Scales::validate() const {
           reynolds);
 }
 
-}  // namespace wctgv::analytic
+}  // namespace wctgv

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace wctgv::study {
+namespace wctgv::process {
 
 // Starts argv[0] (looked up on PATH) with stdout and stderr to `logPath` (truncated; empty:
 // ours), in `cwd` when not empty. ExternalError naming the program when it cannot be started.
@@ -26,4 +26,4 @@ bool succeeded(int status);
 bool interrupted(int status);      // ended by SIGINT or SIGTERM
 std::string describe(int status);  // "exited with status 1", "killed by signal 8 (...)"
 
-}  // namespace wctgv::study
+}  // namespace wctgv::process

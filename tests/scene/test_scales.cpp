@@ -3,11 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "analytic/scaling.hpp"
 #include "core/error.hpp"
+#include "scene/scales.hpp"
 #include "support/expect_error.hpp"
 
-namespace wctgv::analytic {
+namespace wctgv {
 namespace {
 
 Scales water() {
@@ -73,4 +73,4 @@ TEST(Scales, ValidateNamesTheBadParameter) {
 }
 
 }  // namespace
-}  // namespace wctgv::analytic
+}  // namespace wctgv

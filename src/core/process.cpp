@@ -1,4 +1,4 @@
-#include "study/process.hpp"
+#include "core/process.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -14,7 +14,7 @@
 
 extern char** environ;
 
-namespace wctgv::study {
+namespace wctgv::process {
 
 pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
             const std::string& cwd) {
@@ -77,4 +77,4 @@ std::string describe(int status) {
   return "ended with wait status " + std::to_string(status);
 }
 
-}  // namespace wctgv::study
+}  // namespace wctgv::process

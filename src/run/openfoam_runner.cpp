@@ -1,0 +1,176 @@
+// OpenFOAM as a runner: the scene's solver (sonicLiquidFoam or rhoPimpleFoam) run on the case as a
+// child process, optionally on MPI ranks, then every written time read back and measured.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "core/interrupt.hpp"
+#include "core/process.hpp"
+#include "core/text.hpp"
+#include "foam/case_reader.hpp"
+#include "foam/format.hpp"
+#include "foam/scene_dict.hpp"
+#include "metrics/error_table.hpp"
+#include "run/runner.hpp"
+#include "run/stopwatch.hpp"
+
+namespace wctgv::run {
+namespace {
+
+// A log's last "Time = X" (OpenFOAM's line at each step): when a solver that died died.
+double lastLoggedTime(const std::string& logPath) {
+  std::ifstream in(logPath);
+  std::string line;
+  double t = std::nan("");
+  while (std::getline(in, line))
+    if (line.rfind("Time = ", 0) == 0) t = std::strtod(line.c_str() + 7, nullptr);
+  return t;
+}
+
+void writeDecomposeParDict(const std::string& casePath, int processes) {
+  // The mesh is one cell deep: split along x only.
+  const std::string text = foam::header("dictionary", "system", "decomposeParDict", "ascii", "") +
+                           "numberOfSubdomains " + std::to_string(processes) +
+                           ";\nmethod simple;\nsimpleCoeffs\n{\n    n (" +
+                           std::to_string(processes) + " 1 1);\n    delta 0.001;\n}\n";
+  writeFileAtomic(casePath + "/system/decomposeParDict", text);
+}
+
+class OpenfoamRunner : public Runner {
+ public:
+  std::string name() const override { return "openfoam"; }
+  std::string solverName(const Scene& scene) const override { return toString(scene.solver); }
+  std::string resultsName() const override { return "wctgv"; }
+  bool reads(const std::string& key) const override { return key.rfind("sph.", 0) != 0; }
+  int slots(const RunOptions& o) const override { return o.processes; }
+  std::vector<std::string> flags(const RunOptions& o) const override {
+    return {"--processes", std::to_string(o.processes)};
+  }
+
+  // Written times but 0, processor directories, the results.
+  void clear(const std::string& casePath) const override {
+    for (const auto& t : foam::listTimes(casePath))
+      if (t.value != 0.0) fs::remove_all(casePath + "/" + t.name);
+    for (const auto& e : fs::directory_iterator(casePath))
+      if (e.path().filename().string().rfind("processor", 0) == 0) fs::remove_all(e.path());
+    fs::remove_all(resultsDir(casePath));
+  }
+
+  RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,
+                std::ostream& log) const override {
+    const Scene scene = foam::readScene(casePath);
+    clear(casePath);
+    // Debian's OpenFOAM binaries find their etc/ through it.
+    setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
+    const std::string solver = toString(scene.solver);
+    std::vector<std::string> argv = {solver};
+    if (o.processes > 1) {
+      writeDecomposeParDict(casePath, o.processes);
+      const int status =
+          process::run({"decomposePar", "-force"}, casePath + "/log.decomposePar", casePath);
+      if (process::interrupted(status)) throw Interrupted(casePath + ": decomposePar interrupted");
+      if (!process::succeeded(status))
+        throw ExternalError(casePath + ": decomposePar " + process::describe(status) +
+                            " (log: " + casePath + "/log.decomposePar)");
+      argv = {"mpirun", "-np", std::to_string(o.processes), "-x", "WM_PROJECT_DIR"};
+      if (geteuid() == 0) argv.insert(argv.begin() + 1, "--allow-run-as-root");
+      argv.insert(argv.begin() + 1, "--oversubscribe");
+      argv.push_back(solver);
+      argv.push_back("-parallel");
+    }
+    const std::string logPath = casePath + "/log." + solver;
+    log << "run-case: " << solver
+        << (o.processes > 1 ? " on " + std::to_string(o.processes) + " ranks" : "") << ", log "
+        << logPath << std::endl;
+    RunResult result{scene, {}, {}};
+    RunRecord& r = result.record;
+    const Stopwatch clock(RUSAGE_CHILDREN);
+    const int status = process::run(argv, logPath, casePath);
+    r.wallSeconds = clock.wall();
+    r.cpuSeconds = clock.cpu();
+    // No record: the run is made again, from a clean state, when the study resumes.
+    if (process::interrupted(status) || interruptSignal())
+      throw Interrupted(casePath + ": " + solver + " interrupted");
+    if (!process::succeeded(status)) {
+      r.ok = false;
+      r.message = solver + " " + process::describe(status) + " (log: " + logPath + ")";
+      r.failedAt = scene.scales.fromTime(lastLoggedTime(logPath));
+    }
+
+    Measured measured = measure(casePath, MeasureOptions{}, log);
+    if (measured.failures > 0) log << "wctgv: error: " << measured.firstMessage << "\n";
+    if (measured.failures > 0 && r.ok) {
+      // A solver that ends well but wrote NaN has blown up too; any other failure is the reader's.
+      if (measured.firstCode != ExitCode::Numerical) std::rethrow_exception(measured.first);
+      r.ok = false;
+      r.message = measured.firstMessage;
+    }
+    if (!measured.times.empty()) {
+      r.reachedTime = measured.times.back().time;
+      r.acousticNoise = metrics::acousticNoise(measured.scene, measured.times);
+      r.acousticNoiseMeanFree = metrics::acousticNoise(measured.scene, measured.times, true);
+    }
+    if (!r.ok && !std::isfinite(r.failedAt)) r.failedAt = r.reachedTime;
+    result.times = std::move(measured.times);
+    return result;
+  }
+
+  Measured measure(const std::string& path, const MeasureOptions& o,
+                   std::ostream& out) const override {
+    const foam::CaseReader reader(path);
+    Measured r;
+    r.path = path;
+    r.scene = o.scene ? o.scene(path, reader.mesh().cells) : foam::readScene(path);
+    const metrics::FvMesh fv(reader.mesh());
+    for (const auto& t : foam::selectTimes(reader.times(), o.times)) {
+      try {
+        metrics::FieldSet f;
+        f.U = reader.field(t, "U").values;
+        f.p = reader.field(t, "p").values;
+        if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
+        r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
+                                              t.name, path + "/" + t.name));
+      } catch (const Error& e) {
+        // Reported once by the caller, as one line: the first failure, and how many more.
+        ++r.failures;
+        if (!r.firstCode) {
+          r.firstCode = e.code();
+          r.firstMessage = e.what();
+          r.first = std::current_exception();
+        }
+      }
+    }
+    // A run where every time failed must not replace the results of an earlier, good one.
+    if (!r.times.empty())
+      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, r.times);
+    out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
+        << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
+        << scientificText(metrics::acousticNoise(r.scene, r.times)) << " -> "
+        << (r.times.empty() ? std::string("nothing written") : resultsDir(path) + "/errors.csv")
+        << "\n";
+    out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
+           "pCentre_relerr\n";
+    for (const auto& t : r.times)
+      out << "  " << std::left << std::setw(11) << t.timeName << ' ' << scientificText(t.U.l2)
+          << "  " << scientificText(t.p.l2) << "  " << scientificText(t.pMeanFree.l2) << "   "
+          << (t.hasRho ? scientificText(t.rho.l2) : std::string("-         ")) << "  "
+          << scientificText(t.omega.l2) << "  " << scientificText(t.keRelError) << "  "
+          << scientificText(t.pCentreRelError) << '\n';
+    return r;
+  }
+};
+
+}  // namespace
+
+const Runner& openfoamRunner() {
+  static const OpenfoamRunner runner;
+  return runner;
+}
+
+}  // namespace wctgv::run

@@ -1,0 +1,105 @@
+// A solver as the toolkit drives it: every solver (OpenFOAM, SPH, ...) is a Runner, found by its
+// name in one table, the way OpenFOAM selects its models at run time. `wctgv run-case`,
+// `wctgv sph`, `wctgv errors` and `wctgv study` reach a solver only through this interface, so a
+// new solver is a new runner file (and its line in runners.cpp) beside its engine.
+#pragma once
+
+#include <exception>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "metrics/case_errors.hpp"
+#include "run/record.hpp"
+#include "scene/scene.hpp"
+
+namespace wctgv::run {
+
+struct RunOptions {
+  int processes = 1;  // MPI ranks of a run that spawns the solver (decomposePar, mpirun -np)
+  int threads = 0;    // OpenMP threads of an in-process solver; 0: OpenMP's default
+};
+
+// Told about the progress of a solver that steps in this process, between its steps.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void step(double time, double endTime, long steps, long totalSteps) = 0;
+};
+
+struct MeasureOptions {
+  std::string times = "all";  // which written times: 'all', 'latest', a list, ranges
+  // The scene of the case from its path and its number of cells; empty: its system/wctgvDict.
+  std::function<Scene(const std::string& casePath, long meshCells)> scene;
+};
+
+// One case measured: each selected time against the analytic solution, the errors files written
+// (unless every time failed). A time that cannot be measured is counted and the first failure
+// kept, and the others still measured.
+struct Measured {
+  std::string path;
+  Scene scene;
+  std::vector<metrics::TimeErrors> times;
+  int failures = 0;
+  std::optional<ExitCode> firstCode;  // of the first failure
+  std::string firstMessage;
+  std::exception_ptr first;  // the first failure, as thrown
+};
+
+struct RunResult {
+  Scene scene;
+  RunRecord record;
+  std::vector<metrics::TimeErrors> times;  // every time measured
+};
+
+class Runner {
+ public:
+  virtual ~Runner() = default;
+  // How --solver, a spec's `solvers` and the job list name it: "openfoam", "sph".
+  virtual std::string name() const = 0;
+  // The name its results carry (results.csv, summary.json): the scene's solver.
+  virtual std::string solverName(const Scene& scene) const = 0;
+  // CASE/postProcessing/<resultsName>: errors.csv, summary.json and the run record.
+  virtual std::string resultsName() const = 0;
+  std::string resultsDir(const std::string& casePath) const {
+    return casePath + "/postProcessing/" + resultsName();
+  }
+  // False for a wctgvDict key ("sph.delta", "format") the solver ignores: a study varying it
+  // runs this solver once.
+  virtual bool reads(const std::string& key) const = 0;
+  // The cores a run takes and its `wctgv run-case` flags.
+  virtual int slots(const RunOptions& options) const = 0;
+  virtual std::vector<std::string> flags(const RunOptions& options) const = 0;
+
+  // What an earlier, unfinished run left, gone.
+  virtual void clear(const std::string& casePath) const = 0;
+  // Runs the solver on the case's scene, measures every written time and writes the errors
+  // files, with what it does on `log`. A solver that fails or blows up gives record.ok = false;
+  // an interrupted one (SIGINT) throws Interrupted.
+  virtual RunResult run(const std::string& casePath, const RunOptions& options, Observer& observer,
+                        std::ostream& log) const = 0;
+  // Measures what a run wrote, printing a line and a table on `log`.
+  virtual Measured measure(const std::string& casePath, const MeasureOptions& options,
+                           std::ostream& log) const = 0;
+};
+
+// Every runner, in the order results list them.
+const std::vector<const Runner*>& runners();
+std::vector<std::string> runnerNames();
+// UsageError "WHAT: expected openfoam or sph, got 'NAME'" for an unknown name.
+const Runner& runner(const std::string& name, const std::string& what);
+
+// One run, the unit of a study: clears, runs, writes the record last.
+RunResult runCase(const Runner& runner, const std::string& casePath, const RunOptions& options,
+                  Observer& observer, std::ostream& log);
+
+// An observer that ignores the steps.
+class Quiet : public Observer {
+ public:
+  void step(double, double, long, long) override {}
+};
+
+}  // namespace wctgv::run

@@ -1,0 +1,41 @@
+#include "core/error.hpp"
+#include "foam/scene_dict.hpp"
+#include "run/runner.hpp"
+
+namespace wctgv::run {
+
+// Each defined in its own file, run/<name>_runner.cpp.
+const Runner& openfoamRunner();
+const Runner& sphRunner();
+
+const std::vector<const Runner*>& runners() {
+  static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner()};
+  return table;
+}
+
+std::vector<std::string> runnerNames() {
+  std::vector<std::string> names;
+  for (const Runner* r : runners()) names.push_back(r->name());
+  return names;
+}
+
+const Runner& runner(const std::string& name, const std::string& what) {
+  std::string expected;
+  const auto& table = runners();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table[i]->name() == name) return *table[i];
+    expected += (i == 0 ? "" : i + 1 == table.size() ? " or " : ", ") + table[i]->name();
+  }
+  throw UsageError(what + ": expected " + expected + ", got '" + name + "'");
+}
+
+RunResult runCase(const Runner& runner, const std::string& casePath, const RunOptions& options,
+                  Observer& observer, std::ostream& log) {
+  foam::readScene(casePath);  // a bad scene fails before anything is cleared
+  runner.clear(casePath);
+  RunResult r = runner.run(casePath, options, observer, log);
+  writeRunRecord(runner.resultsDir(casePath), r.record);
+  return r;
+}
+
+}  // namespace wctgv::run

@@ -1,0 +1,197 @@
+// The delta-SPH solver (sph/) as a runner: it steps in this process on the lattice of the case's
+// scene, writes CASE/sph/<time>/ at each write time and is measured there, as it goes.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "core/interrupt.hpp"
+#include "core/text.hpp"
+#include "foam/case_reader.hpp"
+#include "foam/scene_dict.hpp"
+#include "metrics/error_table.hpp"
+#include "run/runner.hpp"
+#include "run/stopwatch.hpp"
+#include "sph/output.hpp"
+#include "sph/solver.hpp"
+
+namespace wctgv::run {
+namespace {
+
+// What the errors files call the solver (summary.json's "solver").
+const char* const summaryName = "wctgv sph";
+
+metrics::TimeErrors measureParticles(const Scene& scene, const sph::Particles& p, double t,
+                                     const std::string& name) {
+  metrics::Samples num{p.u, p.v, std::vector<double>(p.size()), p.rho};
+  for (std::size_t i = 0; i < p.size(); ++i) num.p[i] = scene.scales.pressureOfDensity(p.rho[i]);
+  return metrics::particleErrors(scene, p.x, p.y, num, p.m, t, name);
+}
+
+// The time directories of an earlier run (a number, or a number.lastGood, holding a particles
+// file): a rerun starts clean rather than mixing its times with those of a longer or
+// interrupted run. Anything else the user keeps in CASE/sph/ stays.
+void removeEarlierRun(const std::string& sphDir) {
+  std::error_code ec;
+  if (!fs::is_directory(sphDir, ec)) return;
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(sphDir, ec)) {
+    std::string name = e.path().filename().string();
+    if (name.size() > 9 && name.compare(name.size() - 9, 9, ".lastGood") == 0)
+      name.resize(name.size() - 9);
+    char* end = nullptr;
+    std::strtod(name.c_str(), &end);
+    if (!name.empty() && end && *end == '\0' && fs::is_regular_file(e.path() / "particles", ec))
+      old.push_back(e.path());
+  }
+  for (const auto& p : old) {
+    fs::remove_all(p, ec);
+    if (ec) throw IoError(p.string() + ": cannot remove the earlier run's output: " + ec.message());
+  }
+}
+
+void printTimes(std::ostream& out, const std::vector<metrics::TimeErrors>& times) {
+  out << "  time        U_L2        p_L2        ke_relerr   pCentre_relerr\n";
+  for (const auto& t : times) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-11s %.4e  %.4e  %.4e  %.4e\n", t.timeName.c_str(), t.U.l2,
+                  t.p.l2, t.keRelError, t.pCentreRelError);
+    out << line;
+  }
+}
+
+class SphRunner : public Runner {
+ public:
+  std::string name() const override { return "sph"; }
+  std::string solverName(const Scene&) const override { return "sph"; }
+  std::string resultsName() const override { return "wctgv-sph"; }
+  bool reads(const std::string& key) const override {
+    return key != "courant" && key != "cellValue" && key != "solver" && key != "format";
+  }
+  int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
+  std::vector<std::string> flags(const RunOptions& o) const override {
+    return {"--threads", std::to_string(o.threads)};
+  }
+
+  void clear(const std::string& casePath) const override {
+    fs::remove_all(casePath + "/sph");
+    fs::remove_all(resultsDir(casePath));
+  }
+
+  RunResult run(const std::string& casePath, const RunOptions& o, Observer& observer,
+                std::ostream& out) const override {
+    RunResult result{foam::readScene(casePath), {}, {}};
+    const Scene& scene = result.scene;
+    RunRecord& r = result.record;
+    std::vector<metrics::TimeErrors>& times = result.times;
+    const Stopwatch clock(RUSAGE_SELF);
+    if (o.threads > 0) omp_set_num_threads(o.threads);
+    sph::Solver solver(scene);
+    const auto& s = scene.scales;
+    const std::string outDir = casePath + "/sph/";
+    const long writes = std::lround(scene.endTime / scene.writeInterval);
+
+    auto record = [&](double t) {
+      const std::string name = sph::timeName(s.toTime(t));
+      sph::writeParticles(outDir + name, solver.particles(), s, t);
+      times.push_back(measureParticles(scene, solver.particles(), t, name));
+    };
+    const Stopwatch stepping(RUSAGE_SELF);
+    const long totalSteps = std::lround(scene.endTime / solver.timeStep());
+    auto step = [&] {
+      throwIfInterrupted(casePath + ": sph");
+      observer.step(solver.time(), scene.endTime, solver.steps(), totalSteps);
+    };
+    auto writeErrors = [&] {
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, times);
+    };
+    removeEarlierRun(outDir);
+    record(0.0);
+    try {
+      for (long k = 1; k <= writes; ++k) {
+        const double t = std::min(scene.endTime, static_cast<double>(k) * scene.writeInterval);
+        solver.advance(t, step);
+        record(t);
+      }
+    } catch (const Interrupted& e) {
+      // Every time directory written is complete; measure those and say where it stopped.
+      writeErrors();
+      throw Interrupted(std::string(e.what()) + " at t = " + shortestText(solver.time()) +
+                        " (step " + std::to_string(solver.steps()) + "); " +
+                        std::to_string(times.size()) + " complete times kept in " + outDir +
+                        ", measured in " + resultsDir(casePath) + "/");
+    } catch (const NumericalError& e) {
+      // Keep what was measured and the last good state: a blow-up is a result.
+      const std::string name = sph::timeName(s.toTime(solver.time())) + ".lastGood";
+      sph::writeParticles(outDir + name, solver.particles(), s, solver.time());
+      writeErrors();
+      r.ok = false;
+      r.message = std::string(e.what()) + "; last good state in " + outDir + name;
+      r.failedAt = e.time();
+    }
+    r.wallSeconds = clock.wall();
+    r.cpuSeconds = clock.cpu();
+    if (!times.empty()) {
+      r.reachedTime = times.back().time;
+      r.acousticNoise = metrics::acousticNoise(scene, times);
+      r.acousticNoiseMeanFree = metrics::acousticNoise(scene, times, true);
+    }
+    if (!r.ok) return result;
+    writeErrors();
+    const double seconds = stepping.wall();
+    const double pairs = static_cast<double>(solver.pairInteractions());
+    out << casePath << ": sph " << scene.cells << "x" << scene.cells << " particles, h/dx "
+        << formatNumber(scene.sph.hOverDx) << ", delta " << formatNumber(scene.sph.delta) << " ("
+        << toString(scene.sph.diffusion) << "), " << solver.steps() << " steps of dt "
+        << formatNumber(solver.timeStep()) << " in " << formatNumber(seconds) << " s ("
+        << formatNumber(pairs / seconds) << " pair interactions/s), acoustic noise "
+        << formatNumber(r.acousticNoise) << "\n";
+    printTimes(out, times);
+    out << "  -> " << resultsDir(casePath) << "/errors.csv, particles in " << outDir << "\n";
+    return result;
+  }
+
+  // The particles files a run wrote, measured again.
+  Measured measure(const std::string& casePath, const MeasureOptions& o,
+                   std::ostream& out) const override {
+    Measured r;
+    r.path = casePath;
+    r.scene = o.scene ? o.scene(casePath, 0) : foam::readScene(casePath);
+    const std::string dir = casePath + "/sph";
+    for (const auto& t : foam::selectTimes(foam::listTimes(dir), o.times)) {
+      try {
+        double time = 0;
+        const sph::Particles p =
+            sph::readParticles(dir + "/" + t.name + "/particles", r.scene.scales, time);
+        r.times.push_back(measureParticles(r.scene, p, time, t.name));
+      } catch (const Error& e) {
+        ++r.failures;
+        if (!r.firstCode) {
+          r.firstCode = e.code();
+          r.firstMessage = e.what();
+          r.first = std::current_exception();
+        }
+      }
+    }
+    if (!r.times.empty())
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times);
+    out << casePath << ": sph, " << r.times.size() << " times -> " << resultsDir(casePath)
+        << "/errors.csv\n";
+    printTimes(out, r.times);
+    return r;
+  }
+};
+
+}  // namespace
+
+const Runner& sphRunner() {
+  static const SphRunner runner;
+  return runner;
+}
+
+}  // namespace wctgv::run

@@ -1,0 +1,103 @@
+#include "scene/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/text.hpp"
+
+namespace wctgv {
+void Scene::validate() const {
+  scales.validate();
+  if (cells < 4 || cells > 65536)
+    throw InvalidParameter("cells",
+                           "cells: expected N in [4, 65536], got " + std::to_string(cells));
+  if (!(endTime > 0.0 && std::isfinite(endTime)))
+    throw InvalidParameter("endTime",
+                           "end-time: expected a finite time > 0, got " + shortestText(endTime));
+  if (!(writeInterval > 0.0 && writeInterval <= endTime))
+    throw InvalidParameter("writeInterval", "write-interval: expected a value in (0, end-time = " +
+                                                shortestText(endTime) + "], got " +
+                                                shortestText(writeInterval));
+  if (!(courant > 0.0 && courant <= 10.0))
+    throw InvalidParameter("courant",
+                           "courant: expected a value in (0, 10], got " + shortestText(courant));
+}
+
+const std::vector<Field<Scene>>& sceneFields() {
+  static const std::vector<Field<Scene>> table = {
+      field::number<Scene>(
+          "length", [](Scene& s) -> double& { return s.scales.length; },
+          "L [m], side of the periodic square"),
+      field::number<Scene>(
+          "velocity", [](Scene& s) -> double& { return s.scales.velocity; },
+          "U0 [m/s], peak velocity"),
+      field::number<Scene>(
+          "density", [](Scene& s) -> double& { return s.scales.density; }, "rho0 [kg/m^3]"),
+      field::number<Scene>(
+          "pRef", [](Scene& s) -> double& { return s.scales.pRef; },
+          "p_ref [Pa], pressure at rho = rho0"),
+      field::number<Scene>(
+          "mach", [](Scene& s) -> double& { return s.scales.mach; }, "Ma = U0/c0"),
+      field::orInfinity(field::number<Scene>(
+          "reynolds", [](Scene& s) -> double& { return s.scales.reynolds; },
+          "Re = U0 L/nu, inf: inviscid")),
+      field::choice(
+          "viscousForm", &Scene::viscousForm,
+          [](analytic::ViscousForm f) { return analytic::toString(f); },
+          [](const std::string& w, const std::string& what) {
+            return analytic::parseViscousForm(w.c_str(), what.c_str());
+          },
+          "D, N or K (shared/wctgv-solution.md)"),
+      field::choice(
+          "initialState", &Scene::initialState,
+          [](analytic::InitialState i) { return analytic::toString(i); },
+          [](const std::string& w, const std::string& what) {
+            return analytic::parseInitialState(w.c_str(), what.c_str());
+          },
+          "wc or classic"),
+      field::integer("cells", &Scene::cells, "N: N x N cells"),
+      field::choice(
+          "cellValue", &Scene::cellValue, [](CellValue v) { return toString(v); }, parseCellValue,
+          "average or centre"),
+      field::choice(
+          "solver", &Scene::solver, [](FoamSolver v) { return toString(v); }, parseFoamSolver,
+          "OpenFOAM solver of the case"),
+      field::choice(
+          "format", &Scene::format, [](FoamFormat v) { return toString(v); }, parseFoamFormat,
+          "ascii or binary"),
+      field::number("endTime", &Scene::endTime, "dimensionless"),
+      field::number("writeInterval", &Scene::writeInterval, "dimensionless"),
+      field::number("courant", &Scene::courant, "acoustic Courant number (c0 + U0) dt/dx"),
+  };
+  return table;
+}
+
+std::string defaultText(const std::string& key) {
+  static const Scene defaults;
+  if (key.rfind("sph.", 0) == 0) {
+    if (const auto* f = findField(sphFields(), key.substr(4))) return f->text(defaults.sph);
+  } else if (const auto* f = findField(sceneFields(), key)) {
+    return f->text(defaults);
+  }
+  throw std::logic_error("defaultText: no parameter '" + key + "'");
+}
+
+analytic::Parameters Scene::solutionParameters() const {
+  return analytic::Parameters{scales.eps(), scales.nu(), viscousForm, initialState};
+}
+
+analytic::Parameters Scene::sphSolutionParameters() const {
+  return analytic::Parameters{scales.eps(), scales.nu(), analytic::ViscousForm::D, initialState};
+}
+
+double Scene::timeStep() const {
+  const double dx = cellSize();
+  double dt = courant * dx / (1.0 / scales.mach + 1.0);
+  if (!scales.isInviscid()) dt = std::min(dt, 0.25 * dx * dx / scales.nu());
+  const double steps = std::ceil(writeInterval / dt - 1e-9);
+  return writeInterval / steps;
+}
+
+}  // namespace wctgv

@@ -1,0 +1,55 @@
+// The Scene: every physical and numerical parameter of one run. `wctgv init` writes it into the
+// case as system/wctgvDict and every later step reads it back from there, so all steps of a case
+// see the same parameters; the defaults here are the only ones (sceneFields() lists the keys).
+// Times are dimensionless (units of L/U0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analytic/wctgv_solution.hpp"
+#include "scene/field.hpp"
+#include "scene/openfoam.hpp"
+#include "scene/scales.hpp"
+#include "scene/sph_params.hpp"
+
+namespace wctgv {
+
+struct Scene {
+  Scales scales;  // L, U0, rho0, p_ref, Mach, Reynolds
+  analytic::ViscousForm viscousForm = analytic::ViscousForm::D;
+  analytic::InitialState initialState = analytic::InitialState::WeaklyCompressible;
+
+  int cells = 64;                            // N: the mesh is N x N cells, the SPH lattice N x N
+  CellValue cellValue = CellValue::Average;  // exact cell averages (see foam/case_writer.hpp)
+  FoamSolver solver = FoamSolver::SonicLiquidFoam;
+  FoamFormat format = FoamFormat::Ascii;
+  double endTime = 1.0;        // dimensionless end time
+  double writeInterval = 0.1;  // dimensionless time between written times
+  // Acoustic Courant number (c0 + U0) dt / dx. 0.2 keeps the time error of backward (BDF2) in
+  // sonicLiquidFoam below the spatial error being measured (README, `wctgv init`).
+  double courant = 0.2;
+
+  SphParams sph;  // the particle solver's numerics, same scene
+
+  // UsageError naming the first parameter out of range. Mach above 0.3 is valid but warned of by
+  // the CLI (the expansion in Ma^2 loses accuracy there).
+  void validate() const;
+
+  analytic::Parameters solutionParameters() const;
+  // The same solution with the SPH solver's viscous term, nu lap u (form D), whatever the
+  // OpenFOAM solver of the scene.
+  analytic::Parameters sphSolutionParameters() const;
+  // The dimensionless time step: the acoustic limit courant dx / (c0 + U0) and the viscous limit
+  // dx^2 / (4 nu), shortened so that a whole number of steps fills each write interval.
+  double timeStep() const;
+  double cellSize() const { return 1.0 / cells; }  // dimensionless
+};
+
+// The top-level parameters, in wctgvDict's order (the SPH ones are sphFields()).
+const std::vector<Field<Scene>>& sceneFields();
+// A parameter's default as wctgvDict writes it: "100" for reynolds. `key` is a top-level key or
+// sph.<key>.
+std::string defaultText(const std::string& key);
+
+}  // namespace wctgv

@@ -1,0 +1,64 @@
+#include "scene/sph_params.hpp"
+
+#include "core/error.hpp"
+
+namespace wctgv {
+
+const char* toString(DensityDiffusion d) {
+  switch (d) {
+    case DensityDiffusion::None:
+      return "none";
+    case DensityDiffusion::MolteniColagrossi:
+      return "molteniColagrossi";
+    case DensityDiffusion::Antuono:
+      return "antuono";
+  }
+  return "?";
+}
+
+DensityDiffusion parseDensityDiffusion(const std::string& text, const std::string& what) {
+  if (text == "none") return DensityDiffusion::None;
+  if (text == "molteniColagrossi") return DensityDiffusion::MolteniColagrossi;
+  if (text == "antuono") return DensityDiffusion::Antuono;
+  throw UsageError(what + ": expected none, molteniColagrossi or antuono, got '" + text + "'");
+}
+
+const char* toString(Continuity c) {
+  return c == Continuity::Standard ? "standard" : "renormalised";
+}
+
+Continuity parseContinuity(const std::string& text, const std::string& what) {
+  if (text == "standard") return Continuity::Standard;
+  if (text == "renormalised") return Continuity::Renormalised;
+  throw UsageError(what + ": expected standard or renormalised, got '" + text + "'");
+}
+
+const std::vector<Field<SphParams>>& sphFields() {
+  using P = SphParams;
+  static const std::vector<Field<P>> table = {
+      field::number("delta", &P::delta, "density diffusion coefficient, 0: none",
+                    Range::closed(0, 1)),
+      field::choice(
+          "diffusion", &P::diffusion, [](DensityDiffusion d) { return toString(d); },
+          parseDensityDiffusion, "none, molteniColagrossi or antuono"),
+      field::choice(
+          "continuity", &P::continuity, [](Continuity c) { return toString(c); }, parseContinuity,
+          "standard or renormalised divergence"),
+      field::number("hOverDx", &P::hOverDx, "smoothing length / particle spacing",
+                    Range::closed(1, 4)),
+      field::number("courant", &P::courant, "RK4 acoustic Courant number h-based",
+                    Range::leftOpen(0, 2)),
+      field::onOff("shifting", &P::shifting, "particle shifting (delta-plus-SPH)"),
+      field::number("shiftR", &P::shiftR, "shifting: R of 1 + R (W/W(dx))^n", Range::atLeast(0)),
+      field::number("shiftN", &P::shiftN, "shifting: n", Range::above(0)),
+      field::number("densityBand", &P::densityBand, "stop when |rho - 1| exceeds it",
+                    Range::open(0, 1)),
+  };
+  return table;
+}
+
+void SphParams::validate() const {
+  checkRanges(sphFields(), *this, "sph.");
+}
+
+}  // namespace wctgv

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "run/record.hpp"
+#include "run/runner.hpp"
+#include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace wctgv::run {
+namespace {
+
+using wctgv::testing::expectError;
+using wctgv::testing::TempDir;
+
+TEST(Runners, EachIsFoundByItsNameAndHasItsOwnResults) {
+  EXPECT_EQ(runnerNames(), (std::vector<std::string>{"openfoam", "sph"}));
+  for (const Runner* r : runners()) {
+    EXPECT_EQ(&runner(r->name(), "--solver"), r);
+    EXPECT_EQ(r->resultsDir("c"), "c/postProcessing/" + r->resultsName());
+  }
+  EXPECT_EQ(runner("openfoam", "x").resultsDir("c"), "c/postProcessing/wctgv");
+  EXPECT_EQ(runner("sph", "x").resultsDir("c"), "c/postProcessing/wctgv-sph");
+  Scene s;
+  s.solver = FoamSolver::RhoPimpleFoam;
+  EXPECT_EQ(runner("openfoam", "x").solverName(s), "rhoPimpleFoam");
+  EXPECT_EQ(runner("sph", "x").solverName(s), "sph");
+}
+
+TEST(Runners, AnUnknownNameIsAUsageErrorListingTheKnownOnes) {
+  expectError<UsageError>([] { runner("spectral", "--solver"); },
+                          "--solver: expected openfoam or sph, got 'spectral'");
+}
+
+TEST(Runners, EachIgnoresTheOtherSolversKeys) {
+  const Runner& of = runner("openfoam", "x");
+  const Runner& sph = runner("sph", "x");
+  EXPECT_FALSE(of.reads("sph.delta"));
+  EXPECT_TRUE(of.reads("format"));
+  EXPECT_TRUE(sph.reads("sph.delta"));
+  for (const char* k : {"courant", "cellValue", "solver", "format"})
+    EXPECT_FALSE(sph.reads(k)) << k;
+  EXPECT_TRUE(sph.reads("mach"));
+  RunOptions o;
+  o.processes = 4;
+  o.threads = 2;
+  EXPECT_EQ(of.slots(o), 4);
+  EXPECT_EQ(sph.slots(o), 2);
+  EXPECT_EQ(of.flags(o), (std::vector<std::string>{"--processes", "4"}));
+  EXPECT_EQ(sph.flags(o), (std::vector<std::string>{"--threads", "2"}));
+}
+
+TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {
+  TempDir tmp;
+  const std::string c = tmp / "case";
+  const std::string results = runner("sph", "x").resultsDir(c);
+  EXPECT_FALSE(readRunRecord(results).has_value());
+  RunRecord r;
+  r.ok = false;
+  r.message = "sph: t = 0.5, step 12, particle 3: \"NaN\"";
+  r.failedAt = 0.5;
+  r.reachedTime = 0.4;
+  r.wallSeconds = 1.25;
+  r.cpuSeconds = 2.5;
+  r.acousticNoise = 0.01;
+  writeRunRecord(results, r);
+  const auto back = readRunRecord(results);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_FALSE(back->ok);
+  EXPECT_EQ(back->message, "sph: t = 0.5, step 12, particle 3: 'NaN'");
+  EXPECT_EQ(back->failedAt, 0.5);
+  EXPECT_EQ(back->reachedTime, 0.4);
+  EXPECT_EQ(back->wallSeconds, 1.25);
+  EXPECT_EQ(back->cpuSeconds, 2.5);
+  EXPECT_EQ(back->acousticNoise, 0.01);
+  EXPECT_TRUE(std::isnan(back->acousticNoiseMeanFree));
+  EXPECT_FALSE(readRunRecord(runner("openfoam", "x").resultsDir(c)).has_value());
+
+  const std::string path = results + "/run";
+  std::string text = readFile(path);
+  text.replace(text.find("status          failed"), 22, "status          maybe");
+  writeFileAtomic(path, text);
+  expectError<InputError>([&] { readRunRecord(results); },
+                          path + ":15: entry 'status': expected ok or failed, got 'maybe'");
+}
+
+}  // namespace
+}  // namespace wctgv::run
