@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -24,6 +25,12 @@ double parseReynolds(const std::string& text) {
   if (text.empty() || *end != '\0' || !std::isfinite(value) || value <= 0.0)
     throw UsageError("--reynolds: expected a number > 0 or 'inf', got '" + text + "'");
   return value;
+}
+void setChoice(Scene& scene, const std::string& key, const std::string& word,
+               const std::string& flag) {
+  const Field<Scene>* f = findField(sceneFields(), key);
+  if (!f || f->kind != FieldKind::Choice) throw std::logic_error("setChoice: no choice " + key);
+  f->setWord(scene, word, flag);
 }
 
 }  // namespace wctgv::cli

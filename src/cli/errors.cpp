@@ -24,8 +24,8 @@ namespace {
 
 bool sceneFlagsGiven(const ErrorsOptions& o) {
   return !o.mach.empty() || !o.reynolds.empty() || !o.viscous.empty() || !o.init.empty() ||
-         !o.cellValue.empty() || o.length != 1.0 || o.velocity != 1.0 || o.density != 1.0 ||
-         o.pRef != 0.0;
+         !o.cellValue.empty() || o.length != Scales{}.length || o.velocity != Scales{}.velocity ||
+         o.density != Scales{}.density || o.pRef != Scales{}.pRef;
 }
 
 Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, long meshCells) {
@@ -48,11 +48,10 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, long meshCell
   s.scales.pRef = o.pRef;
   s.scales.mach = parseNumber(o.mach, "--mach");
   s.scales.reynolds = parseReynolds(o.reynolds);
-  s.viscousForm =
-      analytic::parseViscousForm(o.viscous.empty() ? "D" : o.viscous.c_str(), "--viscous");
-  s.initialState = analytic::parseInitialState(o.init.empty() ? "wc" : o.init.c_str(), "--init");
+  if (!o.viscous.empty()) setChoice(s, "viscousForm", o.viscous, "--viscous");
+  if (!o.init.empty()) setChoice(s, "initialState", o.init, "--init");
   // Without the scene we cannot know how cells were initialised: compare with centre values.
-  s.cellValue = parseCellValue(o.cellValue.empty() ? "centre" : o.cellValue, "--cell-value");
+  setChoice(s, "cellValue", o.cellValue.empty() ? "centre" : o.cellValue, "--cell-value");
   s.cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(meshCells))));
   s.validate();
   return s;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/scales.hpp"
+
 namespace CLI {
 class App;
 }
@@ -19,7 +21,8 @@ struct ErrorsOptions {
   std::vector<std::string> requireOrder;
   // The Scene, for a case without system/wctgvDict only.
   std::string mach, reynolds, viscous, init, cellValue;
-  double length = 1.0, velocity = 1.0, density = 1.0, pRef = 0.0;
+  double length = Scales{}.length, velocity = Scales{}.velocity, density = Scales{}.density,
+         pRef = Scales{}.pRef;
 };
 
 void setupErrors(CLI::App& app);

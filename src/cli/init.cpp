@@ -56,11 +56,11 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
   scene.scales.pRef = o.pRef;
   scene.scales.mach = o.mach;
   scene.scales.reynolds = parseReynolds(o.reynolds);
-  scene.solver = parseFoamSolver(o.solver, "--solver");
+  setChoice(scene, "solver", o.solver, "--solver");
   scene.viscousForm = viscousFormOf(scene.solver);
-  scene.initialState = analytic::parseInitialState(o.init.c_str(), "--init");
-  scene.cellValue = parseCellValue(o.cellValue, "--cell-value");
-  scene.format = parseFoamFormat(o.format, "--format");
+  setChoice(scene, "initialState", o.init, "--init");
+  setChoice(scene, "cellValue", o.cellValue, "--cell-value");
+  setChoice(scene, "format", o.format, "--format");
   scene.cells = o.cells;
   scene.endTime = o.endTime;
   scene.writeInterval = o.writeInterval;

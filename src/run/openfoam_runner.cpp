@@ -138,12 +138,7 @@ class OpenfoamRunner : public Runner {
                                               t.name, path + "/" + t.name));
       } catch (const Error& e) {
         // Reported once by the caller, as one line: the first failure, and how many more.
-        ++r.failures;
-        if (!r.firstCode) {
-          r.firstCode = e.code();
-          r.firstMessage = e.what();
-          r.first = std::current_exception();
-        }
+        r.failed(e);
       }
     }
     // A run where every time failed must not replace the results of an earlier, good one.

@@ -47,6 +47,15 @@ struct Measured {
   std::optional<ExitCode> firstCode;  // of the first failure
   std::string firstMessage;
   std::exception_ptr first;  // the first failure, as thrown
+
+  // Counts a time that could not be measured, keeping the first; called in its catch block.
+  void failed(const Error& e) {
+    ++failures;
+    if (firstCode) return;
+    firstCode = e.code();
+    firstMessage = e.what();
+    first = std::current_exception();
+  }
 };
 
 struct RunResult {

@@ -170,12 +170,7 @@ class SphRunner : public Runner {
             sph::readParticles(dir + "/" + t.name + "/particles", r.scene.scales, time);
         r.times.push_back(measureParticles(r.scene, p, time, t.name));
       } catch (const Error& e) {
-        ++r.failures;
-        if (!r.firstCode) {
-          r.firstCode = e.code();
-          r.firstMessage = e.what();
-          r.first = std::current_exception();
-        }
+        r.failed(e);
       }
     }
     if (!r.times.empty())
