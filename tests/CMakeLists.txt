@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(wctgv_tests
   analytic/test_solution.cpp
   analytic/test_identities.cpp
+  scene/test_fields.cpp
   scene/test_scales.cpp
   cli/test_errors_command.cpp
   cli/test_bad_input_matrix.cpp

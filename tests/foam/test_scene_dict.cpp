@@ -214,16 +214,5 @@ TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
                           "continuity, hOverDx, courant, shifting, shiftR, shiftN, densityBand");
 }
 
-TEST(SceneFields, SphRangesAreCheckedWithTheKeyNamed) {
-  SphParams p;
-  p.hOverDx = 5;
-  expectError<InvalidParameter>([&] { p.validate(); },
-                                "sph.hOverDx: expected a value in [1, 4], got 5");
-  p = SphParams{};
-  p.shiftN = 0;
-  expectError<InvalidParameter>([&] { p.validate(); },
-                                "sph.shiftN: expected a finite value > 0, got 0");
-}
-
 }  // namespace
 }  // namespace wctgv::foam

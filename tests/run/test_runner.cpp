@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "foam/case_writer.hpp"
 #include "run/record.hpp"
 #include "run/runner.hpp"
 #include "support/expect_error.hpp"
@@ -48,6 +51,35 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_EQ(sph.slots(o), 2);
   EXPECT_EQ(of.flags(o), (std::vector<std::string>{"--processes", "4"}));
   EXPECT_EQ(sph.flags(o), (std::vector<std::string>{"--threads", "2"}));
+}
+
+TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
+  TempDir tmp;
+  Scene s;
+  s.cells = 16;
+  s.endTime = 0.02;
+  s.writeInterval = 0.01;
+  const std::string c = tmp / "c";
+  foam::writeCase(c, s, false);
+  const Runner& sph = runner("sph", "x");
+  std::ostringstream log;
+  Quiet quiet;
+  RunOptions o;
+  o.threads = 1;
+  const RunResult r = runCase(sph, c, o, quiet, log);
+  ASSERT_TRUE(r.record.ok) << r.record.message;
+  ASSERT_EQ(r.times.size(), 3u);
+  EXPECT_TRUE(readRunRecord(sph.resultsDir(c)).has_value());
+  const std::string csv = readFile(sph.resultsDir(c) + "/errors.csv");
+  const Measured m = sph.measure(c, MeasureOptions{}, log);
+  EXPECT_EQ(m.failures, 0);
+  ASSERT_EQ(m.times.size(), r.times.size());
+  for (std::size_t i = 0; i < m.times.size(); ++i) {
+    EXPECT_EQ(m.times[i].timeName, r.times[i].timeName);
+    EXPECT_NEAR(m.times[i].U.l2, r.times[i].U.l2, 1e-12 * (1 + r.times[i].U.l2));
+    EXPECT_NEAR(m.times[i].pCentreRelError, r.times[i].pCentreRelError, 1e-9);
+  }
+  EXPECT_EQ(readFile(sph.resultsDir(c) + "/errors.csv").size(), csv.size());
 }
 
 TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {

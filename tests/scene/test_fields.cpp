@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "scene/scene.hpp"
+#include "support/expect_error.hpp"
+
+namespace wctgv {
+namespace {
+
+using wctgv::testing::expectError;
+
+TEST(Range, SaysWhatItAccepts) {
+  EXPECT_EQ(Range::closed(0, 1).text(), "a value in [0, 1]");
+  EXPECT_EQ(Range::leftOpen(0, 2).text(), "a value in (0, 2]");
+  EXPECT_EQ(Range::open(0, 1).text(), "a value in (0, 1)");
+  EXPECT_EQ(Range::atLeast(0).text(), "a finite value >= 0");
+  EXPECT_EQ(Range::above(0).text(), "a finite value > 0");
+  EXPECT_TRUE(Range::closed(0, 1).contains(1));
+  EXPECT_FALSE(Range::open(0, 1).contains(1));
+  EXPECT_FALSE(Range::above(0).contains(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(Range::closed(0, 1).contains(std::nan("")));
+}
+
+template <class S>
+void expectUniqueDocumentedKeys(const std::vector<Field<S>>& table) {
+  std::set<std::string> keys;
+  for (const auto& f : table) {
+    EXPECT_TRUE(keys.insert(f.key).second) << f.key;
+    EXPECT_FALSE(f.doc.empty()) << f.key;
+  }
+}
+
+TEST(SceneFields, KeysAreUniqueAndEachHasADoc) {
+  expectUniqueDocumentedKeys(sceneFields());
+  expectUniqueDocumentedKeys(sphFields());
+}
+
+TEST(SceneFields, OneDefaultFromEveryEntryPoint) {
+  // Scene{}, what `wctgv init` writes and the CLI's defaults are all the Scene's: Re 100.
+  EXPECT_EQ(Scene{}.scales.reynolds, 100.0);
+  EXPECT_EQ(defaultText("reynolds"), "100");
+  EXPECT_EQ(defaultText("initialState"), "wc");
+  EXPECT_EQ(defaultText("sph.shifting"), "false");
+  EXPECT_THROW(defaultText("nonsense"), std::logic_error);
+}
+
+TEST(SphFields, RangesAreCheckedWithTheKeyNamed) {
+  SphParams p;
+  p.validate();
+  p.hOverDx = 5;
+  expectError<InvalidParameter>([&] { p.validate(); },
+                                "sph.hOverDx: expected a value in [1, 4], got 5");
+  p = SphParams{};
+  p.shiftN = 0;
+  expectError<InvalidParameter>([&] { p.validate(); },
+                                "sph.shiftN: expected a finite value > 0, got 0");
+  p = SphParams{};
+  p.densityBand = 1;
+  try {
+    p.validate();
+    ADD_FAILURE() << "densityBand 1 accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.key(), "densityBand");
+  }
+}
+
+TEST(SceneFields, AChoiceRejectsAnUnknownWordNamingTheFlag) {
+  Scene s;
+  const auto* f = findField(sceneFields(), "solver");
+  ASSERT_TRUE(f);
+  f->setWord(s, "rhoPimpleFoam", "--solver");
+  EXPECT_EQ(s.solver, FoamSolver::RhoPimpleFoam);
+  expectError<UsageError>([&] { f->setWord(s, "icoFoam", "--solver"); },
+                          "--solver: expected sonicLiquidFoam or rhoPimpleFoam, got 'icoFoam'");
+  EXPECT_EQ(findField(sceneFields(), "sph"), nullptr);
+}
+
+}  // namespace
+}  // namespace wctgv
