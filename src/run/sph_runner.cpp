@@ -71,7 +71,8 @@ class SphRunner : public Runner {
   std::string solverName(const Scene&) const override { return "sph"; }
   std::string resultsName() const override { return "wctgv-sph"; }
   bool reads(const std::string& key) const override {
-    return key != "courant" && key != "cellValue" && key != "solver" && key != "format";
+    const Field<Scene>* f = findField(sceneFields(), key);
+    return !(f && f->foamOnly);
   }
   int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
   std::vector<std::string> flags(const RunOptions& o) const override {

@@ -56,8 +56,9 @@ struct Field {
   std::function<void(S&, double)> setNumber;
   // Choice: the word; UsageError naming `what` and the choices on an unknown one.
   std::function<void(S&, const std::string& word, const std::string& what)> setWord;
-  std::optional<Range> range;              // Number: what validation accepts
-  bool infinity = false;                   // Number: "inf" is a value (Reynolds: inviscid)
+  std::optional<Range> range;  // Number: what validation accepts
+  bool infinity = false;       // Number: "inf" is a value (Reynolds: inviscid)
+  bool foamOnly = false;       // only the OpenFOAM case reads it; the particle solver ignores it
   std::function<double(const S&)> number;  // Number, Integer, Switch
 };
 
@@ -106,6 +107,13 @@ Field<S> number(const char* key, double S::*m, const char* doc, std::optional<Ra
 template <class S>
 Field<S> orInfinity(Field<S> f) {
   f.infinity = true;
+  return f;
+}
+
+// The same field, read by the OpenFOAM case alone.
+template <class S>
+Field<S> foamOnly(Field<S> f) {
+  f.foamOnly = true;
   return f;
 }
 

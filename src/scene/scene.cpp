@@ -58,18 +58,19 @@ const std::vector<Field<Scene>>& sceneFields() {
           },
           "wc or classic"),
       field::integer("cells", &Scene::cells, "N: N x N cells"),
-      field::choice(
+      field::foamOnly(field::choice(
           "cellValue", &Scene::cellValue, [](CellValue v) { return toString(v); }, parseCellValue,
-          "average or centre"),
-      field::choice(
+          "average or centre")),
+      field::foamOnly(field::choice(
           "solver", &Scene::solver, [](FoamSolver v) { return toString(v); }, parseFoamSolver,
-          "OpenFOAM solver of the case"),
-      field::choice(
+          "OpenFOAM solver of the case")),
+      field::foamOnly(field::choice(
           "format", &Scene::format, [](FoamFormat v) { return toString(v); }, parseFoamFormat,
-          "ascii or binary"),
+          "ascii or binary")),
       field::number("endTime", &Scene::endTime, "dimensionless"),
       field::number("writeInterval", &Scene::writeInterval, "dimensionless"),
-      field::number("courant", &Scene::courant, "acoustic Courant number (c0 + U0) dt/dx"),
+      field::foamOnly(
+          field::number("courant", &Scene::courant, "acoustic Courant number (c0 + U0) dt/dx")),
   };
   return table;
 }
