@@ -16,7 +16,7 @@ void writeFields(std::string& t, const std::vector<Field<S>>& table, const S& s,
                  const std::string& indent) {
   for (const auto& f : table) {
     std::string k = f.key;
-    k.resize(16, ' ');
+    k.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
     std::string v = f.text(s) + ";";
     v.resize(24, ' ');
     t += indent + k + v + "// " + f.doc + "\n";
@@ -30,6 +30,7 @@ void readFields(const Dictionary& d, const std::vector<Field<S>>& table, S& s,
                 const std::string& prefix) {
   for (const auto& f : table) {
     const char* key = f.key.c_str();
+    if (f.optional && !d.find(key)) continue;
     switch (f.kind) {
       case FieldKind::Number: {
         const auto& e = d.require(key);

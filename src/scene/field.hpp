@@ -59,6 +59,7 @@ struct Field {
   std::optional<Range> range;  // Number: what validation accepts
   bool infinity = false;       // Number: "inf" is a value (Reynolds: inviscid)
   bool foamOnly = false;       // only the OpenFOAM case reads it; the particle solver ignores it
+  bool optional = false;       // may be absent from wctgvDict (added after cases were written)
   std::function<double(const S&)> number;  // Number, Integer, Switch
 };
 
@@ -107,6 +108,14 @@ Field<S> number(const char* key, double S::*m, const char* doc, std::optional<Ra
 template <class S>
 Field<S> orInfinity(Field<S> f) {
   f.infinity = true;
+  return f;
+}
+
+// The same field, taking its default where wctgvDict lacks it: for a key added to a set, so that
+// cases written before it still read.
+template <class S>
+Field<S> optional(Field<S> f) {
+  f.optional = true;
   return f;
 }
 
