@@ -30,6 +30,11 @@ add_library(wctgv_core
   scene/scene.cpp
   scene/sph_params.cpp
   sph/cell_list.cpp
+  sph/neighbour_list.cpp
+  sph/pair_kernels.cpp
+  sph/pair_kernels_avx512.cpp
+  sph/pair_kernels_avx2.cpp
+  sph/pair_kernels_generic.cpp
   sph/operators.cpp
   sph/output.cpp
   sph/solver.cpp
@@ -38,6 +43,10 @@ add_library(wctgv_core
   study/spec.cpp
   study/study.cpp
 )
+# One source, three instruction sets; pair_kernels.cpp picks one at run time (x86-64 only).
+set_source_files_properties(sph/pair_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                            "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
+set_source_files_properties(sph/pair_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -33,6 +33,16 @@ Continuity parseContinuity(const std::string& text, const std::string& what) {
   throw UsageError(what + ": expected standard or renormalised, got '" + text + "'");
 }
 
+const char* toString(PressureGradient k) {
+  return k == PressureGradient::Symmetric ? "symmetric" : "consistent";
+}
+
+PressureGradient parsePressureGradient(const std::string& text, const std::string& what) {
+  if (text == "symmetric") return PressureGradient::Symmetric;
+  if (text == "consistent") return PressureGradient::Consistent;
+  throw UsageError(what + ": expected symmetric or consistent, got '" + text + "'");
+}
+
 const std::vector<Field<SphParams>>& sphFields() {
   using P = SphParams;
   static const std::vector<Field<P>> table = {
@@ -49,6 +59,13 @@ const std::vector<Field<SphParams>>& sphFields() {
       field::number("courant", &P::courant, "RK4 acoustic Courant number h-based",
                     Range::leftOpen(0, 2)),
       field::onOff("shifting", &P::shifting, "particle shifting (delta-plus-SPH)"),
+      field::optional(field::choice(
+          "pressureGradient", &P::pressureGradient, [](PressureGradient g) { return toString(g); },
+          parsePressureGradient, "symmetric or consistent")),
+      field::optional(
+          field::onOff("holdVolume", &P::holdVolume, "pin sum(m/rho) to the domain's area")),
+      field::optional(field::number("shiftStrength", &P::shiftStrength,
+                                    "shifting: du = -S h U0 sum(...)", Range::closed(0, 100))),
       field::number("shiftR", &P::shiftR, "shifting: R of 1 + R (W/W(dx))^n", Range::atLeast(0)),
       field::number("shiftN", &P::shiftN, "shifting: n", Range::above(0)),
       field::number("densityBand", &P::densityBand, "stop when |rho - 1| exceeds it",

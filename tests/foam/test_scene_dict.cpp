@@ -150,10 +150,16 @@ TEST(Scene, TimeStepFillsWriteIntervalsAndHonoursBothLimits) {
 // Another valid value of the field: what a round trip must carry.
 template <class S>
 void changeField(const Field<S>& f, S& s) {
-  static const std::map<std::string, std::string> otherWord = {
-      {"viscousForm", "N"},        {"initialState", "classic"}, {"cellValue", "centre"},
-      {"solver", "rhoPimpleFoam"}, {"format", "binary"},        {"diffusion", "antuono"},
-      {"continuity", "standard"}};
+  // Two words of each choice: the one the field does not hold is the other value.
+  static const std::map<std::string, std::pair<std::string, std::string>> words = {
+      {"viscousForm", {"D", "N"}},
+      {"initialState", {"wc", "classic"}},
+      {"cellValue", {"average", "centre"}},
+      {"solver", {"sonicLiquidFoam", "rhoPimpleFoam"}},
+      {"format", {"ascii", "binary"}},
+      {"diffusion", {"antuono", "molteniColagrossi"}},
+      {"continuity", {"renormalised", "standard"}},
+      {"pressureGradient", {"consistent", "symmetric"}}};
   switch (f.kind) {
     case FieldKind::Number:
     case FieldKind::Integer: {
@@ -165,8 +171,9 @@ void changeField(const Field<S>& f, S& s) {
       f.setNumber(s, f.number(s) == 0 ? 1 : 0);
       break;
     case FieldKind::Choice:
-      ASSERT_TRUE(otherWord.count(f.key)) << f.key << ": give the test another value of it";
-      f.setWord(s, otherWord.at(f.key), f.key);
+      ASSERT_TRUE(words.count(f.key)) << f.key << ": give the test two values of it";
+      const auto& [a, b] = words.at(f.key);
+      f.setWord(s, f.text(s) == a ? b : a, f.key);
       break;
   }
 }
@@ -211,7 +218,22 @@ TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
   sph.insert(sph.rfind('}'), "    bogus 1;\n");
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(sph, "wctgvDict")); },
                           "entry 'bogus': unknown entry; expected one of: delta, diffusion, "
-                          "continuity, hOverDx, courant, shifting, shiftR, shiftN, densityBand");
+                          "continuity, hOverDx, courant, shifting, pressureGradient, holdVolume, "
+                          "shiftStrength, shiftR, shiftN, densityBand");
+}
+
+TEST(SceneFields, AnOptionalKeyMayBeAbsentAndTakesItsDefault) {
+  for (const auto& f : sphFields()) {
+    if (!f.optional) continue;
+    Scene a;
+    changeField(f, a.sph);
+    std::string text = sceneDictText(a);
+    const auto at = text.find("\n    " + f.key + " ");
+    ASSERT_NE(at, std::string::npos) << f.key;
+    text.erase(at + 1, text.find('\n', at + 1) - at);
+    const Scene b = sceneFromDict(Dictionary::parse(text, "wctgvDict"));
+    EXPECT_EQ(f.text(b.sph), f.text(SphParams{})) << f.key;
+  }
 }
 
 }  // namespace
