@@ -4,7 +4,8 @@ include(GoogleTest)
 add_executable(wctgv_tests
   analytic/test_solution.cpp
   analytic/test_identities.cpp
-  analytic/test_scaling.cpp
+  scene/test_fields.cpp
+  scene/test_scales.cpp
   cli/test_errors_command.cpp
   cli/test_bad_input_matrix.cpp
   cli/test_init_command.cpp
@@ -23,6 +24,7 @@ add_executable(wctgv_tests
   sph/test_pair_kernels.cpp
   sph/test_reproducibility.cpp
   sph/test_sph.cpp
+  run/test_runner.cpp
   study/test_spec.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -25,11 +26,11 @@ double parseReynolds(const std::string& text) {
     throw UsageError("--reynolds: expected a number > 0 or 'inf', got '" + text + "'");
   return value;
 }
-
-std::string formatNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.15g", value);
-  return buffer;
+void setChoice(Scene& scene, const std::string& key, const std::string& word,
+               const std::string& flag) {
+  const Field<Scene>* f = findField(sceneFields(), key);
+  if (!f || f->kind != FieldKind::Choice) throw std::logic_error("setChoice: no choice " + key);
+  f->setWord(scene, word, flag);
 }
 
 }  // namespace wctgv::cli

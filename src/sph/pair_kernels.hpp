@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "sph/params.hpp"
+#include "scene/sph_params.hpp"
 
 namespace wctgv::sph::kernels {
 

@@ -36,7 +36,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "scene/scene.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_list.hpp"
