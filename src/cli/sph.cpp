@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
+#include "foam/scene_dict.hpp"
 #include "run/runner.hpp"
 
 namespace wctgv::cli {
@@ -53,6 +54,15 @@ void setupSph(CLI::App& app) {
   sub->add_option("--threads", o->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(0, 4096));
   sub->add_flag("--progress", o->progress, "print the progress line even when not on a terminal");
+  sub->add_option("--shifting", o->shifting,
+                  "particle shifting, written into the case's wctgvDict (sph.shifting)")
+      ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--diffusion", o->diffusion,
+                  "density diffusion, written into the case's wctgvDict (sph.diffusion)")
+      ->check(CLI::IsMember({"none", "molteniColagrossi", "antuono"}));
+  sub->add_option("--engine", o->engine,
+                  "vector (default) or reference: the scalar engine, for comparisons")
+      ->check(CLI::IsMember({"vector", "reference"}));
   // Ctrl-C stops after the current step with what was written so far complete and measured.
   sub->callback([o]() {
     installInterruptHandlers();
@@ -61,8 +71,16 @@ void setupSph(CLI::App& app) {
 }
 
 void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.shifting.empty() || !o.diffusion.empty()) {
+    Scene scene = foam::readScene(o.casePath);
+    if (!o.shifting.empty()) scene.sph.shifting = o.shifting == "on";
+    if (!o.diffusion.empty())
+      scene.sph.diffusion = parseDensityDiffusion(o.diffusion, "--diffusion");
+    foam::writeScene(o.casePath, scene);
+  }
   run::RunOptions ro;
   ro.threads = o.threads;
+  ro.referenceEngine = o.engine == "reference";
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/fs.hpp"
 #include "foam/format.hpp"
 
 namespace wctgv::foam {
@@ -111,6 +112,10 @@ Scene sceneFromDict(const Dictionary& d) {
     throw InputError(where(d, d.require(e.key())) + e.what());
   }
   return s;
+}
+
+void writeScene(const std::string& casePath, const Scene& scene) {
+  writeFileAtomic(sceneDictPath(casePath), sceneDictText(scene));
 }
 
 Scene readScene(const std::string& casePath) {

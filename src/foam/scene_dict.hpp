@@ -15,5 +15,7 @@ std::string sceneDictText(const Scene& scene);
 Scene sceneFromDict(const Dictionary& dict);
 Scene readScene(const std::string& casePath);  // CASE/system/wctgvDict
 std::string sceneDictPath(const std::string& casePath);
+// Replaces CASE/system/wctgvDict with the scene's (written beside it and renamed into place).
+void writeScene(const std::string& casePath, const Scene& scene);
 
 }  // namespace wctgv::foam

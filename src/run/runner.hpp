@@ -21,6 +21,9 @@ namespace wctgv::run {
 struct RunOptions {
   int processes = 1;  // MPI ranks of a run that spawns the solver (decomposePar, mpirun -np)
   int threads = 0;    // OpenMP threads of an in-process solver; 0: OpenMP's default
+  // The particle solver's engine (results equal to round-off): the vectorised default or the
+  // scalar reference that the tests and the benchmark compare it against.
+  bool referenceEngine = false;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.

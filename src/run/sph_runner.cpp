@@ -92,7 +92,7 @@ class SphRunner : public Runner {
     std::vector<metrics::TimeErrors>& times = result.times;
     const Stopwatch clock(RUSAGE_SELF);
     if (o.threads > 0) omp_set_num_threads(o.threads);
-    sph::Solver solver(scene);
+    sph::Solver solver(scene, o.referenceEngine ? sph::Engine::Reference : sph::Engine::Vector);
     const auto& s = scene.scales;
     const std::string outDir = casePath + "/sph/";
     const long writes = std::lround(scene.endTime / scene.writeInterval);

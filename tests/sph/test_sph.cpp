@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "foam/case_writer.hpp"
+#include "foam/scene_dict.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/output.hpp"
@@ -275,6 +276,27 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
     EXPECT_TRUE(std::filesystem::exists(tmp / ("c/" + std::string(f)))) << f;
   const std::string csv = readFile(tmp / "c/postProcessing/wctgv-sph/errors.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
+  TempDir tmp;
+  Scene s = scene(12, 100);
+  s.endTime = 0.01;
+  s.writeInterval = 0.01;
+  foam::writeCase(tmp / "c", s, false);
+  cli::SphOptions o;
+  o.casePath = tmp / "c";
+  o.shifting = "off";
+  o.diffusion = "molteniColagrossi";
+  o.engine = "reference";
+  std::ostringstream out, err;
+  cli::runSph(o, out, err);
+  EXPECT_NE(out.str().find("delta 0.1 (molteniColagrossi)"), std::string::npos) << out.str();
+  const Scene back = foam::readScene(tmp / "c");
+  EXPECT_FALSE(back.sph.shifting);
+  EXPECT_EQ(back.sph.diffusion, DensityDiffusion::MolteniColagrossi);
+  EXPECT_EQ(back.sph.hOverDx, s.sph.hOverDx) << "the rest of the scene as it was";
+  EXPECT_EQ(back.scales.reynolds, 100);
 }
 
 }  // namespace
