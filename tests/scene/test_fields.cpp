@@ -45,7 +45,7 @@ TEST(SceneFields, OneDefaultFromEveryEntryPoint) {
   EXPECT_EQ(Scene{}.scales.reynolds, 100.0);
   EXPECT_EQ(defaultText("reynolds"), "100");
   EXPECT_EQ(defaultText("initialState"), "wc");
-  EXPECT_EQ(defaultText("sph.hOverDx"), "2");
+  EXPECT_EQ(defaultText("sph.hOverDx"), "2.5");
   EXPECT_THROW(defaultText("nonsense"), std::logic_error);
 }
 

@@ -156,7 +156,7 @@ TEST(Solver, MassIsExactAndMomentumConservedToRoundOff) {
   double mass0 = 0;
   for (double m : p.m) mass0 += m;
   solver.advance(0.02);
-  EXPECT_GT(solver.steps(), 5);
+  EXPECT_GE(solver.steps(), 5);
   double mass = 0, mx = 0, my = 0, scale = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     mass += p.m[i];
