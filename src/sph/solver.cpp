@@ -90,6 +90,8 @@ Solver::Solver(const Scene& scene, Engine engine)
   }
   // (1/r) dW/dr is G t^3 for W_h (t = 1 - q/2) and 4 G t1^3 for W_{h/sqrt2} (t1 = 1 - q/sqrt2).
   const double G = -5.0 * 7.0 / (4.0 * M_PI * h * h * h * h);
+  pairKernel_ =
+      kernels::Kernel{kernel_.radius() * kernel_.radius(), 1.0 / h, G, 7.0 / (4.0 * M_PI * h * h)};
   viscousWide_ = -G / b;
   viscousNarrow_ = 2.0 * 4.0 * G / b1;
   if (scene.sph.shifting) {
@@ -289,8 +291,7 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
   const kernels::Neighbours nb{list_.start().data(), list_.index().data()};
-  const kernels::Kernel w{kernel_.radius() * kernel_.radius(), 1.0 / h,
-                          -5.0 * 7.0 / (4.0 * M_PI * h * h * h * h), 7.0 / (4.0 * M_PI * h * h)};
+  const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {

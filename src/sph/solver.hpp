@@ -40,6 +40,7 @@
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_list.hpp"
+#include "sph/pair_kernels.hpp"
 
 namespace wctgv::sph {
 
@@ -99,6 +100,7 @@ class Solver {
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
   Engine engine_;
+  kernels::Kernel pairKernel_{};  // the Wendland kernel's constants for the vector engine
   CellList cells_;
   NeighbourList list_;
   Particles p_;
