@@ -23,6 +23,9 @@ void resize(std::size_t n, std::vector<double>& a, std::vector<double>& b, std::
 
 }  // namespace
 
+// The shifting velocity is at most U0 / 2 (Sun et al. 2019), in both engines.
+constexpr double shiftBound = 0.5;
+
 // The neighbour list's skin: at most ~1.5 U0 dt = 0.07 h a step, so a rebuild every few steps.
 constexpr double skinOverH = 0.25;
 
@@ -130,7 +133,7 @@ void Solver::shiftingVelocity(const Particles& s) {
   // with U0 = Ma c0), at most U0 / 2. n = 4 is multiplied out: pow() per pair cost 16% of a run.
   const double R2 = kernel_.radius() * kernel_.radius(), h = kernel_.h();
   const double w0 = kernel_.value(1.0 / scene_.cells);
-  const double C = scene_.sph.shiftStrength * h, bound = 0.5;
+  const double C = scene_.sph.shiftStrength * h, bound = shiftBound;
   const double R = scene_.sph.shiftR, n = scene_.sph.shiftN;
   const bool fourth = n == 4.0;
   const double* V = volume_.data();
@@ -316,8 +319,8 @@ void Solver::rates(const Particles& s, Rate& r) {
   if (shifting && &s == &p_) {
     if (vector)
       k.shiftingVelocity(count, f, nb, w, scene_.sph.shiftStrength * h, scene_.sph.shiftR,
-                         scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), 0.5, shiftU_.data(),
-                         shiftV_.data());
+                         scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), shiftBound,
+                         shiftU_.data(), shiftV_.data());
     else
       shiftingVelocity(s);
   }
