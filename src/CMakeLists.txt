@@ -3,6 +3,7 @@ add_library(wctgv_core
   core/fs.cpp
   core/interrupt.cpp
   core/process.cpp
+  foam/case_check.cpp
   foam/case_reader.cpp
   foam/case_writer.cpp
   foam/dictionary.cpp

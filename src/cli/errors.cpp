@@ -74,6 +74,34 @@ std::pair<const metrics::Column*, double> requiredOrder(const std::string& req) 
   return {norm, min};
 }
 
+// Orders are only orders when the cases are one scene on several meshes: a call that mixes
+// Reynolds numbers or solvers would print a meaningless slope.
+void requireOneScene(const std::vector<std::string>& cases, const run::Runner& runner) {
+  std::optional<Scene> first;
+  std::string firstPath;
+  for (const std::string& path : cases) {
+    if (!std::filesystem::exists(foam::sceneDictPath(path))) continue;  // scene from the flags
+    const Scene scene = foam::readScene(path);
+    if (!first) {
+      first = scene;
+      firstPath = path;
+      continue;
+    }
+    std::string keys;
+    for (const std::string& d : differingKeys(*first, scene)) {
+      const std::string key = d.substr(0, d.find(' '));
+      // The format is how the numbers are stored, not which.
+      if (key == "cells" || key == "format" || !runner.reads(key)) continue;
+      keys += (keys.empty() ? "" : ", ") + d;
+    }
+    if (!keys.empty())
+      throw UsageError("convergence needs one scene on several meshes: " + path + " differs from " +
+                       firstPath + " in " + keys +
+                       "; only cells may differ (--allow-mixed to "
+                       "compare them anyway)");
+  }
+}
+
 }  // namespace
 
 void setupErrors(CLI::App& app) {
@@ -86,6 +114,8 @@ void setupErrors(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--require-order", o->requireOrder,
                   "NORM=MIN, e.g. U_L2=1.8: exit 7 when the observed order is lower");
+  sub->add_flag("--allow-mixed", o->allowMixed,
+                "compare cases whose scenes differ in more than the cell count");
   sub->add_option("--mach", o->mach, "scene of a case without system/wctgvDict: Mach number");
   sub->add_option("--reynolds", o->reynolds, "... Reynolds number or inf");
   sub->add_option("--viscous", o->viscous, "... viscous form D, N or K (default D)");
@@ -109,8 +139,11 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
     if (!std::filesystem::is_directory(path, ec)) throw IoError(path + ": no such case directory");
   }
   const run::Runner& openfoam = run::runner("openfoam", "errors");
+  if (o.cases.size() > 1 && !o.allowMixed) requireOneScene(o.cases, openfoam);
   run::MeasureOptions mo;
   mo.times = o.time;
+  mo.requireRun = true;
+  mo.sceneSource = "the flags --mach, --reynolds, ...";
   mo.scene = [&o](const std::string& path, long cells) { return sceneOf(o, path, cells); };
   std::vector<run::Measured> results;
   int failures = 0;

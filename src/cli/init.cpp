@@ -12,6 +12,10 @@
 #include "scene/scene.hpp"
 
 namespace wctgv::cli {
+namespace {
+// Above this a case is refused without --allow-long: 1e6 steps of a 64^2 case are hours.
+constexpr long kMaxSteps = 1000000;
+}  // namespace
 
 void setupInit(CLI::App& app) {
   auto o = std::make_shared<InitOptions>();
@@ -41,6 +45,9 @@ void setupInit(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--format", o->format, "ascii or binary")->capture_default_str();
   sub->add_flag("--force", o->force, "replace CASE if it exists and is not empty");
+  sub->add_flag("--allow-long", o->allowLong,
+                "write a case of more than 1e6 time steps (refused otherwise: a slip such as "
+                "--reynolds 0.001 would plan millions)");
   // Ctrl-C stops at the next file written to the staging directory, which is then removed.
   sub->callback([o]() {
     installInterruptHandlers();
@@ -70,6 +77,13 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
     err << "wctgv: warning: --mach " << o.mach
         << " is above 0.3: the expansion in Ma^2 is no longer accurate there\n";
 
+  const long steps = scene.plannedSteps();
+  if (steps > kMaxSteps && !o.allowLong)
+    throw UsageError("the case would take " + std::to_string(steps) + " time steps (dt " +
+                     formatNumber(scene.timeStep()) + " to t = " + formatNumber(scene.endTime) +
+                     "), more than 1e6; check --reynolds, --courant and --end-time, or pass "
+                     "--allow-long");
+
   const auto start = std::chrono::steady_clock::now();
   foam::writeCase(o.casePath, scene, o.force);
   const double seconds =
@@ -77,8 +91,10 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
   out << "wrote " << o.casePath << ": " << scene.cells << "x" << scene.cells << " cells, "
       << toString(scene.solver) << ", " << analytic::toString(scene.initialState) << " state, Ma "
       << formatNumber(scene.scales.mach) << ", Re " << o.reynolds << ", dt "
-      << formatNumber(scene.timeStep()) << " (dimensionless), " << toString(scene.format) << ", "
-      << formatNumber(seconds) << " s\n";
+      << formatNumber(scene.timeStep()) << " (dimensionless), " << steps << " steps, "
+      << toString(scene.format) << ", " << formatNumber(seconds) << " s\n"
+      << "next: wctgv run-case " << o.casePath << " --solver openfoam (or --solver sph), then "
+      << "wctgv errors " << o.casePath << "\n";
 }
 
 }  // namespace wctgv::cli

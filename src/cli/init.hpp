@@ -27,6 +27,7 @@ struct InitOptions {
          courant = Scene{}.courant;
   std::string format = defaultText("format");
   bool force = false;
+  bool allowLong = false;  // more than 1e6 time steps
 };
 
 void setupInit(CLI::App& app);

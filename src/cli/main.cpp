@@ -11,16 +11,60 @@
 #include "cli/sph.hpp"
 #include "cli/study.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
+
+namespace {
+
+// A parse error as one line, with the nearest subcommand or flag where one was misspelt: the
+// first word that is not a flag is the subcommand, and every "--flag" after it that the
+// subcommand does not know is named.
+std::string usageLine(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  int at = 1;
+  while (at < argc && argv[at][0] == '-') ++at;
+  if (at == argc)
+    return argc > 1 ? std::string(e.what()) + " (see --help)"
+                    : "a subcommand is required: one of " + list(names) + " (see --help)";
+  const std::string name = argv[at];
+  CLI::App* sub = nullptr;
+  for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
+    if (s->get_name() == name) sub = s;
+  if (!sub) {
+    const std::string near = wctgv::closest(name, names);
+    return "unknown subcommand '" + name + "'" +
+           (near.empty() ? "" : "; did you mean '" + near + "'?") + " (one of " + list(names) +
+           "; see --help)";
+  }
+  std::vector<std::string> flags;
+  for (const CLI::Option* opt : sub->get_options())
+    for (const std::string& l : opt->get_lnames()) flags.push_back("--" + l);
+  for (int i = at + 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0 || arg == "--") continue;
+    const std::string flag = arg.substr(0, arg.find('='));
+    if (sub->get_option_no_throw(flag)) continue;
+    const std::string near = wctgv::closest(flag, flags);
+    return name + ": unknown flag '" + flag + "'" +
+           (near.empty() ? "" : "; did you mean '" + near + "'?") + " (see wctgv " + name +
+           " --help)";
+  }
+  return name + ": " + e.what() + " (see wctgv " + name + " --help)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "wctgv: cross-verification of mesh and particle solvers on the weakly-compressible "
       "Taylor-Green vortex (SPHERIC Test 22)"};
   app.require_subcommand(1);
-  // One line, as every other wctgv error: CLI11's default adds a second ("Run with --help...").
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "wctgv: error: " + std::string(e.what()) + " (see --help)\n";
-  });
   app.set_version_flag("--version", "wctgv 0.1.0");
   wctgv::cli::setupSolution(app);
   wctgv::cli::setupInit(app);
@@ -32,7 +76,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" to CLI11 that exit 0; every other one is a usage error,
+    // exit 2 as in wctgv's own tree, whatever CLI11's code for it.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "wctgv: error: " << usageLine(app, e, argc, argv) << '\n';
+    return static_cast<int>(wctgv::ExitCode::Usage);
   } catch (const wctgv::Error& e) {
     std::cerr << "wctgv: error: " << e.what() << '\n';
     return e.exitCode();

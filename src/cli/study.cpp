@@ -32,17 +32,29 @@ void setupStudy(CLI::App& app) {
   sub->add_flag("--emit-jobs", o->emitJobs,
                 "make the cases and write DIR/jobs.txt (a shell command a line) instead of "
                 "running them; a later `wctgv study SPEC DIR` collects");
-  sub->add_option("--print", o->print, "print a built-in study's spec and exit");
-  sub->callback([o]() {
+  CLI::Option* print =
+      sub->add_option(
+             "--print", o->print,
+             "print a built-in study's spec and exit; without NAME, list them (" + builtins + ")")
+          ->expected(0, 1);
+  sub->callback([o, print]() {
+    o->listBuiltins = print->count() > 0 && o->print.empty();
     installInterruptHandlers();
     runStudy(*o, std::cout);
   });
 }
 
 void runStudy(const StudyOptions& o, std::ostream& out) {
+  std::string builtins;
+  for (const auto& n : study::builtinNames()) builtins += (builtins.empty() ? "" : ", ") + n;
+  if (o.listBuiltins) {
+    out << "built-in studies: " << builtins << " (wctgv study --print NAME shows one)\n";
+    return;
+  }
   if (!o.print.empty()) {
     const char* text = study::builtinSpec(o.print);
-    if (!text) throw UsageError("--print: no built-in study '" + o.print + "'");
+    if (!text)
+      throw UsageError("--print: no built-in study '" + o.print + "'; built-in: " + builtins);
     out << text;
     return;
   }

@@ -16,7 +16,8 @@ struct StudyOptions {
   std::string spec, dir;
   int cores = 0, sphThreads = 1;
   bool force = false, emitJobs = false;
-  std::string print;  // --print NAME: the built-in spec's text
+  std::string print;          // --print NAME: the built-in spec's text
+  bool listBuiltins = false;  // --print without NAME
 };
 
 struct RunCaseOptions {

@@ -7,7 +7,9 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
@@ -16,6 +18,25 @@ extern char** environ;
 
 namespace wctgv::process {
 
+namespace {
+
+// Whether `program` is what posix_spawnp would find: a path, or a name in a directory of PATH.
+bool findable(const std::string& program) {
+  if (program.find('/') != std::string::npos) return ::access(program.c_str(), X_OK) == 0;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (std::size_t at = 0; at <= dirs.size();) {
+    std::size_t end = dirs.find(':', at);
+    if (end == std::string::npos) end = dirs.size();
+    const std::string dir = end == at ? "." : dirs.substr(at, end - at);
+    if (::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
+    at = end + 1;
+  }
+  return false;
+}
+
+}  // namespace
+
 pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
             const std::string& cwd) {
   std::vector<char*> args;
@@ -23,18 +44,28 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  // The log first: the actions run in order, and a relative log path is relative to our
+  // directory, not to `cwd`.
   if (!logPath.empty()) {
     posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                      0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw ExternalError(argv[0] + ": cannot start: " + std::strerror(rc) +
-                        (rc == ENOENT ? " (not on PATH: scripts/setup installs OpenFOAM)" : ""));
+  if (rc != 0) {
+    // ENOENT is also what a missing log directory or `cwd` gives: only blame PATH when the
+    // program is really not there.
+    std::string why;
+    if (!findable(argv[0]))
+      why = " (not on PATH: scripts/setup installs OpenFOAM)";
+    else
+      why = " (log " + (logPath.empty() ? std::string("none") : logPath) + ", in directory " +
+            (cwd.empty() ? std::string(".") : cwd) + ")";
+    throw ExternalError(argv[0] + ": cannot start: " + std::strerror(rc) + why);
+  }
   return pid;
 }
 

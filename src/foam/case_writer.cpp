@@ -47,6 +47,29 @@ std::map<std::string, std::string> templateValues(const Scene& scene) {
   };
 }
 
+std::string instantiateText(const std::string& text, const std::string& file,
+                            const std::map<std::string, std::string>& values) {
+  std::string result;
+  result.reserve(text.size());
+  long line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '@') {
+      result += text[i];
+      continue;
+    }
+    const std::size_t end = text.find('@', i + 1);
+    const std::string name = end == std::string::npos ? "" : text.substr(i + 1, end - i - 1);
+    const auto it = values.find(name);
+    if (it == values.end())
+      throw InputError(file, line,
+                       "placeholder '@" + name + "@' has no value; known: END_TIME, DELTA_T, ...");
+    result += it->second;
+    i = end;
+  }
+  return result;
+}
+
 void instantiateTemplate(const std::string& templateDir, const std::string& caseDir,
                          const std::map<std::string, std::string>& values) {
   std::error_code ec;
@@ -59,26 +82,8 @@ void instantiateTemplate(const std::string& templateDir, const std::string& case
       fs::create_directories(out);
       continue;
     }
-    const std::string text = readFile(entry.path());
-    std::string result;
-    result.reserve(text.size());
-    long line = 1;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] == '\n') ++line;
-      if (text[i] != '@') {
-        result += text[i];
-        continue;
-      }
-      const std::size_t end = text.find('@', i + 1);
-      const std::string name = end == std::string::npos ? "" : text.substr(i + 1, end - i - 1);
-      const auto it = values.find(name);
-      if (it == values.end())
-        throw InputError(
-            entry.path().string(), line,
-            "placeholder '@" + name + "@' has no value; known: END_TIME, DELTA_T, ...");
-      result += it->second;
-      i = end;
-    }
+    const std::string result =
+        instantiateText(readFile(entry.path()), entry.path().string(), values);
     fs::create_directories(out.parent_path());
     writeFileAtomic(out, result);
   }
@@ -93,7 +98,9 @@ std::vector<PatchCondition> periodicBoundary() {
   return b;
 }
 
-void writeInitialFields(const std::string& timeDir, const Scene& scene) {
+}  // namespace
+
+std::vector<VolField> initialFields(const Scene& scene) {
   const analytic::Solution solution(scene.solutionParameters());
   const auto& s = scene.scales;
   const auto n = static_cast<std::size_t>(scene.cells);
@@ -107,28 +114,21 @@ void writeInitialFields(const std::string& timeDir, const Scene& scene) {
   solution.evaluateGrid(0.0, centres.data(), n, centres.data(), n, width, width,
                         {u.data(), v.data(), p.data(), nullptr, nullptr});
 
+  std::vector<VolField> fields;
   VolField U{"U", "[0 1 -1 0 0 0 0]", 3, std::vector<double>(3 * count), {}, periodicBoundary()};
   for (std::size_t c = 0; c < count; ++c) {
     U.values[3 * c] = s.toVelocity(u[c]);
     U.values[3 * c + 1] = s.toVelocity(v[c]);
     U.values[3 * c + 2] = 0.0;
   }
-  u = {};
-  v = {};
-  writeVolField(timeDir, "0", U, scene.format);
-  U.values = {};
-
+  fields.push_back(std::move(U));
   VolField P{"p", "[1 -1 -2 0 0 0 0]", 1, std::move(p), {}, periodicBoundary()};
   for (double& x : P.values) x = s.toPressure(x);
-  writeVolField(timeDir, "0", P, scene.format);
-
-  if (scene.solver == FoamSolver::RhoPimpleFoam) {
-    const VolField T{"T", "[0 0 0 1 0 0 0]", 1, {}, {kReferenceTemperature}, periodicBoundary()};
-    writeVolField(timeDir, "0", T, scene.format);
-  }
+  fields.push_back(std::move(P));
+  if (scene.solver == FoamSolver::RhoPimpleFoam)
+    fields.push_back({"T", "[0 0 0 1 0 0 0]", 1, {}, {kReferenceTemperature}, periodicBoundary()});
+  return fields;
 }
-
-}  // namespace
 
 void writeCase(const std::string& casePath, const Scene& scene, bool force) {
   scene.validate();
@@ -141,7 +141,7 @@ void writeCase(const std::string& casePath, const Scene& scene, bool force) {
   writePolyMesh(dir + "/constant/polyMesh", periodicSquare(scene.cells, scene.scales.length),
                 scene.format);
   throwIfInterrupted(casePath);
-  writeInitialFields(dir + "/0", scene);
+  for (const VolField& f : initialFields(scene)) writeVolField(dir + "/0", "0", f, scene.format);
   writeFileAtomic(sceneDictPath(dir), sceneDictText(scene));
   // The last moment a stop leaves no case: after the rename the case is complete.
   throwIfInterrupted(casePath);

@@ -12,7 +12,9 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
+#include "foam/field_writer.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::foam {
@@ -23,10 +25,19 @@ std::string templateRoot();
 // The @NAME@ values that the templates of foamCase/ use, all dimensional.
 std::map<std::string, std::string> templateValues(const Scene& scene);
 
+// A template file's text with every @NAME@ replaced from `values`; InputError naming `file` and
+// the line for a placeholder without a value.
+std::string instantiateText(const std::string& text, const std::string& file,
+                            const std::map<std::string, std::string>& values);
+
 // Copies `templateDir` into `caseDir`, replacing every @NAME@ from `values`; InputError naming the
 // template file and line for a placeholder without a value.
 void instantiateTemplate(const std::string& templateDir, const std::string& caseDir,
                          const std::map<std::string, std::string>& values);
+
+// The fields of 0/ (U, p, and T for rhoPimpleFoam), dimensional, as writeCase writes them: the
+// case check compares a case's 0/ with these.
+std::vector<VolField> initialFields(const Scene& scene);
 
 // Writes the whole case (see above). IoError when `casePath` exists and is not empty and `force`
 // is false, or cannot be written.

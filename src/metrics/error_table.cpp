@@ -1,6 +1,7 @@
 #include "metrics/error_table.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "analytic/wctgv_solution.hpp"
@@ -78,6 +79,25 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
   s["note"] = sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
                               : "viscous: the analytic solution carries an O(Ma^2/Re) model error";
   return json::dump(s);
+}
+
+std::vector<double> measuredTimes(const std::string& csvPath) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(csvPath, ec)) return {};
+  const std::string text = readFile(csvPath);
+  const std::string header = errorsCsv({});
+  if (text.compare(0, header.size(), header) != 0) return {};
+  std::vector<double> times;
+  for (std::size_t at = header.size(); at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    char* stop = nullptr;
+    const std::string line = text.substr(at, end - at);
+    const double t = std::strtod(line.c_str(), &stop);
+    if (stop != line.c_str() && *stop == ',' && std::isfinite(t)) times.push_back(t);
+    at = end + 1;
+  }
+  return times;
 }
 
 void writeErrorFiles(const std::string& casePath, const std::string& name,

@@ -18,6 +18,11 @@ std::string errorsCsv(const std::vector<TimeErrors>& times);
 std::string summaryJson(const std::string& casePath, const std::string& solver, const Scene& scene,
                         const std::vector<TimeErrors>& times, double acousticNoise);
 
+// The times (dimensionless) of the rows of an errors.csv written before, so that a measurement of
+// some times keeps the others; empty when there is none, or when its header is not this
+// version's (those times are then not kept).
+std::vector<double> measuredTimes(const std::string& csvPath);
+
 // Writes both files atomically under CASE/postProcessing/<name>/.
 void writeErrorFiles(const std::string& casePath, const std::string& name,
                      const std::string& solver, const Scene& scene,

@@ -2,6 +2,8 @@
 // child process, optionally on MPI ranks, then every written time read back and measured.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +15,7 @@
 #include "core/interrupt.hpp"
 #include "core/process.hpp"
 #include "core/text.hpp"
+#include "foam/case_check.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/format.hpp"
 #include "foam/scene_dict.hpp"
@@ -65,6 +68,7 @@ class OpenfoamRunner : public Runner {
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,
                 std::ostream& log) const override {
     const Scene scene = foam::readScene(casePath);
+    if (!o.caseChecked) checkCase(casePath, scene, foam::sceneDictPath(casePath), true, log);
     clear(casePath);
     // Debian's OpenFOAM binaries find their etc/ through it.
     setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
@@ -103,7 +107,9 @@ class OpenfoamRunner : public Runner {
       r.failedAt = scene.scales.fromTime(lastLoggedTime(logPath));
     }
 
-    Measured measured = measure(casePath, MeasureOptions{}, log);
+    MeasureOptions checked;
+    checked.caseChecked = true;
+    Measured measured = measure(casePath, checked, log);
     if (measured.failures > 0) log << "wctgv: error: " << measured.firstMessage << "\n";
     if (measured.failures > 0 && r.ok) {
       // A solver that ends well but wrote NaN has blown up too; any other failure is the reader's.
@@ -126,28 +132,72 @@ class OpenfoamRunner : public Runner {
     const foam::CaseReader reader(path);
     Measured r;
     r.path = path;
+    std::error_code ec;
+    const bool fromDict = !o.scene || fs::exists(foam::sceneDictPath(path), ec);
     r.scene = o.scene ? o.scene(path, reader.mesh().cells) : foam::readScene(path);
+    if (!fromDict)
+      out << path << ": no system/wctgvDict: the scene is " << o.sceneSource
+          << "'s, with the mesh's " << r.scene.cells << "x" << r.scene.cells << " cells\n";
+    if (!o.caseChecked)
+      for (const auto& w : foam::checkCase(
+               reader, r.scene, {fromDict ? foam::sceneDictPath(path) : o.sceneSource, fromDict}))
+        out << "wctgv: warning: " << w << "\n";
+    const auto written = reader.times();
+    if (o.requireRun && (o.times == "all" || o.times == "latest") &&
+        std::none_of(written.begin(), written.end(),
+                     [](const foam::TimeDir& t) { return t.value > 0; }))
+      throw InputError(path +
+                       ": no time after 0 is written: run the solver first (wctgv run-case " +
+                       path + " --solver openfoam)");
+    const auto selected = foam::selectTimes(written, o.times);
+    // errors.csv keeps every time measured so far: the earlier rows that this selection leaves
+    // out are measured again with it, so that every row is of the same scene and code.
+    std::vector<foam::TimeDir> earlier;
+    for (double t : metrics::measuredTimes(resultsDir(path) + "/errors.csv"))
+      for (const auto& w : written) {
+        const double tw = r.scene.scales.fromTime(w.value);
+        const bool chosen = std::any_of(selected.begin(), selected.end(),
+                                        [&w](const foam::TimeDir& s) { return s.name == w.name; });
+        if (!chosen && std::abs(tw - t) <= 1e-9 * std::max(1.0, std::abs(t)) &&
+            std::none_of(earlier.begin(), earlier.end(),
+                         [&w](const foam::TimeDir& e) { return e.name == w.name; }))
+          earlier.push_back(w);
+      }
     const metrics::FvMesh fv(reader.mesh());
-    for (const auto& t : foam::selectTimes(reader.times(), o.times)) {
+    auto measureTime = [&](const foam::TimeDir& t, std::vector<metrics::TimeErrors>& into) {
       try {
         metrics::FieldSet f;
         f.U = reader.field(t, "U").values;
         f.p = reader.field(t, "p").values;
         if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
-        r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
-                                              t.name, path + "/" + t.name));
+        into.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value), t.name,
+                                           path + "/" + t.name));
       } catch (const Error& e) {
         // Reported once by the caller, as one line: the first failure, and how many more.
         r.failed(e);
       }
-    }
+    };
+    for (const auto& t : selected) measureTime(t, r.times);
+    std::vector<metrics::TimeErrors> all = r.times;
+    for (const auto& t : earlier) measureTime(t, all);
+    std::sort(
+        all.begin(), all.end(),
+        [](const metrics::TimeErrors& a, const metrics::TimeErrors& b) { return a.time < b.time; });
     // A run where every time failed must not replace the results of an earlier, good one.
     if (!r.times.empty())
-      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, r.times);
+      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, all);
+    const long afterZero = std::count_if(r.times.begin(), r.times.end(),
+                                         [](const metrics::TimeErrors& t) { return t.time > 0; });
     out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
         << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
-        << scientificText(metrics::acousticNoise(r.scene, r.times)) << " -> "
+        << (afterZero >= 2 ? scientificText(metrics::acousticNoise(r.scene, r.times))
+                           : std::string("n/a (needs two times after 0)"))
+        << " -> "
         << (r.times.empty() ? std::string("nothing written") : resultsDir(path) + "/errors.csv")
+        << (r.times.empty() || earlier.empty()
+                ? std::string()
+                : " (with " + std::to_string(all.size() - r.times.size()) +
+                      " earlier time(s) measured again)")
         << "\n";
     out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
            "pCentre_relerr\n";

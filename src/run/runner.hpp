@@ -24,6 +24,8 @@ struct RunOptions {
   // The particle solver's engine (results equal to round-off): the vectorised default or the
   // scalar reference that the tests and the benchmark compare it against.
   bool referenceEngine = false;
+  // Set by runCase, which checks the case before it clears anything: run() checks it otherwise.
+  bool caseChecked = false;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.
@@ -37,6 +39,13 @@ struct MeasureOptions {
   std::string times = "all";  // which written times: 'all', 'latest', a list, ranges
   // The scene of the case from its path and its number of cells; empty: its system/wctgvDict.
   std::function<Scene(const std::string& casePath, long meshCells)> scene;
+  // How messages name a scene from `scene` for a case without system/wctgvDict.
+  std::string sceneSource = "the flags";
+  // The case check (foam/case_check.hpp) already done by the caller.
+  bool caseChecked = false;
+  // `wctgv errors`: with 'all' or 'latest', a case without a time after 0 is an InputError ("run
+  // the solver first") rather than the errors of its initial state alone.
+  bool requireRun = false;
 };
 
 // One case measured: each selected time against the analytic solution, the errors files written
@@ -104,7 +113,12 @@ std::vector<std::string> runnerNames();
 // UsageError "WHAT: expected openfoam or sph, got 'NAME'" for an unknown name.
 const Runner& runner(const std::string& name, const std::string& what);
 
-// One run, the unit of a study: clears, runs, writes the record last.
+// The case check of foam/case_check.hpp: InputError on a contradiction with `scene`, each warning
+// a line "wctgv: warning: ..." on `log`. `sceneSource` names where the scene came from.
+void checkCase(const std::string& casePath, const Scene& scene, const std::string& sceneSource,
+               bool fromDict, std::ostream& log);
+
+// One run, the unit of a study: checks the case, clears, runs, writes the record last.
 RunResult runCase(const Runner& runner, const std::string& casePath, const RunOptions& options,
                   Observer& observer, std::ostream& log);
 

@@ -1,4 +1,8 @@
+#include <ostream>
+
 #include "core/error.hpp"
+#include "foam/case_check.hpp"
+#include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
 #include "run/runner.hpp"
 
@@ -29,11 +33,21 @@ const Runner& runner(const std::string& name, const std::string& what) {
   throw UsageError(what + ": expected " + expected + ", got '" + name + "'");
 }
 
+void checkCase(const std::string& casePath, const Scene& scene, const std::string& sceneSource,
+               bool fromDict, std::ostream& log) {
+  const foam::CaseReader reader(casePath);
+  for (const auto& w : foam::checkCase(reader, scene, {sceneSource, fromDict}))
+    log << "wctgv: warning: " << w << "\n";
+}
+
 RunResult runCase(const Runner& runner, const std::string& casePath, const RunOptions& options,
                   Observer& observer, std::ostream& log) {
-  foam::readScene(casePath);  // a bad scene fails before anything is cleared
+  // A bad scene, or a case that contradicts it, fails before anything is cleared.
+  checkCase(casePath, foam::readScene(casePath), foam::sceneDictPath(casePath), true, log);
   runner.clear(casePath);
-  RunResult r = runner.run(casePath, options, observer, log);
+  RunOptions checked = options;
+  checked.caseChecked = true;
+  RunResult r = runner.run(casePath, checked, observer, log);
   writeRunRecord(runner.resultsDir(casePath), r.record);
   return r;
 }

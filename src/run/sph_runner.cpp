@@ -88,6 +88,9 @@ class SphRunner : public Runner {
                 std::ostream& out) const override {
     RunResult result{foam::readScene(casePath), {}, {}};
     const Scene& scene = result.scene;
+    // The particles start from the scene, not from the case's files, but a case whose files
+    // contradict its scene is not one case: the particle run is refused as the mesh run is.
+    if (!o.caseChecked) checkCase(casePath, scene, foam::sceneDictPath(casePath), true, out);
     RunRecord& r = result.record;
     std::vector<metrics::TimeErrors>& times = result.times;
     const Stopwatch clock(RUSAGE_SELF);
@@ -163,6 +166,8 @@ class SphRunner : public Runner {
     Measured r;
     r.path = casePath;
     r.scene = o.scene ? o.scene(casePath, 0) : foam::readScene(casePath);
+    if (!o.caseChecked && !o.scene)
+      checkCase(casePath, r.scene, foam::sceneDictPath(casePath), true, out);
     const std::string dir = casePath + "/sph";
     for (const auto& t : foam::selectTimes(foam::listTimes(dir), o.times)) {
       try {

@@ -101,4 +101,18 @@ double Scene::timeStep() const {
   return writeInterval / steps;
 }
 
+long Scene::plannedSteps() const {
+  return std::lround(endTime / timeStep());
+}
+
+std::vector<std::string> differingKeys(const Scene& a, const Scene& b) {
+  std::vector<std::string> out;
+  for (const auto& f : sceneFields())
+    if (f.text(a) != f.text(b)) out.push_back(f.key + " (" + f.text(a) + " vs " + f.text(b) + ")");
+  for (const auto& f : sphFields())
+    if (f.text(a.sph) != f.text(b.sph))
+      out.push_back("sph." + f.key + " (" + f.text(a.sph) + " vs " + f.text(b.sph) + ")");
+  return out;
+}
+
 }  // namespace wctgv

@@ -44,10 +44,15 @@ struct Scene {
   // dx^2 / (4 nu), shortened so that a whole number of steps fills each write interval.
   double timeStep() const;
   double cellSize() const { return 1.0 / cells; }  // dimensionless
+  // The steps of timeStep() to endTime: what the OpenFOAM run will take.
+  long plannedSteps() const;
 };
 
 // The top-level parameters, in wctgvDict's order (the SPH ones are sphFields()).
 const std::vector<Field<Scene>>& sceneFields();
+// The keys whose values differ between two scenes (sph.<key> for the SPH ones), each as
+// "key (A vs B)" with the values as wctgvDict writes them, in wctgvDict's order.
+std::vector<std::string> differingKeys(const Scene& a, const Scene& b);
 // A parameter's default as wctgvDict writes it: "100" for reynolds. `key` is a top-level key or
 // sph.<key>.
 std::string defaultText(const std::string& key);
