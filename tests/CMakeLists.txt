@@ -11,6 +11,7 @@ add_executable(wctgv_tests
   cli/test_init_command.cpp
   cli/test_interrupt.cpp
   cli/test_solution_command.cpp
+  foam/test_case_check.cpp
   foam/test_case_reader.cpp
   foam/test_case_writer.cpp
   foam/test_dictionary.cpp

@@ -9,6 +9,7 @@
 #include "core/fs.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_writer.hpp"
+#include "foam/scene_dict.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
@@ -76,9 +77,12 @@ TEST(ErrorsCommand, AllTimesFailingKeepsTheEarlierResults) {
   std::ostringstream out, err;
   runErrors(options({dir}), out, err);
   const std::string good = readFile(dir + "/postProcessing/wctgv/errors.csv");
-  for (const char* t : {"0", "0.5"}) writeFileAtomic(dir + "/" + t + "/p", "garbage");
-  expectError<Error>([&] { runErrors(options({dir}), out, err); },
-                     "; 1 more time(s) could not be measured");
+  // Not 0/: the case check reads it before anything is measured.
+  std::filesystem::copy(dir + "/0.5", dir + "/0.25");
+  for (const char* t : {"0.25", "0.5"}) writeFileAtomic(dir + "/" + t + "/p", "garbage");
+  ErrorsOptions o = options({dir});
+  o.time = "0.25,0.5";
+  expectError<Error>([&] { runErrors(o, out, err); }, "; 1 more time(s) could not be measured");
   EXPECT_EQ(readFile(dir + "/postProcessing/wctgv/errors.csv"), good);
 }
 
@@ -117,9 +121,93 @@ TEST(ErrorsCommand, ConvergenceTableAndOrderCheck) {
   o.requireOrder = {"bogus=1"};
   expectError<UsageError>([&] { runErrors(o, out, err); }, "--require-order: expected NORM=MIN");
   o.requireOrder = {};
-  std::filesystem::remove_all(b + "/0.5");
+  std::filesystem::rename(b + "/0.5", b + "/0.25");
   expectError<UsageError>([&] { runErrors(o, out, err); },
                           "convergence needs one time in every case");
+}
+
+TEST(ErrorsCommand, ConvergenceNeedsOneSceneUnlessAllowedMixed) {
+  TempDir tmp;
+  const std::string a = makeCase(tmp, "a", 8), b = makeCase(tmp, "b", 16);
+  Scene other = foam::readScene(b);
+  other.scales.reynolds = 50;
+  other.solver = FoamSolver::RhoPimpleFoam;
+  // A whole case of the other scene, so that only the scenes differ, not case and scene.
+  foam::writeCase(b, other, true);
+  std::filesystem::copy(b + "/0", b + "/0.5");
+  std::ostringstream out, err;
+  expectError<UsageError>(
+      [&] {
+        runErrors(options({a, b}), out, err);
+      },
+      "convergence needs one scene on several meshes: " + b + " differs from " + a +
+          " in reynolds (inf vs 50), solver (sonicLiquidFoam vs rhoPimpleFoam); only cells may "
+          "differ (--allow-mixed to compare them anyway)");
+  // Refused before anything was measured.
+  EXPECT_FALSE(std::filesystem::exists(a + "/postProcessing"));
+  EXPECT_EQ(out.str(), "");
+  ErrorsOptions o = options({a, b});
+  o.allowMixed = true;
+  runErrors(o, out, err);
+  EXPECT_NE(out.str().find("convergence at t = 0.5"), std::string::npos) << out.str();
+}
+
+TEST(ErrorsCommand, ACaseTheSolverHasNotRunIsAnErrorNotNoise) {
+  TempDir tmp;
+  Scene s;
+  s.cells = 8;
+  const std::string dir = tmp / "c";
+  foam::writeCase(dir, s, false);
+  std::ostringstream out, err;
+  for (const char* spec : {"all", "latest"}) {
+    ErrorsOptions o = options({dir});
+    o.time = spec;
+    expectError<InputError>([&] { runErrors(o, out, err); },
+                            dir +
+                                ": no time after 0 is written: run the solver first (wctgv "
+                                "run-case " +
+                                dir + " --solver openfoam)");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/postProcessing"));
+  // Time 0 asked for by name is the initialisation's error, and no noise is made of it.
+  ErrorsOptions o = options({dir});
+  o.time = "0";
+  runErrors(o, out, err);
+  EXPECT_NE(out.str().find("acoustic noise n/a (needs two times after 0)"), std::string::npos)
+      << out.str();
+}
+
+TEST(ErrorsCommand, ErrorsCsvKeepsEveryTimeMeasuredSoFar) {
+  TempDir tmp;
+  const std::string dir = makeCase(tmp, "c", 8);
+  std::filesystem::copy(dir + "/0", dir + "/0.25");
+  const std::string csv = dir + "/postProcessing/wctgv/errors.csv";
+  std::ostringstream out, err;
+  runErrors(options({dir}), out, err);
+  const std::string all = readFile(csv);
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 4) << all;  // header, 0, 0.25, 0.5
+  ErrorsOptions o = options({dir});
+  o.time = "latest";
+  out.str("");
+  runErrors(o, out, err);
+  // The same rows, byte for byte: the earlier times were measured again, not dropped.
+  EXPECT_EQ(readFile(csv), all);
+  EXPECT_NE(out.str().find("1 times, 8x8"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("(with 2 earlier time(s) measured again)"), std::string::npos)
+      << out.str();
+  // A time written anew replaces its row: the newest measurement wins.
+  std::filesystem::remove_all(dir + "/0.5");
+  std::filesystem::copy(dir + "/0", dir + "/0.5");
+  Scene s = foam::readScene(dir);
+  const auto fields = foam::initialFields(s);
+  foam::VolField U = fields[0];
+  for (double& v : U.values) v *= 1.5;
+  foam::writeVolField(dir + "/0.5", "0.5", U, s.format);
+  runErrors(o, out, err);
+  const std::string merged = readFile(csv);
+  EXPECT_EQ(std::count(merged.begin(), merged.end(), '\n'), 4) << merged;
+  EXPECT_EQ(merged.find("\n0.5,0,0,0,"), std::string::npos) << merged;
+  EXPECT_NE(merged.find("\n0.25,0,0,0,"), std::string::npos) << merged;
 }
 
 }  // namespace
