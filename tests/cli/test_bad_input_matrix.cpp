@@ -143,9 +143,6 @@ long lineOf(const std::string& text, const std::string& key, bool inSph) {
 // --- the table ------------------------------------------------------------------------------
 
 constexpr int kUsage = 2, kInput = 3, kIo = 4;
-// CLI11's own parse errors keep CLI11's codes (README): conversion, extras, missing required.
-constexpr int kCliConversion = 104, kCliExtras = 109, kCliRequired = 106, kCliValidation = 105,
-              kCliArgumentMismatch = 114;
 
 std::vector<Row> table(const std::string& dictText) {
   std::vector<Row> rows;
@@ -321,8 +318,14 @@ std::vector<Row> table(const std::string& dictText) {
       if (fmt == "ascii") {
         const std::string first =
             f == "0/U" ? "(0.3947024980575505 " : "\n(\n0.20699943692579792\n";
-        row("nan value", replaceFirst(first, f == "0/U" ? "(nan " : "\n(\nnan\n"), 5,
-            {"NaN in cell 0"});
+        // The case check compares 0/ with the scene before anything is measured.
+        row("nan value", replaceFirst(first, f == "0/U" ? "(nan " : "\n(\nnan\n"), kInput,
+            {"internalField cell 0", ": nan, but the initial state of the scene"});
+        row("value off by 4e-10",
+            replaceFirst(first, f == "0/U" ? "(0.3947024984575505 " : "\n(\n0.20699943712579792\n"),
+            kInput,
+            {"internalField cell 0", "but the initial state of the scene",
+             "(wc, cellValue average)"});
         row("word value", replaceFirst(first, f == "0/U" ? "(abc " : "\n(\nabc\n"), kInput,
             {"expected a number"});
         if (f == "0/U")
@@ -429,12 +432,12 @@ std::vector<Row> table(const std::string& dictText) {
   };
   for (const std::string flag : {"--cells", "--mach", "--length", "--velocity", "--density",
                                  "--p-ref", "--end-time", "--write-interval", "--courant"})
-    init(flag + " word", {flag, "abc"}, kCliConversion, {flag});
+    init(flag + " word", {flag, "abc"}, kUsage, {flag});
   init("--cells 3", {"--cells", "3"}, kUsage, {"cells: expected N in [4, 65536], got 3"});
   init("--cells 70000", {"--cells", "70000"}, kUsage, {"got 70000"});
   init("--cells -5", {"--cells", "-5"}, kUsage, {"got -5"});
-  init("--cells 1.5", {"--cells", "1.5"}, kCliConversion, {"--cells"});
-  init("--cells 1e99", {"--cells", "99999999999999999999"}, kCliConversion, {"--cells"});
+  init("--cells 1.5", {"--cells", "1.5"}, kUsage, {"--cells"});
+  init("--cells 1e99", {"--cells", "99999999999999999999"}, kUsage, {"--cells"});
   for (const std::string v : {"0", "1", "-0.1", "nan", "inf"})
     init("--mach " + v, {"--mach", v}, kUsage, {"mach: expected a value in (0, 1)"});
   for (const std::string v : {"0", "-5", "abc", "nan", ""})
@@ -454,10 +457,14 @@ std::vector<Row> table(const std::string& dictText) {
   init("--solver foo", {"--solver", "foo"}, kUsage, {"--solver", "'foo'"});
   init("--cell-value foo", {"--cell-value", "foo"}, kUsage, {"--cell-value", "'foo'"});
   init("--format foo", {"--format", "foo"}, kUsage, {"--format", "'foo'"});
-  init("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
-  init("flag without value", {"--cells"}, kCliArgumentMismatch, {"--cells"});
-  init("two cases", {"{DIR}/other"}, kCliExtras, {"other"});
-  rows.push_back({"init: no CASE", "", "", nullptr, {"init"}, kCliRequired, {"CASE"}});
+  init("unknown flag", {"--bogus"}, kUsage, {"--bogus"});
+  init("misspelt flag", {"--reynols", "50"}, kUsage,
+       {"init: unknown flag '--reynols'; did you mean '--reynolds'?"});
+  init("more than 1e6 steps", {"--reynolds", "0.001"}, kUsage,
+       {"the case would take 16384000 time steps", "more than 1e6", "--allow-long"});
+  init("flag without value", {"--cells"}, kUsage, {"--cells"});
+  init("two cases", {"{DIR}/other"}, kUsage, {"other"});
+  rows.push_back({"init: no CASE", "", "", nullptr, {"init"}, kUsage, {"CASE"}});
   rows.push_back({"init: CASE is a file",
                   "ascii",
                   "",
@@ -501,7 +508,7 @@ std::vector<Row> table(const std::string& dictText) {
   errors("--require-order nan", {"{CASE}", "--require-order", "U_L2=nan"}, kUsage, {"'U_L2=nan'"});
   errors("--require-order one case", {"--require-order", "U_L2=1.8"}, kUsage, {"--require-order"});
   errors("scene flag with wctgvDict", {"--mach", "0.1"}, kUsage, {"wctgvDict", "--mach"});
-  errors("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
+  errors("unknown flag", {"--bogus"}, kUsage, {"--bogus"});
   errors("second case missing", {"{DIR}/nowhere"}, kIo, {"nowhere: no such case directory"});
   rows.push_back({"errors: missing case",
                   "",
@@ -510,7 +517,7 @@ std::vector<Row> table(const std::string& dictText) {
                   {"errors", "{DIR}/nowhere"},
                   kIo,
                   {"nowhere: no such case directory"}});
-  rows.push_back({"errors: no CASE", "", "", nullptr, {"errors"}, kCliRequired, {"CASE"}});
+  rows.push_back({"errors: no CASE", "", "", nullptr, {"errors"}, kUsage, {"CASE"}});
   rows.push_back({"errors: CASE is a file",
                   "ascii",
                   "",
@@ -544,8 +551,81 @@ std::vector<Row> table(const std::string& dictText) {
                   "0/U",
                   [](const std::string&) { return std::optional<std::string>("<no 0>"); },
                   {"errors", "{CASE}"},
+                  kIo,
+                  {"{CASE}/0: no initial fields"}});
+
+  // The case check: a case that contradicts its scene is measured by neither solver.
+  for (const std::string cmd : {"errors", "sph"}) {
+    rows.push_back({cmd + ": wctgvDict cells contradict the mesh",
+                    "ascii",
+                    D,
+                    dictLine("cells", false, "cells 8;"),
+                    {cmd, "{CASE}"},
+                    kInput,
+                    {"{CASE}/constant/polyMesh: 36 cells (6x6), but the scene ({CASE}/" + D +
+                     ") has cells 8 (64 cells)"}});
+    rows.push_back(
+        {cmd + ": mu contradicts reynolds",
+         "ascii",
+         "constant/transportProperties",
+         replaceFirst("mu              0.01;", "mu              0.05;"),
+         {cmd, "{CASE}"},
+         kInput,
+         {"{CASE}/constant/transportProperties:19: entry 'mu': 0.05, but the scene ({CASE}/" + D +
+          ") gives 0.01"}});
+    rows.push_back({cmd + ": psi contradicts mach",
+                    "ascii",
+                    "constant/thermodynamicProperties",
+                    replaceFirst("psi             0.01;", "psi             0.02;"),
+                    {cmd, "{CASE}"},
+                    kInput,
+                    {"{CASE}/constant/thermodynamicProperties:", "entry 'psi': 0.02, but the scene",
+                     "gives 0.01"}});
+    rows.push_back({cmd + ": thermodynamicProperties missing",
+                    "ascii",
+                    "constant/thermodynamicProperties",
+                    removeFile(),
+                    {cmd, "{CASE}"},
+                    kIo,
+                    {"{CASE}/constant/thermodynamicProperties"}});
+  }
+  rows.push_back({"run-case: wctgvDict cells contradict the mesh",
+                  "ascii",
+                  D,
+                  dictLine("cells", false, "cells 8;"),
+                  {"run-case", "{CASE}", "--solver", "openfoam"},
+                  kInput,
+                  {"{CASE}/constant/polyMesh: 36 cells (6x6), but the scene"}});
+  rows.push_back({"errors: the solver has not run",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"errors", "{CASE}"},
+                  kInput,
+                  {"{CASE}: no time after 0 is written: run the solver first (wctgv run-case "
+                   "{CASE} --solver openfoam)"}});
+  rows.push_back({"errors: convergence of two scenes",
+                  "pair",
+                  "",
+                  nullptr,
+                  {"errors", "{CASE}/a", "{CASE}/b"},
                   kUsage,
-                  {"--time: 'all' matches no time directory"}});
+                  {"convergence needs one scene on several meshes: {CASE}/b differs from {CASE}/a "
+                   "in reynolds (100 vs 50); only cells may differ (--allow-mixed"}});
+  rows.push_back({"errors: misspelt subcommand",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"erors", "{CASE}"},
+                  kUsage,
+                  {"unknown subcommand 'erors'; did you mean 'errors'?"}});
+  rows.push_back({"errors: misspelt flag",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"errors", "{CASE}", "--tme", "0"},
+                  kUsage,
+                  {"errors: unknown flag '--tme'; did you mean '--time'?"}});
 
   // Flags of `wctgv sph`.
   auto sph = [&](const std::string& name, std::vector<std::string> flags, int code,
@@ -554,11 +634,11 @@ std::vector<Row> table(const std::string& dictText) {
     args.insert(args.end(), flags.begin(), flags.end());
     rows.push_back({"sph: " + name, "ascii", "", nullptr, args, code, n});
   };
-  sph("--threads -1", {"--threads", "-1"}, kCliValidation, {"--threads", "-1"});
-  sph("--threads 5000", {"--threads", "5000"}, kCliValidation, {"--threads", "5000"});
-  sph("--threads word", {"--threads", "x"}, kCliValidation,
+  sph("--threads -1", {"--threads", "-1"}, kUsage, {"--threads", "-1"});
+  sph("--threads 5000", {"--threads", "5000"}, kUsage, {"--threads", "5000"});
+  sph("--threads word", {"--threads", "x"}, kUsage,
       {"--threads", "Value x not in range 0 to 4096"});
-  sph("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
+  sph("unknown flag", {"--bogus"}, kUsage, {"--bogus"});
   rows.push_back({"sph: missing case",
                   "",
                   "",
@@ -566,7 +646,7 @@ std::vector<Row> table(const std::string& dictText) {
                   {"sph", "{DIR}/nowhere"},
                   kIo,
                   {"nowhere/system/wctgvDict"}});
-  rows.push_back({"sph: no CASE", "", "", nullptr, {"sph"}, kCliRequired, {"CASE"}});
+  rows.push_back({"sph: no CASE", "", "", nullptr, {"sph"}, kUsage, {"CASE"}});
 
   // A study spec (the "spec" fixture's study.dict, valid as written): `wctgv study` fails at
   // the spec's line before it makes anything, so DIR/out never appears.
@@ -626,10 +706,10 @@ std::vector<Row> table(const std::string& dictText) {
     rows.push_back({"study: " + name, "spec", "", nullptr, args, code, std::move(n)});
   };
   const std::string specPath = "{CASE}/" + S;
-  study("--cores -1", {specPath, "{DIR}/out", "--cores", "-1"}, kCliValidation, {"--cores"});
-  study("--sph-threads 0", {specPath, "{DIR}/out", "--sph-threads", "0"}, kCliValidation,
+  study("--cores -1", {specPath, "{DIR}/out", "--cores", "-1"}, kUsage, {"--cores"});
+  study("--sph-threads 0", {specPath, "{DIR}/out", "--sph-threads", "0"}, kUsage,
         {"--sph-threads"});
-  study("unknown flag", {specPath, "{DIR}/out", "--bogus"}, kCliExtras, {"--bogus"});
+  study("unknown flag", {specPath, "{DIR}/out", "--bogus"}, kUsage, {"--bogus"});
   study("no DIR", {specPath}, kUsage, {"study: expected SPEC and DIR"});
   study("unknown built-in", {"nosuchstudy", "{DIR}/out"}, kUsage,
         {"nosuchstudy: no such spec file or built-in study; built-in: convergence, default"});
@@ -655,14 +735,14 @@ std::vector<Row> table(const std::string& dictText) {
                   "",
                   nullptr,
                   {"run-case", "{CASE}"},
-                  kCliRequired,
+                  kUsage,
                   {"--solver"}});
   rows.push_back({"run-case: --processes 0",
                   "ascii",
                   "",
                   nullptr,
                   {"run-case", "{CASE}", "--solver", "openfoam", "--processes", "0"},
-                  kCliValidation,
+                  kUsage,
                   {"--processes"}});
   rows.push_back({"run-case: missing case",
                   "",
@@ -708,6 +788,15 @@ class BadInputMatrix : public ::testing::TestWithParam<std::string> {
       const auto r = runProcess({WCTGV_EXECUTABLE, "init", *root_ / fmt, "--cells", "6", "--format",
                                  fmt, "--end-time", "0.2", "--write-interval", "0.1"},
                                 root_->path());
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    // Two cases of different scenes, for one `wctgv errors` call.
+    for (const std::string re : {"100", "50"}) {
+      const auto r =
+          runProcess({WCTGV_EXECUTABLE, "init", *root_ / (re == "100" ? "pair/a" : "pair/b"),
+                      "--cells", re == "100" ? "6" : "12", "--reynolds", re, "--end-time", "0.2",
+                      "--write-interval", "0.1"},
+                     root_->path());
       ASSERT_EQ(r.exitCode, 0) << r.err;
     }
     fs::create_directories(*root_ / "spec");
