@@ -6,6 +6,7 @@ add_executable(wctgv_tests
   analytic/test_identities.cpp
   scene/test_fields.cpp
   scene/test_scales.cpp
+  core/test_process.cpp
   cli/test_errors_command.cpp
   cli/test_bad_input_matrix.cpp
   cli/test_init_command.cpp

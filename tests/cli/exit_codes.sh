@@ -37,5 +37,16 @@ touch "$tmp/file"
 expect 4 "cannot create directory" -- init "$tmp/file/case" --cells 8
 [ "$(ls -A "$tmp" | wc -l)" -eq 2 ] || { echo "FAIL: leftovers: $(ls -A "$tmp")"; failed=$((failed + 1)); }
 
+# A relative CASE, as a user types it: the log and the solver both find the case.
+"$wctgv" init "$tmp/rel" --cells 8 --end-time 0.05 --write-interval 0.05 >/dev/null
+if (cd "$tmp" && WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam} "$wctgv" run-case rel --solver openfoam >/dev/null 2>&1) &&
+  [ -s "$tmp/rel/log.sonicLiquidFoam" ] && [ -f "$tmp/rel/postProcessing/wctgv/errors.csv" ]; then
+  passed=$((passed + 1))
+else
+  echo "FAIL: run-case with a relative CASE"
+  failed=$((failed + 1))
+fi
+rm -rf "$tmp/rel"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
