@@ -76,3 +76,6 @@ set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_end_to_end.sh $<TARGET_FILE:wctgv>)
 set_tests_properties(study.end_to_end PROPERTIES LABELS "openfoam;study" TIMEOUT 600)
+add_test(NAME cli.study.print_lists_builtins COMMAND wctgv study --print)
+set_tests_properties(cli.study.print_lists_builtins PROPERTIES
+  PASS_REGULAR_EXPRESSION "^built-in studies: convergence, default[a-z, -]* \\(wctgv study --print NAME shows one\\)\n$")

@@ -71,6 +71,9 @@ void setupSph(CLI::App& app) {
 }
 
 void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
+  // Checked before --shifting or --diffusion rewrite wctgvDict: a refused case is left as it was.
+  run::checkCase(o.casePath, foam::readScene(o.casePath), foam::sceneDictPath(o.casePath), true,
+                 out);
   if (!o.shifting.empty() || !o.diffusion.empty()) {
     Scene scene = foam::readScene(o.casePath);
     if (!o.shifting.empty()) scene.sph.shifting = o.shifting == "on";
@@ -81,6 +84,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   run::RunOptions ro;
   ro.threads = o.threads;
   ro.referenceEngine = o.engine == "reference";
+  ro.caseChecked = true;
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {

@@ -28,7 +28,12 @@ void setupStudy(CLI::App& app) {
   sub->add_option("--sph-threads", o->sphThreads, "OpenMP threads of each SPH run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sub->add_flag("--force", o->force, "replace DIR when it holds another study or other files");
+  sub->add_flag("--force", o->force,
+                "start over: replace DIR, finished runs included, when it holds another study or "
+                "other files (another spec alone keeps the runs of its unchanged scenes)");
+  sub->add_flag("--keep", o->keep,
+                "with another spec: move the cases it no longer has to DIR/kept/ instead of "
+                "removing them");
   sub->add_flag("--emit-jobs", o->emitJobs,
                 "make the cases and write DIR/jobs.txt (a shell command a line) instead of "
                 "running them; a later `wctgv study SPEC DIR` collects");
@@ -64,7 +69,8 @@ void runStudy(const StudyOptions& o, std::ostream& out) {
   so.cores = o.cores;
   so.sphThreads = o.sphThreads;
   so.force = o.force;
-  const auto cases = study::prepare(spec, o.dir, so);
+  so.keep = o.keep;
+  const auto cases = study::prepare(spec, o.dir, so, out);
   const auto jobs = study::pendingJobs(spec, cases, o.dir, so);
   if (o.emitJobs) {
     std::string text;

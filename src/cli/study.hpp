@@ -16,6 +16,7 @@ struct StudyOptions {
   std::string spec, dir;
   int cores = 0, sphThreads = 1;
   bool force = false, emitJobs = false;
+  bool keep = false;          // another spec: the cases it no longer has to DIR/kept/
   std::string print;          // --print NAME: the built-in spec's text
   bool listBuiltins = false;  // --print without NAME
 };

@@ -1,6 +1,7 @@
 // A study on disk and its runs:
 //
-//   DIR/study.dict          the spec as given (a rerun with another spec needs --force)
+//   DIR/study.dict          the spec as given (a rerun with another spec keeps the cases whose
+//                           scene it still has, see prepare)
 //   DIR/cases/<case>/       one `wctgv init` case per combination; both solvers run in it
 //   DIR/jobs.txt            the runs still to make, one shell command a line (--emit-jobs)
 //   DIR/results.csv         a row per run and written time: parameters, times, every error
@@ -31,13 +32,17 @@ struct StudyOptions {
   int cores = 0;           // cores to fill with jobs; 0: the machine's
   int sphThreads = 1;      // OpenMP threads of each SPH run (one core each by default: runs in
                            // parallel scale better than threads within one)
-  bool force = false;      // replace a study made from another spec
+  bool force = false;      // start over: remove DIR, every finished run included
+  bool keep = false;       // another spec: move the cases it no longer has to DIR/kept/
   std::string executable;  // the wctgv that runs the jobs; empty: this process's executable
 };
 
-// Makes DIR (and the cases not made yet) for the spec; UsageError when DIR holds another
-// study or something else, unless force. The cases in expansion order.
-std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& options);
+// Makes DIR (and the cases not made yet) for the spec; UsageError when DIR holds something that
+// is not a study, unless force. A study of another spec keeps every case whose scene the spec
+// still has, with its finished runs, and drops (or with keep moves to DIR/kept/) the others,
+// saying so on `out`; with force it starts over. The cases in expansion order.
+std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& options,
+                          std::ostream& out);
 // The runs of the cases without a record.
 std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
                              const std::string& dir, const StudyOptions& options);

@@ -589,6 +589,14 @@ std::vector<Row> table(const std::string& dictText) {
                     kIo,
                     {"{CASE}/constant/thermodynamicProperties"}});
   }
+  // --shifting rewrites wctgvDict: not before the case has passed.
+  rows.push_back({"sph --shifting: mu contradicts reynolds",
+                  "ascii",
+                  "constant/transportProperties",
+                  replaceFirst("mu              0.01;", "mu              0.05;"),
+                  {"sph", "{CASE}", "--shifting", "off"},
+                  kInput,
+                  {"entry 'mu': 0.05, but the scene"}});
   rows.push_back({"run-case: wctgvDict cells contradict the mesh",
                   "ascii",
                   D,

@@ -41,6 +41,39 @@ TEST(InitCommand, WritesTheCaseAndSaysWhat) {
   EXPECT_TRUE(std::filesystem::exists(tmp / "c/system/wctgvDict"));
 }
 
+TEST(InitCommand, PrintsThePlannedStepsAndTheNextCommand) {
+  TempDir tmp;
+  std::ostringstream out, err;
+  runInit(options(tmp / "c"), out, err);
+  // dt = 0.2 h / (1/Ma + 1) = 0.025 / 11, shortened to fill 0.05 whole: 22 steps per write.
+  EXPECT_NE(out.str().find("dt 0.00227272727272727 (dimensionless), 44 steps,"), std::string::npos)
+      << out.str();
+  EXPECT_NE(
+      out.str().find("\nnext: wctgv run-case " + tmp / "c" +
+                     " --solver openfoam (or --solver sph), then wctgv errors " + tmp / "c" + "\n"),
+      std::string::npos)
+      << out.str();
+}
+
+TEST(InitCommand, MoreThanAMillionStepsNeedAllowLong) {
+  TempDir tmp;
+  InitOptions o = options(tmp / "c");
+  o.cells = 64;
+  o.endTime = 1;
+  o.writeInterval = 0.1;
+  o.reynolds = "0.001";
+  // The viscous limit h^2 / (4 nu) = 1 / (4096 * 4000): 16384000 steps to t = 1.
+  expectError<UsageError>([&] { run(o); },
+                          "the case would take 16384000 time steps (dt 6.103515625e-08 to t = 1), "
+                          "more than 1e6; check --reynolds, --courant and --end-time, or pass "
+                          "--allow-long");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "c"));
+  o.allowLong = true;
+  std::ostringstream out, err;
+  runInit(o, out, err);
+  EXPECT_NE(out.str().find(", 16384000 steps,"), std::string::npos) << out.str();
+}
+
 TEST(InitCommand, WarnsAboveMachPointThree) {
   TempDir tmp;
   InitOptions o = options(tmp / "c");
