@@ -77,12 +77,19 @@ rm "$tmp/s/cases/cells-16_initialState-wc/postProcessing/wctgv-sph/run"
 "$wctgv" study "$tmp/tiny.dict" "$tmp/s" >"$tmp/third.log" 2>&1 || fail "resume: $(cat "$tmp/third.log")"
 grep -q "4 cases, 1 runs to make" "$tmp/third.log" || fail "resume: $(cat "$tmp/third.log")"
 
-# Another spec on the same directory is refused, and the study left as it was.
-sed 's/endTime 0.1/endTime 0.2/' "$tmp/tiny.dict" >"$tmp/other.dict"
-err=$("$wctgv" study "$tmp/other.dict" "$tmp/s" 2>&1 >/dev/null)
-[ $? -eq 2 ] && [[ "$err" == *"study.dict: this study was made from another spec; --force replaces"* ]] ||
-  fail "another spec: $err"
-[ -e "$tmp/s/results.csv" ] || fail "a refused spec removed the study"
+# Another spec on a copy of the study: the cases of an unchanged scene keep their finished runs
+# (nothing is run again), the others are removed, or kept aside with --keep.
+cp -r "$tmp/s" "$tmp/s2"
+sed 's/initialState (classic wc)/initialState (wc)/' "$tmp/tiny.dict" >"$tmp/other.dict"
+before=$(stat -c %Y "$tmp"/s2/cases/*_initialState-wc/postProcessing/*/run | sort | md5sum)
+"$wctgv" study "$tmp/other.dict" "$tmp/s2" --keep >"$tmp/other.log" 2>&1 || fail "another spec: $(cat "$tmp/other.log")"
+grep -q "another spec: 2 case(s) of an unchanged scene kept with their runs, 0 to make, 2 moved to" "$tmp/other.log" ||
+  fail "another spec: $(cat "$tmp/other.log")"
+grep -q "2 cases, 0 runs to make (all finished)" "$tmp/other.log" || fail "another spec ran again: $(cat "$tmp/other.log")"
+[ "$before" = "$(stat -c %Y "$tmp"/s2/cases/*/postProcessing/*/run | sort | md5sum)" ] ||
+  fail "another spec rewrote the finished runs of unchanged scenes"
+[ "$(ls "$tmp/s2/kept" | wc -l)" -eq 2 ] || fail "--keep: expected the 2 classic cases in kept/"
+rm -rf "$tmp/s2"
 
 # The job list, as GNU parallel or a Slurm array would run it, then a collecting rerun.
 "$wctgv" study "$tmp/tiny.dict" "$tmp/j" --emit-jobs >"$tmp/emit.log" 2>&1 || fail "emit: $(cat "$tmp/emit.log")"
