@@ -39,8 +39,9 @@ Scene sceneOf(const ErrorsOptions& o, const std::string& casePath, long meshCell
   }
   if (o.mach.empty() || o.reynolds.empty())
     throw UsageError(casePath +
-                     ": no system/wctgvDict; give the scene with --mach and --reynolds "
-                     "(and --viscous, --init, --length, ... where not the default)");
+                     ": no system/wctgvDict; scene flags need --mach and --reynolds (and "
+                     "--viscous, --init, --length, ... where not the default); without any the "
+                     "scene is taken from the case files");
   Scene s;
   s.scales.length = o.length;
   s.scales.velocity = o.velocity;
@@ -116,7 +117,9 @@ void setupErrors(CLI::App& app) {
                   "NORM=MIN, e.g. U_L2=1.8: exit 7 when the observed order is lower");
   sub->add_flag("--allow-mixed", o->allowMixed,
                 "compare cases whose scenes differ in more than the cell count");
-  sub->add_option("--mach", o->mach, "scene of a case without system/wctgvDict: Mach number");
+  sub->add_option(
+      "--mach", o->mach,
+      "scene of a case without system/wctgvDict, instead of the one its files give: Mach number");
   sub->add_option("--reynolds", o->reynolds, "... Reynolds number or inf");
   sub->add_option("--viscous", o->viscous, "... viscous form D, N or K (default D)");
   sub->add_option("--init", o->init, "... initial state wc or classic (default wc)");
@@ -144,7 +147,9 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
   mo.times = o.time;
   mo.requireRun = true;
   mo.sceneSource = "the flags --mach, --reynolds, ...";
-  mo.scene = [&o](const std::string& path, long cells) { return sceneOf(o, path, cells); };
+  // Without flags: each case's wctgvDict, or the scene its files give.
+  if (sceneFlagsGiven(o))
+    mo.scene = [&o](const std::string& path, long cells) { return sceneOf(o, path, cells); };
   std::vector<run::Measured> results;
   int failures = 0;
   std::optional<ExitCode> firstCode;

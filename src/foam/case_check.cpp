@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
@@ -32,16 +33,26 @@ std::string text(const std::vector<Token>& tokens) {
   return s.empty() ? "nothing" : s;
 }
 
-bool sameNumber(double a, double b) {
-  return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)) || a == b;
+bool sameNumber(double a, double b, double scale = 0) {
+  return std::abs(a - b) <= 1e-9 * std::max({std::abs(a), std::abs(b), scale}) || a == b;
+}
+
+// The scale an entry's value is compared on: its own, except for adiabaticPerfectFluid's B,
+// which enters only as B + p (rho0/psi - p0, a difference that cancels to 0 for p0 = rho0/psi).
+double scaleOf(const Dictionary& expected, const std::string& key) {
+  if (key != "B") return 0;
+  const auto* p0 = expected.find("p0");
+  return p0 && p0->value.size() == 1 && p0->value[0].kind == Token::Kind::Number
+             ? std::abs(p0->value[0].number)
+             : 0;
 }
 
 // A single number the solver reads may be written with a name and dimensions before it (the old
 // "mu mu [1 -1 -1 0 0 0 0] 0.01;"): its last token is the value.
-bool sameValue(const std::vector<Token>& expected, const std::vector<Token>& actual) {
+bool sameValue(const std::vector<Token>& expected, const std::vector<Token>& actual, double scale) {
   if (expected.size() == 1 && expected[0].kind == Token::Kind::Number)
     return !actual.empty() && actual.back().kind == Token::Kind::Number &&
-           sameNumber(actual.back().number, expected[0].number);
+           sameNumber(actual.back().number, expected[0].number, scale);
   if (expected.size() != actual.size()) return false;
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const Token &e = expected[i], &a = actual[i];
@@ -75,7 +86,7 @@ void compareDict(Context& cx, const Dictionary& expected, const Dictionary& actu
         compareDict(cx, *e.dict, *a->dict, path + "/", error);
     } else if (a->dict) {
       cx.report(error, at + "a dictionary, but " + cx.scene_() + " gives " + text(e.value));
-    } else if (!sameValue(e.value, a->value)) {
+    } else if (!sameValue(e.value, a->value, scaleOf(expected, e.key))) {
       cx.report(error, at + text(a->value) + ", but " + cx.scene_() + " gives " + text(e.value));
     }
   }
@@ -202,7 +213,128 @@ void checkInitialFields(Context& cx, const CaseReader& reader) {
   }
 }
 
+double largestAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
 }  // namespace
+
+Scene sceneFromCaseFiles(const CaseReader& reader) {
+  const std::string dir = reader.path();
+  const PolyMesh& mesh = reader.mesh();
+  const long side = std::lround(std::sqrt(static_cast<double>(mesh.cells)));
+  if (side * side != mesh.cells)
+    throw InputError(dir + "/constant/polyMesh: " + std::to_string(mesh.cells) +
+                     " cells, not an N x N lattice; without system/wctgvDict the scene is taken "
+                     "from the case files (`wctgv init` writes a case with one)");
+  Scene s;
+  s.cells = static_cast<int>(side);
+  double length = 0;
+  for (std::size_t p = 0; p < mesh.points.size(); p += 3) length = std::max(length, mesh.points[p]);
+  s.scales.length = length;
+
+  const Dictionary control = Dictionary::read(dir + "/system/controlDict");
+  // A word the parsers reject is the file's fault here, not the user's flag.
+  auto fromFile = [](auto parse) {
+    try {
+      return parse();
+    } catch (const UsageError& e) {
+      throw InputError(e.what());
+    }
+  };
+  s.solver = fromFile([&] {
+    return parseFoamSolver(control.word("application"), control.file() + ": entry 'application'");
+  });
+  s.viscousForm = viscousFormOf(s.solver);
+  double rho0, p0, psi, mu;
+  if (s.solver == FoamSolver::SonicLiquidFoam) {
+    const Dictionary thermo = Dictionary::read(dir + "/constant/thermodynamicProperties");
+    rho0 = thermo.scalar("rho0");
+    p0 = thermo.scalar("p0");
+    psi = thermo.scalar("psi");
+    mu = Dictionary::read(dir + "/constant/transportProperties").scalar("mu");
+  } else {
+    const Dictionary thermo = Dictionary::read(dir + "/constant/thermophysicalProperties");
+    const Dictionary& eos = thermo.subDict("mixture").subDict("equationOfState");
+    rho0 = eos.scalar("rho0");
+    p0 = eos.scalar("p0");
+    psi = rho0 / (eos.scalar("B") + p0);  // the inverse of case_writer's B = rho0/psi - p0
+    mu = thermo.subDict("mixture").subDict("transport").scalar("mu");
+  }
+  s.scales.density = rho0;
+  s.scales.pRef = p0;
+  if (const auto* f = control.find("writeFormat"); f && f->value.size() == 1)
+    s.format = fromFile([&] {
+      return parseFoamFormat(f->value[0].text, control.file() + ": entry 'writeFormat'");
+    });
+
+  const auto& times = reader.times();
+  const auto zero =
+      std::find_if(times.begin(), times.end(), [](const TimeDir& t) { return t.value == 0.0; });
+  if (zero == times.end())
+    throw IoError(dir +
+                  "/0: no initial fields, from which a case without system/wctgvDict "
+                  "takes U0 (`wctgv init` writes a case with both)");
+  const double peak = largestAbs(reader.field(*zero, "U").values);
+  if (!(peak > 0) || !(psi > 0) || !(rho0 > 0) || !(mu >= 0))
+    throw InputError(dir + ": no WC-TGV scene has these files (peak |U| " + shortestText(peak) +
+                     ", psi " + shortestText(psi) + ", rho0 " + shortestText(rho0) + ", mu " +
+                     shortestText(mu) + ")");
+
+  const double dtCase = control.scalar("deltaT"), endCase = control.scalar("endTime"),
+               writeCase = control.scalar("writeInterval");
+  std::string tried;
+  for (const auto state :
+       {analytic::InitialState::WeaklyCompressible, analytic::InitialState::Classic})
+    for (const CellValue value : {CellValue::Average, CellValue::Centre}) {
+      Scene c = s;
+      c.initialState = state;
+      c.cellValue = value;
+      // The peak of the initial velocity is U0 times that of the dimensionless state, which
+      // itself depends on Mach = U0 sqrt(psi) only at O(Ma^2): a few fixed-point steps.
+      double u0 = peak;
+      for (int k = 0; k < 8; ++k) {
+        c.scales.velocity = u0;
+        c.scales.mach = u0 * std::sqrt(psi);
+        c.scales.reynolds =
+            mu > 0 ? rho0 * u0 * length / mu : std::numeric_limits<double>::infinity();
+        if (!(c.scales.mach > 0 && c.scales.mach < 1)) break;
+        u0 *= peak / largestAbs(initialFields(c)[0].values);
+      }
+      c.endTime = c.scales.fromTime(endCase);
+      c.writeInterval = c.scales.fromTime(writeCase);
+      // The acoustic limit's Courant number that gives the case's step (the viscous limit and
+      // the whole steps per write interval may shorten it: a warning at most).
+      c.courant = c.scales.fromTime(dtCase) * (1.0 / c.scales.mach + 1.0) * c.cells;
+      tried += std::string(tried.empty() ? "" : ", ") + analytic::toString(state) + " " +
+               toString(value);
+      if (const auto* f = findField(sceneFields(), "courant");
+          f->range && !f->range->contains(c.courant))
+        c.courant = Scene{}.courant;
+      try {
+        c.validate();
+      } catch (const UsageError& e) {
+        throw InputError(dir + ": the scene the case files give is not valid: " + e.what() +
+                         " (`wctgv init` writes a case with system/wctgvDict)");
+      }
+      try {
+        CheckOptions o{"the case files", true};
+        Context cx{c, o, dir, {}};
+        checkInitialFields(cx, reader);
+        return c;
+      } catch (const InputError&) {
+        // Not this state: the next one.
+      }
+    }
+  throw InputError(dir +
+                   "/0/U: the initial fields are not those of a WC-TGV scene with the "
+                   "mesh and constant/ of this case (tried " +
+                   tried +
+                   "); without system/wctgvDict the scene is taken from the case files (`wctgv "
+                   "init` writes a case with one)");
+}
 
 std::vector<std::string> checkCase(const CaseReader& reader, const Scene& scene,
                                    const CheckOptions& options) {

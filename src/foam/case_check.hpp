@@ -34,4 +34,11 @@ struct CheckOptions {
 std::vector<std::string> checkCase(const CaseReader& reader, const Scene& scene,
                                    const CheckOptions& options);
 
+// The scene of a case without system/wctgvDict, from the files the solver reads: cells and L
+// from the mesh, the solver from controlDict's application, rho0, p_ref, psi and mu from
+// constant/ (U0 and so Mach and Reynolds from the peak of 0/U), times from controlDict, and the
+// initial state and cell value as the ones whose 0/ the case holds to 1e-12. InputError naming
+// the file when the case is not a WC-TGV of any scene.
+Scene sceneFromCaseFiles(const CaseReader& reader);
+
 }  // namespace wctgv::foam

@@ -133,14 +133,27 @@ class OpenfoamRunner : public Runner {
     Measured r;
     r.path = path;
     std::error_code ec;
-    const bool fromDict = !o.scene || fs::exists(foam::sceneDictPath(path), ec);
-    r.scene = o.scene ? o.scene(path, reader.mesh().cells) : foam::readScene(path);
+    const bool fromDict = fs::exists(foam::sceneDictPath(path), ec);
+    std::string source = foam::sceneDictPath(path);
+    if (o.scene) {
+      r.scene = o.scene(path, reader.mesh().cells);
+      if (!fromDict) source = o.sceneSource;
+    } else if (fromDict) {
+      r.scene = foam::readScene(path);
+    } else {
+      r.scene = foam::sceneFromCaseFiles(reader);
+      source = "the case files";
+    }
     if (!fromDict)
-      out << path << ": no system/wctgvDict: the scene is " << o.sceneSource
-          << "'s, with the mesh's " << r.scene.cells << "x" << r.scene.cells << " cells\n";
+      out << path << ": no system/wctgvDict: the scene is from " << source << ": "
+          << toString(r.scene.solver) << ", " << r.scene.cells << "x" << r.scene.cells << ", L "
+          << formatNumber(r.scene.scales.length) << ", U0 " << formatNumber(r.scene.scales.velocity)
+          << ", Ma " << formatNumber(r.scene.scales.mach) << ", Re "
+          << formatNumber(r.scene.scales.reynolds) << ", "
+          << analytic::toString(r.scene.initialState) << " state, cellValue "
+          << toString(r.scene.cellValue) << "\n";
     if (!o.caseChecked)
-      for (const auto& w : foam::checkCase(
-               reader, r.scene, {fromDict ? foam::sceneDictPath(path) : o.sceneSource, fromDict}))
+      for (const auto& w : foam::checkCase(reader, r.scene, {source, fromDict}))
         out << "wctgv: warning: " << w << "\n";
     const auto written = reader.times();
     if (o.requireRun && (o.times == "all" || o.times == "latest") &&

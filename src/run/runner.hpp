@@ -37,7 +37,8 @@ class Observer {
 
 struct MeasureOptions {
   std::string times = "all";  // which written times: 'all', 'latest', a list, ranges
-  // The scene of the case from its path and its number of cells; empty: its system/wctgvDict.
+  // The scene of the case from its path and its number of cells; empty: its system/wctgvDict,
+  // or for a case without one the scene its files give (foam::sceneFromCaseFiles).
   std::function<Scene(const std::string& casePath, long meshCells)> scene;
   // How messages name a scene from `scene` for a case without system/wctgvDict.
   std::string sceneSource = "the flags";

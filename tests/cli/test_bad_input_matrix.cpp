@@ -252,15 +252,15 @@ std::vector<Row> table(const std::string& dictText) {
                   kIo,
                   {D}});
   for (const auto& v : dict) {
-    // A case without wctgvDict is one OpenFOAM made: errors then asks for the scene flags.
+    // A case without wctgvDict takes its scene from its files: this one has not been run.
     if (v.name == "missing file")
       rows.push_back({"errors: wctgvDict missing file",
                       "ascii",
                       D,
                       v.mutate,
                       {"errors", "{CASE}"},
-                      kUsage,
-                      {"{CASE}: no system/wctgvDict", "--mach"}});
+                      kInput,
+                      {"{CASE}: no time after 0 is written: run the solver first"}});
     else
       rows.push_back({"errors: wctgvDict " + v.name,
                       "ascii",
@@ -525,13 +525,37 @@ std::vector<Row> table(const std::string& dictText) {
                   {"errors", "{CASE}/system/wctgvDict"},
                   kIo,
                   {"wctgvDict"}});
-  rows.push_back({"errors: no wctgvDict, no --mach",
+  rows.push_back({"errors: no wctgvDict, --mach without --reynolds",
                   "ascii",
                   "system/wctgvDict",
                   removeFile(),
-                  {"errors", "{CASE}"},
+                  {"errors", "{CASE}", "--mach", "0.1"},
                   kUsage,
-                  {"no system/wctgvDict", "--mach"}});
+                  {"{CASE}: no system/wctgvDict; scene flags need --mach and --reynolds"}});
+  // Without wctgvDict or flags: the scene from the case files, when they are a WC-TGV's.
+  rows.push_back({"errors: no wctgvDict, 0/U of no scene",
+                  "nodict",
+                  "0/U",
+                  replaceFirst("(0.3947024980575505 ", "(0.3947024984575505 "),
+                  {"errors", "{CASE}"},
+                  kInput,
+                  {"{CASE}/0/U: the initial fields are not those of a WC-TGV scene with the mesh "
+                   "and constant/ of this case"}});
+  rows.push_back({"errors: no wctgvDict, application icoFoam",
+                  "nodict",
+                  "system/controlDict",
+                  replaceFirst("application     sonicLiquidFoam;", "application     icoFoam;"),
+                  {"errors", "{CASE}"},
+                  kInput,
+                  {"{CASE}/system/controlDict: entry 'application': expected sonicLiquidFoam or "
+                   "rhoPimpleFoam, got 'icoFoam'"}});
+  rows.push_back({"sph: no wctgvDict",
+                  "nodict",
+                  "",
+                  nullptr,
+                  {"sph", "{CASE}"},
+                  kIo,
+                  {"{CASE}/system/wctgvDict: cannot open"}});
   rows.push_back({"errors: no wctgvDict, --mach nan",
                   "ascii",
                   "system/wctgvDict",
@@ -798,6 +822,9 @@ class BadInputMatrix : public ::testing::TestWithParam<std::string> {
                                 root_->path());
       ASSERT_EQ(r.exitCode, 0) << r.err;
     }
+    // A case OpenFOAM's tools could have made: no wctgvDict.
+    fs::copy(*root_ / "ascii", *root_ / "nodict", fs::copy_options::recursive);
+    fs::remove(*root_ / "nodict/system/wctgvDict");
     // Two cases of different scenes, for one `wctgv errors` call.
     for (const std::string re : {"100", "50"}) {
       const auto r =

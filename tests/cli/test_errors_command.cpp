@@ -94,9 +94,23 @@ TEST(ErrorsCommand, SceneComesFromTheDictOrFromFlagsNeverBoth) {
   std::ostringstream out, err;
   expectError<UsageError>([&] { runErrors(o, out, err); },
                           "system/wctgvDict holds the scene of this case; scene flags");
+  runErrors(options({dir}), out, err);
+  const std::string withDict = readFile(dir + "/postProcessing/wctgv/errors.csv");
   std::filesystem::remove(dir + "/system/wctgvDict");
-  expectError<UsageError>([&] { runErrors(options({dir}), out, err); },
-                          "no system/wctgvDict; give the scene with --mach and --reynolds");
+  std::filesystem::remove_all(dir + "/postProcessing");
+  out.str("");
+  // Without flags the scene is the one the case files give, and the numbers are the same.
+  runErrors(options({dir}), out, err);
+  EXPECT_NE(out.str().find(dir + ": no system/wctgvDict: the scene is from the case files: "
+                                 "sonicLiquidFoam, 8x8, L 1, U0 1, Ma 0.1, Re inf, wc state, "
+                                 "cellValue average\n"),
+            std::string::npos)
+      << out.str();
+  EXPECT_EQ(readFile(dir + "/postProcessing/wctgv/errors.csv"), withDict);
+  ErrorsOptions machOnly = options({dir});
+  machOnly.mach = "0.1";
+  expectError<UsageError>([&] { runErrors(machOnly, out, err); },
+                          "no system/wctgvDict; scene flags need --mach and --reynolds");
   o.mach = "abc";
   o.reynolds = "inf";
   expectError<UsageError>([&] { runErrors(o, out, err); }, "--mach: expected a number, got 'abc'");

@@ -252,5 +252,62 @@ TEST(CaseCheck, ASceneFromFlagsChecksTheMeshAndConstantOnly) {
       "entry 'mu': 20, but the scene (the flags) gives 10");
 }
 
+TEST(CaseCheck, ACaseWithoutWctgvDictGivesItsSceneFromItsFiles) {
+  for (const FoamSolver solver : {FoamSolver::SonicLiquidFoam, FoamSolver::RhoPimpleFoam})
+    for (const auto state :
+         {analytic::InitialState::WeaklyCompressible, analytic::InitialState::Classic})
+      for (const CellValue value : {CellValue::Average, CellValue::Centre}) {
+        TempDir tmp;
+        const std::string dir = tmp / "c";
+        Scene s = small(solver, FoamFormat::Binary);
+        s.initialState = state;
+        s.cellValue = value;
+        writeCase(dir, s, false);
+        fs::remove(sceneDictPath(dir));
+        const Scene r = sceneFromCaseFiles(CaseReader(dir));
+        SCOPED_TRACE(std::string(toString(solver)) + " " + analytic::toString(state) + " " +
+                     toString(value));
+        EXPECT_EQ(r.cells, s.cells);
+        EXPECT_EQ(r.solver, s.solver);
+        EXPECT_EQ(r.viscousForm, s.viscousForm);
+        EXPECT_EQ(r.initialState, s.initialState);
+        EXPECT_EQ(r.cellValue, s.cellValue);
+        EXPECT_EQ(r.format, s.format);
+        for (const auto& [got, want] :
+             std::vector<std::pair<double, double>>{{r.scales.length, s.scales.length},
+                                                    {r.scales.velocity, s.scales.velocity},
+                                                    {r.scales.density, s.scales.density},
+                                                    {r.scales.pRef, s.scales.pRef},
+                                                    {r.scales.mach, s.scales.mach},
+                                                    {r.scales.reynolds, s.scales.reynolds},
+                                                    {r.endTime, s.endTime},
+                                                    {r.writeInterval, s.writeInterval}})
+          EXPECT_NEAR(got, want, 1e-12 * std::abs(want));
+        // The recovered scene passes the whole check, controlDict's warnings at most.
+        EXPECT_NO_THROW(checkCase(CaseReader(dir), r, {"the case files", true}));
+      }
+}
+
+TEST(CaseCheck, ACaseWithoutWctgvDictThatIsNoWcTgvIsAnError) {
+  TempDir tmp;
+  const std::string dir = tmp / "c";
+  const Scene s = small();
+  writeCase(dir, s, false);
+  fs::remove(sceneDictPath(dir));
+  VolField U = initialFields(s)[0];
+  U.values[7] *= 1.001;  // no scale of the vortex gives this
+  writeVolField(dir + "/0", "0", U, s.format);
+  expectError<InputError>([&] { sceneFromCaseFiles(CaseReader(dir)); },
+                          dir +
+                              "/0/U: the initial fields are not those of a WC-TGV scene with the "
+                              "mesh and constant/ of this case (tried wc average, wc centre, "
+                              "classic average, classic centre)");
+  setEntry(dir + "/system/controlDict", "application", "icoFoam");
+  expectError<InputError>([&] { sceneFromCaseFiles(CaseReader(dir)); },
+                          dir +
+                              "/system/controlDict: entry 'application': expected "
+                              "sonicLiquidFoam or rhoPimpleFoam, got 'icoFoam'");
+}
+
 }  // namespace
 }  // namespace wctgv::foam
