@@ -108,7 +108,10 @@ void requireOneScene(const std::vector<std::string>& cases, const run::Runner& r
 void setupErrors(CLI::App& app) {
   auto o = std::make_shared<ErrorsOptions>();
   CLI::App* sub = app.add_subcommand(
-      "errors", "Measure what OpenFOAM wrote against the analytic WC-TGV; several cases: orders");
+      "errors",
+      "Measure what OpenFOAM wrote against the analytic WC-TGV; several cases of one scene: "
+      "orders. The case is first checked against its scene (docs/cases.md): a contradiction is "
+      "an error (exit 3) with nothing written; errors.csv keeps every time measured so far");
   sub->add_option("CASE", o->cases, "case directories (one study: same scene but the mesh)")
       ->required();
   sub->add_option("--time", o->time, "times: 'all', 'latest', 0.1,0.2 or ranges 0.1:0.5")

@@ -29,9 +29,11 @@ std::string usageLine(CLI::App& app, const CLI::ParseError& e, int argc, char** 
   };
   int at = 1;
   while (at < argc && argv[at][0] == '-') ++at;
-  if (at == argc)
-    return argc > 1 ? std::string(e.what()) + " (see --help)"
-                    : "a subcommand is required: one of " + list(names) + " (see --help)";
+  for (int i = 1; i < at; ++i)
+    if (!app.get_option_no_throw(std::string(argv[i]).substr(0, std::string(argv[i]).find('='))))
+      return "unknown flag '" + std::string(argv[i]) + "' before the subcommand (one of " +
+             list(names) + "; see --help)";
+  if (at == argc) return "a subcommand is required: one of " + list(names) + " (see --help)";
   const std::string name = argv[at];
   CLI::App* sub = nullptr;
   for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
@@ -65,6 +67,10 @@ int main(int argc, char** argv) {
       "wctgv: cross-verification of mesh and particle solvers on the weakly-compressible "
       "Taylor-Green vortex (SPHERIC Test 22)"};
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success, 2 usage (a bad flag or subcommand), 3 a file's content (a case "
+      "that contradicts its scene included), 4 a file cannot be read or written, 5 NaN/Inf, 6 "
+      "OpenFOAM failed, 7 a --require-order check, 130 interrupted. See docs/cases.md.");
   app.set_version_flag("--version", "wctgv 0.1.0");
   wctgv::cli::setupSolution(app);
   wctgv::cli::setupInit(app);

@@ -49,7 +49,9 @@ class ProgressLine : public run::Observer {
 void setupSph(CLI::App& app) {
   auto o = std::make_shared<SphOptions>();
   CLI::App* sub = app.add_subcommand(
-      "sph", "Run the delta-SPH solver on a case's scene and measure it like the mesh solver");
+      "sph",
+      "Run the delta-SPH solver on a case's scene and measure it like the mesh solver (after the "
+      "case check of docs/cases.md)");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init`")->required();
   sub->add_option("--threads", o->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(0, 4096));

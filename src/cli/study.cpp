@@ -96,7 +96,9 @@ void runStudy(const StudyOptions& o, std::ostream& out) {
 void setupRunCase(CLI::App& app) {
   auto o = std::make_shared<RunCaseOptions>();
   CLI::App* sub = app.add_subcommand(
-      "run-case", "Run one solver on a case and measure it: one line of a study's job list");
+      "run-case",
+      "Run one solver on a case and measure it: one line of a study's job list (after the case "
+      "check of docs/cases.md; CASE may be relative)");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init` or a study")->required();
   sub->add_option("--solver", o->solver, "openfoam (the scene's solver) or sph")->required();
   sub->add_option("--processes", o->processes, "MPI ranks of an OpenFOAM run")

@@ -644,6 +644,21 @@ std::vector<Row> table(const std::string& dictText) {
                   kUsage,
                   {"convergence needs one scene on several meshes: {CASE}/b differs from {CASE}/a "
                    "in reynolds (100 vs 50); only cells may differ (--allow-mixed"}});
+  rows.push_back({"no subcommand",
+                  "",
+                  "",
+                  nullptr,
+                  {},
+                  kUsage,
+                  {"a subcommand is required: one of solution, init, errors, sph, study, "
+                   "run-case, report"}});
+  rows.push_back({"unknown flag before the subcommand",
+                  "",
+                  "",
+                  nullptr,
+                  {"--bogus", "errors"},
+                  kUsage,
+                  {"unknown flag '--bogus' before the subcommand"}});
   rows.push_back({"errors: misspelt subcommand",
                   "ascii",
                   "",
