@@ -18,11 +18,14 @@ add_library(wctgv_core
   metrics/case_errors.cpp
   metrics/convergence.cpp
   metrics/error_table.cpp
+  metrics/exact.cpp
   metrics/fv_mesh.cpp
   metrics/norm_table.cpp
   metrics/norms.cpp
+  reference/spectral.cpp
   run/openfoam_runner.cpp
   run/record.cpp
+  run/reference.cpp
   run/runners.cpp
   run/sph_runner.cpp
   scene/openfoam.cpp
@@ -50,8 +53,10 @@ set_source_files_properties(sph/pair_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json PkgConfig::FFTW3)
 target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
 
 # `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
@@ -62,6 +67,7 @@ add_library(wctgv_cli
   cli/common.cpp
   cli/errors.cpp
   cli/init.cpp
+  cli/reference.cpp
   cli/solution.cpp
   cli/sph.cpp
   cli/report.cpp

@@ -84,6 +84,10 @@ void setupErrors(CLI::App& app) {
       ->required();
   sub->add_option("--time", o->time, "times: 'all', 'latest', 0.1,0.2 or ranges 0.1:0.5")
       ->capture_default_str();
+  sub->add_option("--against", o->against,
+                  "analytic (the first-order solution) or spectral (the full equations, no model "
+                  "error; computed once, cached in CASE/postProcessing/wctgv-reference/)")
+      ->capture_default_str();
   sub->add_option("--require-order", o->requireOrder,
                   "NORM=MIN, e.g. U_L2=1.8: exit 7 when the observed order is lower");
   sub->add_option("--mach", o->mach, "scene of a case without system/wctgvDict: Mach number");
@@ -104,6 +108,7 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
   if (!o.requireOrder.empty() && o.cases.size() < 2)
     throw UsageError("--require-order needs two or more cases");
   for (const std::string& req : o.requireOrder) requiredOrder(req);
+  const metrics::Against against = metrics::parseAgainst(o.against, "--against");
   for (const std::string& path : o.cases) {
     std::error_code ec;
     if (!std::filesystem::is_directory(path, ec)) throw IoError(path + ": no such case directory");
@@ -111,6 +116,7 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
   const run::Runner& openfoam = run::runner("openfoam", "errors");
   run::MeasureOptions mo;
   mo.times = o.time;
+  mo.against = against;
   mo.scene = [&o](const std::string& path, long cells) { return sceneOf(o, path, cells); };
   std::vector<run::Measured> results;
   int failures = 0;

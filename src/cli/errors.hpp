@@ -19,6 +19,7 @@ struct ErrorsOptions {
   std::string time = "all";
   // "NORM=MIN": fail (exit 7) when the observed order of NORM is below MIN; needs 2+ cases.
   std::vector<std::string> requireOrder;
+  std::string against = "analytic";  // or spectral: the pseudo-spectral reference
   // The Scene, for a case without system/wctgvDict only.
   std::string mach, reynolds, viscous, init, cellValue;
   double length = Scales{}.length, velocity = Scales{}.velocity, density = Scales{}.density,

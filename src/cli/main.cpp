@@ -6,6 +6,7 @@
 
 #include "cli/errors.hpp"
 #include "cli/init.hpp"
+#include "cli/reference.hpp"
 #include "cli/report.hpp"
 #include "cli/solution.hpp"
 #include "cli/sph.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   });
   app.set_version_flag("--version", "wctgv 0.1.0");
   wctgv::cli::setupSolution(app);
+  wctgv::cli::setupReference(app);
   wctgv::cli::setupInit(app);
   wctgv::cli::setupErrors(app);
   wctgv::cli::setupSph(app);

@@ -13,41 +13,57 @@
 
 namespace wctgv::cli {
 
+void addSolutionFlags(CLI::App& sub, SolutionOptions& o) {
+  sub.add_option("--x", o.x, "x in [0, 1]")->capture_default_str();
+  sub.add_option("--y", o.y, "y in [0, 1]")->capture_default_str();
+  sub.add_option("--t", o.t, "dimensionless time t* U0/L, >= 0")->capture_default_str();
+  sub.add_option("--mach", o.mach, "Mach number U0/c0 in (0, 1)")->capture_default_str();
+  sub.add_option("--reynolds", o.reynolds, "Reynolds number U0 L/nu, or inf")
+      ->capture_default_str();
+  sub.add_option("--viscous", o.viscous,
+                 "viscous form: D (nu lap u), N (Newtonian, Stokes), K (kinematic)")
+      ->capture_default_str();
+  sub.add_flag("--classic", o.classic,
+               "the classic incompressible initial state instead of the weakly-compressible one");
+  sub.add_option("--grid", o.grid, "print the N x N cell centres instead of one point")
+      ->check(CLI::PositiveNumber);
+}
+
 void setupSolution(CLI::App& app) {
   auto options = std::make_shared<SolutionOptions>();
   CLI::App* sub = app.add_subcommand(
       "solution", "Print the analytic WC-TGV (dimensionless) as CSV x,y,t,u,v,p,rho,omega");
-  sub->add_option("--x", options->x, "x in [0, 1]")->capture_default_str();
-  sub->add_option("--y", options->y, "y in [0, 1]")->capture_default_str();
-  sub->add_option("--t", options->t, "dimensionless time t* U0/L, >= 0")->capture_default_str();
-  sub->add_option("--mach", options->mach, "Mach number U0/c0 in (0, 1)")->capture_default_str();
-  sub->add_option("--reynolds", options->reynolds, "Reynolds number U0 L/nu, or inf")
-      ->capture_default_str();
-  sub->add_option("--viscous", options->viscous,
-                  "viscous form: D (nu lap u), N (Newtonian, Stokes), K (kinematic)")
-      ->capture_default_str();
-  sub->add_flag("--classic", options->classic,
-                "the classic incompressible initial state instead of the weakly-compressible one");
-  sub->add_option("--grid", options->grid, "print the N x N cell centres instead of one point")
-      ->check(CLI::PositiveNumber);
+  addSolutionFlags(*sub, *options);
   sub->callback([options]() { runSolution(*options, std::cout); });
 }
 
-void runSolution(const SolutionOptions& o, std::ostream& out) {
+analytic::Parameters solutionParameters(const SolutionOptions& o) {
   Scales scales;
   scales.mach = o.mach;
   scales.reynolds = parseReynolds(o.reynolds);
   scales.validate();
   if (o.t < 0.0) throw UsageError("--t: expected a time >= 0, got " + formatNumber(o.t));
-
   analytic::Parameters params;
   params.eps = scales.eps();
   params.nu = scales.nu();
   params.form = analytic::parseViscousForm(o.viscous.c_str(), "--viscous");
   params.state =
       o.classic ? analytic::InitialState::Classic : analytic::InitialState::WeaklyCompressible;
-  const analytic::Solution solution(params);
+  return params;
+}
 
+void runSolution(const SolutionOptions& o, std::ostream& out) {
+  const analytic::Solution solution(solutionParameters(o));
+  printSolution(
+      o,
+      [&](const std::vector<double>& xs, const std::vector<double>& ys,
+          const analytic::FieldArrays& f) {
+        solution.evaluateGrid(o.t, xs.data(), xs.size(), ys.data(), ys.size(), 0.0, 0.0, f);
+      },
+      out);
+}
+
+void printSolution(const SolutionOptions& o, const GridEvaluator& evaluate, std::ostream& out) {
   std::vector<double> xs, ys;
   if (o.grid > 0) {
     const auto n = static_cast<std::size_t>(o.grid);
@@ -60,8 +76,7 @@ void runSolution(const SolutionOptions& o, std::ostream& out) {
   }
   const std::size_t count = xs.size() * ys.size();
   std::vector<double> u(count), v(count), p(count), rho(count), omega(count);
-  solution.evaluateGrid(o.t, xs.data(), xs.size(), ys.data(), ys.size(), 0.0, 0.0,
-                        {u.data(), v.data(), p.data(), rho.data(), omega.data()});
+  evaluate(xs, ys, {u.data(), v.data(), p.data(), rho.data(), omega.data()});
 
   out << "x,y,t,u,v,p,rho,omega\n";
   const std::string t = formatNumber(o.t);

@@ -2,9 +2,12 @@
 // the dimensionless variables, as CSV.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
+#include "analytic/wctgv_solution.hpp"
 #include "scene/scene.hpp"
 
 namespace CLI {
@@ -25,5 +28,17 @@ struct SolutionOptions {
 // Registers the subcommand; on parse it calls runSolution with the options.
 void setupSolution(CLI::App& app);
 void runSolution(const SolutionOptions& options, std::ostream& out);
+
+// Shared with `wctgv reference`, which takes the same flags and prints the same CSV.
+void addSolutionFlags(CLI::App& sub, SolutionOptions& options);
+// UsageError for a flag out of range.
+analytic::Parameters solutionParameters(const SolutionOptions& options);
+// The CSV of the point (x, y) or the grid's cell centres, with `evaluate` filling the fields on the
+// tensor grid (xs, ys) as analytic::Solution::evaluateGrid does.
+using GridEvaluator = std::function<void(const std::vector<double>& xs,
+                                         const std::vector<double>& ys,
+                                         const analytic::FieldArrays& out)>;
+void printSolution(const SolutionOptions& options, const GridEvaluator& evaluate,
+                   std::ostream& out);
 
 }  // namespace wctgv::cli

@@ -63,6 +63,10 @@ void setupSph(CLI::App& app) {
   sub->add_option("--engine", o->engine,
                   "vector (default) or reference: the scalar engine, for comparisons")
       ->check(CLI::IsMember({"vector", "reference"}));
+  sub->add_option("--against", o->against,
+                  "measure against analytic (the first-order solution) or spectral (the full "
+                  "equations; errors in CASE/postProcessing/wctgv-sph-spectral/)")
+      ->capture_default_str();
   // Ctrl-C stops after the current step with what was written so far complete and measured.
   sub->callback([o]() {
     installInterruptHandlers();
@@ -71,6 +75,7 @@ void setupSph(CLI::App& app) {
 }
 
 void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
+  const metrics::Against against = metrics::parseAgainst(o.against, "--against");
   if (!o.shifting.empty() || !o.diffusion.empty()) {
     Scene scene = foam::readScene(o.casePath);
     if (!o.shifting.empty()) scene.sph.shifting = o.shifting == "on";
@@ -81,6 +86,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   run::RunOptions ro;
   ro.threads = o.threads;
   ro.referenceEngine = o.engine == "reference";
+  ro.against = against;
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {

@@ -19,6 +19,7 @@ struct SphOptions {
   // the case stays the record of what ran; empty: as the case has it.
   std::string shifting, diffusion;
   std::string engine = "vector";
+  std::string against = "analytic";  // or spectral
 };
 
 void setupSph(CLI::App& app);

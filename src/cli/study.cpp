@@ -87,6 +87,8 @@ void setupRunCase(CLI::App& app) {
   sub->add_option("--threads", o->threads, "OpenMP threads of an SPH run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--against", o->against, "measure against analytic or spectral")
+      ->capture_default_str();
   sub->callback([o]() {
     installInterruptHandlers();
     runRunCase(*o, std::cout);
@@ -98,11 +100,12 @@ void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   run::RunOptions ro;
   ro.processes = o.processes;
   ro.threads = o.threads;
+  ro.against = metrics::parseAgainst(o.against, "--against");
   run::Quiet quiet;
   const auto r = run::runCase(runner, o.casePath, ro, quiet, out).record;
   out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
       << r.wallSeconds << " s wall, " << r.cpuSeconds << " s CPU -> "
-      << runner.resultsDir(o.casePath) << "/run\n";
+      << runner.resultsDir(o.casePath, ro.against) << "/run\n";
 }
 
 }  // namespace wctgv::cli

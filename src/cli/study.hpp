@@ -22,6 +22,7 @@ struct StudyOptions {
 struct RunCaseOptions {
   std::string casePath, solver;
   int processes = 1, threads = 1;
+  std::string against = "analytic";
 };
 
 void setupStudy(CLI::App& app);

@@ -94,8 +94,8 @@ TimeErrors compare(const Samples& num, const Samples& ex, const std::vector<doub
   return t;
 }
 
-TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, double time,
-                      const std::string& timeName, const std::string& where) {
+TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& fv, const FieldSet& f,
+                      double time, const std::string& timeName, const std::string& where) {
   const auto& s = scene.scales;
   const std::size_t n = fv.cells();
   requireFinite(f.U, 3, where, "U", time);
@@ -113,7 +113,6 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
 
   // Exact values at the cell centres, averaged over the cells when the case was initialised so
   // and the mesh is the scene's N x N lattice.
-  const analytic::Solution exact(scene.solutionParameters());
   const auto& g = fv.geometry();
   std::vector<double> x(n), y(n), volumes(g.cellVolumes), eomega(n);
   for (std::size_t c = 0; c < n; ++c) {
@@ -123,21 +122,11 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
   const bool average =
       scene.cellValue == CellValue::Average &&
       n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
+  const double width = average ? scene.cellSize() : 0.0;
   Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
-  if (average) {
-    for (std::size_t c = 0; c < n; ++c) {
-      const auto r = exact.cellAverage(x[c], y[c], scene.cellSize(), scene.cellSize(), time);
-      ex.u[c] = r.u;
-      ex.v[c] = r.v;
-      ex.p[c] = r.p;
-      ex.rho[c] = r.rho;
-      eomega[c] = r.omega;
-    }
-  } else {
-    exact.evaluate(time, x.data(), y.data(), n,
-                   {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
-  }
+  exact.evaluate(time, x.data(), y.data(), n, width, width,
+                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
 
   TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));
   t.timeName = timeName;
@@ -161,17 +150,15 @@ TimeErrors timeErrors(const Scene& scene, const FvMesh& fv, const FieldSet& f, d
   return t;
 }
 
-TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
+TimeErrors particleErrors(const Scene& scene, const Exact& exact, const std::vector<double>& x,
                           const std::vector<double>& y, const Samples& num,
                           const std::vector<double>& mass, double time,
                           const std::string& timeName) {
   const std::size_t n = x.size();
-  // The particle solver solves viscous form D whatever the scene's mesh solver does.
-  const analytic::Solution exact(scene.sphSolutionParameters());
   Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
   std::vector<double> eomega(n);
-  exact.evaluate(time, x.data(), y.data(), n,
+  exact.evaluate(time, x.data(), y.data(), n, 0.0, 0.0,
                  {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
   std::vector<double> volumes(n);
   for (std::size_t i = 0; i < n; ++i) volumes[i] = mass[i] / num.rho[i];

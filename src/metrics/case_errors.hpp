@@ -1,14 +1,17 @@
-// The errors of what a solver computed against the analytic WC-TGV of the Scene (same viscous
-// form and initial state), per time: the same metrics for the mesh solver (cells, weighted by
+// The errors of what a solver computed against the exact solution of its Scene (same viscous
+// form and initial state: the analytic WC-TGV or the spectral reference, metrics/exact.hpp), per
+// time: the same metrics for the mesh solver (cells, weighted by
 // volume) and the particle solver (particles, weighted by m / rho), so the two are judged alike.
 // Numeric fields are dimensionless here.
 //
-// Viscous runs carry the solution's own O(eps nu) model error (see analytic/wctgv_solution.hpp).
+// Against the analytic solution viscous runs carry its own O(eps nu) model error (see
+// analytic/wctgv_solution.hpp); the spectral reference has none.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "metrics/exact.hpp"
 #include "metrics/fv_mesh.hpp"
 #include "metrics/norms.hpp"
 #include "scene/scene.hpp"
@@ -51,11 +54,13 @@ struct FieldSet {
 
 // The mesh solver's time. NumericalError naming `where`, the field, cell and component when a
 // field holds NaN or Inf.
-TimeErrors timeErrors(const Scene& scene, const FvMesh& mesh, const FieldSet& fields, double time,
-                      const std::string& timeName, const std::string& where);
+TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& mesh,
+                      const FieldSet& fields, double time, const std::string& timeName,
+                      const std::string& where);
 
 // The particle solver's time: positions x, y and u, v, rho, m per particle (dimensionless).
-TimeErrors particleErrors(const Scene& scene, const std::vector<double>& x,
+// `exact` solves viscous form D (Scene::sphSolutionParameters), whatever the mesh solver does.
+TimeErrors particleErrors(const Scene& scene, const Exact& exact, const std::vector<double>& x,
                           const std::vector<double>& y, const Samples& numeric,
                           const std::vector<double>& mass, double time,
                           const std::string& timeName);

@@ -45,7 +45,7 @@ std::string errorsCsv(const std::vector<TimeErrors>& times) {
 }
 
 std::string summaryJson(const std::string& casePath, const std::string& solver, const Scene& scene,
-                        const std::vector<TimeErrors>& times, double noise) {
+                        const std::vector<TimeErrors>& times, double noise, const Exact& exact) {
   const auto& sc = scene.scales;
   json::Json s;
   s["case"] = casePath;
@@ -56,6 +56,9 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
                 {"viscousForm", analytic::toString(scene.viscousForm)},
                 {"initialState", analytic::toString(scene.initialState)},
                 {"cellValue", toString(scene.cellValue)}};
+  s["against"] = toString(exact.kind());
+  if (exact.kind() == Against::Spectral)
+    s["referenceSelfCheck"] = json::number(exact.selfCheck());
   s["times"] = times.size();
   s["acousticNoise"] = json::number(noise);
   s["acousticNoiseMeanFree"] = json::number(acousticNoise(scene, times, true));
@@ -75,21 +78,29 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
     }
     s["maxAbsOverTime"] = object(worst);
   }
-  s["note"] = sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
-                              : "viscous: the analytic solution carries an O(Ma^2/Re) model error";
+  if (exact.kind() == Against::Spectral)
+    s["note"] = "against the spectral solution of the full equations: no model error";
+  else
+    s["note"] = sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
+                                : "viscous: the analytic solution carries an O(Ma^2/Re) model error";
   return json::dump(s);
 }
 
-void writeErrorFiles(const std::string& casePath, const std::string& name,
-                     const std::string& solver, const Scene& scene,
-                     const std::vector<TimeErrors>& times) {
-  const std::string dir = casePath + "/postProcessing/" + name;
+std::string resultsName(const std::string& name, Against against) {
+  return against == Against::Spectral ? name + "-spectral" : name;
+}
+
+std::string writeErrorFiles(const std::string& casePath, const std::string& name,
+                            const std::string& solver, const Scene& scene,
+                            const std::vector<TimeErrors>& times, const Exact& exact) {
+  const std::string dir = casePath + "/postProcessing/" + resultsName(name, exact.kind());
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw IoError(dir + ": cannot create: " + ec.message());
   writeFileAtomic(dir + "/errors.csv", errorsCsv(times));
   writeFileAtomic(dir + "/summary.json",
-                  summaryJson(casePath, solver, scene, times, acousticNoise(scene, times)));
+                  summaryJson(casePath, solver, scene, times, acousticNoise(scene, times), exact));
+  return dir;
 }
 
 }  // namespace wctgv::metrics

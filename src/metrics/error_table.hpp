@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "metrics/case_errors.hpp"
+#include "metrics/exact.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::metrics {
@@ -16,11 +17,17 @@ std::vector<double> errorRow(const TimeErrors& t);
 
 std::string errorsCsv(const std::vector<TimeErrors>& times);
 std::string summaryJson(const std::string& casePath, const std::string& solver, const Scene& scene,
-                        const std::vector<TimeErrors>& times, double acousticNoise);
+                        const std::vector<TimeErrors>& times, double acousticNoise,
+                        const Exact& exact);
 
-// Writes both files atomically under CASE/postProcessing/<name>/.
-void writeErrorFiles(const std::string& casePath, const std::string& name,
-                     const std::string& solver, const Scene& scene,
-                     const std::vector<TimeErrors>& times);
+// The results directory's name: <name> against the analytic solution, <name>-spectral against the
+// spectral reference, so that the two measurements of one run stand side by side.
+std::string resultsName(const std::string& name, Against against);
+
+// Writes both files atomically under CASE/postProcessing/resultsName(name, exact)/ and returns
+// that directory.
+std::string writeErrorFiles(const std::string& casePath, const std::string& name,
+                            const std::string& solver, const Scene& scene,
+                            const std::vector<TimeErrors>& times, const Exact& exact);
 
 }  // namespace wctgv::metrics

@@ -17,6 +17,7 @@
 #include "foam/format.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/error_table.hpp"
+#include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "run/stopwatch.hpp"
 
@@ -60,6 +61,7 @@ class OpenfoamRunner : public Runner {
     for (const auto& e : fs::directory_iterator(casePath))
       if (e.path().filename().string().rfind("processor", 0) == 0) fs::remove_all(e.path());
     fs::remove_all(resultsDir(casePath));
+    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
   }
 
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,
@@ -103,7 +105,9 @@ class OpenfoamRunner : public Runner {
       r.failedAt = scene.scales.fromTime(lastLoggedTime(logPath));
     }
 
-    Measured measured = measure(casePath, MeasureOptions{}, log);
+    MeasureOptions mo;
+    mo.against = o.against;
+    Measured measured = measure(casePath, mo, log);
     if (measured.failures > 0) log << "wctgv: error: " << measured.firstMessage << "\n";
     if (measured.failures > 0 && r.ok) {
       // A solver that ends well but wrote NaN has blown up too; any other failure is the reader's.
@@ -128,14 +132,20 @@ class OpenfoamRunner : public Runner {
     r.path = path;
     r.scene = o.scene ? o.scene(path, reader.mesh().cells) : foam::readScene(path);
     const metrics::FvMesh fv(reader.mesh());
-    for (const auto& t : foam::selectTimes(reader.times(), o.times)) {
+    const auto selected = foam::selectTimes(reader.times(), o.times);
+    std::vector<double> times;
+    for (const auto& t : selected) times.push_back(r.scene.scales.fromTime(t.value));
+    const auto exact =
+        exactSolution(o.against, r.scene.solutionParameters(), times, path, out);
+    for (const auto& t : selected) {
       try {
         metrics::FieldSet f;
         f.U = reader.field(t, "U").values;
         f.p = reader.field(t, "p").values;
         if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
-        r.times.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value),
-                                              t.name, path + "/" + t.name));
+        r.times.push_back(metrics::timeErrors(r.scene, *exact, fv, f,
+                                              r.scene.scales.fromTime(t.value), t.name,
+                                              path + "/" + t.name));
       } catch (const Error& e) {
         // Reported once by the caller, as one line: the first failure, and how many more.
         r.failed(e);
@@ -143,11 +153,12 @@ class OpenfoamRunner : public Runner {
     }
     // A run where every time failed must not replace the results of an earlier, good one.
     if (!r.times.empty())
-      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, r.times);
+      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, r.times, *exact);
     out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
         << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
         << scientificText(metrics::acousticNoise(r.scene, r.times)) << " -> "
-        << (r.times.empty() ? std::string("nothing written") : resultsDir(path) + "/errors.csv")
+        << (r.times.empty() ? std::string("nothing written")
+                            : resultsDir(path, o.against) + "/errors.csv")
         << "\n";
     out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
            "pCentre_relerr\n";

@@ -13,6 +13,8 @@
 
 #include "core/error.hpp"
 #include "metrics/case_errors.hpp"
+#include "metrics/error_table.hpp"
+#include "metrics/exact.hpp"
 #include "run/record.hpp"
 #include "scene/scene.hpp"
 
@@ -24,6 +26,8 @@ struct RunOptions {
   // The particle solver's engine (results equal to round-off): the vectorised default or the
   // scalar reference that the tests and the benchmark compare it against.
   bool referenceEngine = false;
+  // What the run is measured against (its errors files: Runner::resultsDir(CASE, against)).
+  metrics::Against against = metrics::Against::Analytic;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.
@@ -37,6 +41,7 @@ struct MeasureOptions {
   std::string times = "all";  // which written times: 'all', 'latest', a list, ranges
   // The scene of the case from its path and its number of cells; empty: its system/wctgvDict.
   std::function<Scene(const std::string& casePath, long meshCells)> scene;
+  metrics::Against against = metrics::Against::Analytic;
 };
 
 // One case measured: each selected time against the analytic solution, the errors files written
@@ -74,10 +79,12 @@ class Runner {
   virtual std::string name() const = 0;
   // The name its results carry (results.csv, summary.json): the scene's solver.
   virtual std::string solverName(const Scene& scene) const = 0;
-  // CASE/postProcessing/<resultsName>: errors.csv, summary.json and the run record.
+  // CASE/postProcessing/<resultsName>: errors.csv, summary.json and the run record; measured
+  // against the spectral reference, <resultsName>-spectral.
   virtual std::string resultsName() const = 0;
-  std::string resultsDir(const std::string& casePath) const {
-    return casePath + "/postProcessing/" + resultsName();
+  std::string resultsDir(const std::string& casePath,
+                         metrics::Against against = metrics::Against::Analytic) const {
+    return casePath + "/postProcessing/" + metrics::resultsName(resultsName(), against);
   }
   // False for a wctgvDict key ("sph.delta", "format") the solver ignores: a study varying it
   // runs this solver once.

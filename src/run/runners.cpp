@@ -34,7 +34,7 @@ RunResult runCase(const Runner& runner, const std::string& casePath, const RunOp
   foam::readScene(casePath);  // a bad scene fails before anything is cleared
   runner.clear(casePath);
   RunResult r = runner.run(casePath, options, observer, log);
-  writeRunRecord(runner.resultsDir(casePath), r.record);
+  writeRunRecord(runner.resultsDir(casePath, options.against), r.record);
   return r;
 }
 

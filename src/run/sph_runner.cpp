@@ -15,6 +15,7 @@
 #include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/error_table.hpp"
+#include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "run/stopwatch.hpp"
 #include "sph/output.hpp"
@@ -26,11 +27,11 @@ namespace {
 // What the errors files call the solver (summary.json's "solver").
 const char* const summaryName = "wctgv sph";
 
-metrics::TimeErrors measureParticles(const Scene& scene, const sph::Particles& p, double t,
-                                     const std::string& name) {
+metrics::TimeErrors measureParticles(const Scene& scene, const metrics::Exact& exact,
+                                     const sph::Particles& p, double t, const std::string& name) {
   metrics::Samples num{p.u, p.v, std::vector<double>(p.size()), p.rho};
   for (std::size_t i = 0; i < p.size(); ++i) num.p[i] = scene.scales.pressureOfDensity(p.rho[i]);
-  return metrics::particleErrors(scene, p.x, p.y, num, p.m, t, name);
+  return metrics::particleErrors(scene, exact, p.x, p.y, num, p.m, t, name);
 }
 
 // The time directories of an earlier run (a number, or a number.lastGood, holding a particles
@@ -82,6 +83,7 @@ class SphRunner : public Runner {
   void clear(const std::string& casePath) const override {
     fs::remove_all(casePath + "/sph");
     fs::remove_all(resultsDir(casePath));
+    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
   }
 
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& observer,
@@ -96,11 +98,16 @@ class SphRunner : public Runner {
     const auto& s = scene.scales;
     const std::string outDir = casePath + "/sph/";
     const long writes = std::lround(scene.endTime / scene.writeInterval);
+    std::vector<double> writeTimes{0.0};
+    for (long k = 1; k <= writes; ++k)
+      writeTimes.push_back(std::min(scene.endTime, static_cast<double>(k) * scene.writeInterval));
+    const auto exact =
+        exactSolution(o.against, scene.sphSolutionParameters(), writeTimes, casePath, out);
 
     auto record = [&](double t) {
       const std::string name = sph::timeName(s.toTime(t));
       sph::writeParticles(outDir + name, solver.particles(), s, t);
-      times.push_back(measureParticles(scene, solver.particles(), t, name));
+      times.push_back(measureParticles(scene, *exact, solver.particles(), t, name));
     };
     const Stopwatch stepping(RUSAGE_SELF);
     const long totalSteps = std::lround(scene.endTime / solver.timeStep());
@@ -109,13 +116,13 @@ class SphRunner : public Runner {
       observer.step(solver.time(), scene.endTime, solver.steps(), totalSteps);
     };
     auto writeErrors = [&] {
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, times);
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, times, *exact);
     };
     removeEarlierRun(outDir);
     record(0.0);
     try {
       for (long k = 1; k <= writes; ++k) {
-        const double t = std::min(scene.endTime, static_cast<double>(k) * scene.writeInterval);
+        const double t = writeTimes[static_cast<std::size_t>(k)];
         solver.advance(t, step);
         record(t);
       }
@@ -125,7 +132,7 @@ class SphRunner : public Runner {
       throw Interrupted(std::string(e.what()) + " at t = " + shortestText(solver.time()) +
                         " (step " + std::to_string(solver.steps()) + "); " +
                         std::to_string(times.size()) + " complete times kept in " + outDir +
-                        ", measured in " + resultsDir(casePath) + "/");
+                        ", measured in " + resultsDir(casePath, o.against) + "/");
     } catch (const NumericalError& e) {
       // Keep what was measured and the last good state: a blow-up is a result.
       const std::string name = sph::timeName(s.toTime(solver.time())) + ".lastGood";
@@ -153,7 +160,8 @@ class SphRunner : public Runner {
         << formatNumber(pairs / seconds) << " pair interactions/s), acoustic noise "
         << formatNumber(r.acousticNoise) << "\n";
     printTimes(out, times);
-    out << "  -> " << resultsDir(casePath) << "/errors.csv, particles in " << outDir << "\n";
+    out << "  -> " << resultsDir(casePath, o.against) << "/errors.csv, particles in " << outDir
+        << "\n";
     return result;
   }
 
@@ -164,20 +172,25 @@ class SphRunner : public Runner {
     r.path = casePath;
     r.scene = o.scene ? o.scene(casePath, 0) : foam::readScene(casePath);
     const std::string dir = casePath + "/sph";
-    for (const auto& t : foam::selectTimes(foam::listTimes(dir), o.times)) {
+    const auto selected = foam::selectTimes(foam::listTimes(dir), o.times);
+    std::vector<double> times;
+    for (const auto& t : selected) times.push_back(r.scene.scales.fromTime(t.value));
+    const auto exact =
+        exactSolution(o.against, r.scene.sphSolutionParameters(), times, casePath, out);
+    for (const auto& t : selected) {
       try {
         double time = 0;
         const sph::Particles p =
             sph::readParticles(dir + "/" + t.name + "/particles", r.scene.scales, time);
-        r.times.push_back(measureParticles(r.scene, p, time, t.name));
+        r.times.push_back(measureParticles(r.scene, *exact, p, time, t.name));
       } catch (const Error& e) {
         r.failed(e);
       }
     }
     if (!r.times.empty())
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times);
-    out << casePath << ": sph, " << r.times.size() << " times -> " << resultsDir(casePath)
-        << "/errors.csv\n";
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times, *exact);
+    out << casePath << ": sph, " << r.times.size() << " times -> "
+        << resultsDir(casePath, o.against) << "/errors.csv\n";
     printTimes(out, r.times);
     return r;
   }

@@ -52,7 +52,7 @@ TEST(CaseErrors, TheInitialStateHasZeroErrorBothWays) {
     foam::writeCase(tmp / "c", s, false);
     const foam::CaseReader reader(tmp / "c");
     const FvMesh fv(reader.mesh());
-    const TimeErrors e = timeErrors(s, fv, initialFields(tmp / "c"), 0.0, "0", "c/0");
+    const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv, initialFields(tmp / "c"), 0.0, "0", "c/0");
     // Round-off of the dimensional round trip (p_ref = 1e5 against rho0 U0^2 = 9000).
     EXPECT_LT(e.U.linf, 1e-15) << toString(value);
     EXPECT_LT(e.p.linf, 1e-11) << toString(value);
@@ -75,7 +75,7 @@ TEST(CaseErrors, AKnownPerturbationGivesTheKnownNorms) {
   for (double& p : f.p) p += delta * s.scales.pressureScale();
   // A velocity error of 0.01 U0 in x on one cell of 256.
   f.U[3 * 37] += 0.01 * s.scales.velocity;
-  const TimeErrors e = timeErrors(s, fv, f, 0.0, "0", "c/0");
+  const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0");
   EXPECT_NEAR(e.p.l1, delta, 1e-12);
   EXPECT_NEAR(e.p.l2, delta, 1e-12);
   EXPECT_NEAR(e.p.linf, delta, 1e-12);
@@ -97,7 +97,7 @@ TEST(CaseErrors, VorticityAndCentrePressureConvergeAtSecondOrder) {
     foam::writeCase(tmp / "c", s, false);
     const foam::CaseReader reader(tmp / "c");
     const FvMesh fv(reader.mesh());
-    const TimeErrors e = timeErrors(s, fv, initialFields(tmp / "c"), 0.0, "0", "c/0");
+    const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv, initialFields(tmp / "c"), 0.0, "0", "c/0");
     h.push_back(1.0 / n);
     omega.push_back(e.omega.l2);
     centre.push_back(std::abs(e.pCentreRelError));
@@ -117,11 +117,11 @@ TEST(CaseErrors, NaNIsANumericalErrorNamingCellAndField) {
   const FvMesh fv(reader.mesh());
   FieldSet f = initialFields(tmp / "c");
   f.U[3 * 5 + 1] = NAN;
-  expectError<NumericalError>([&] { timeErrors(s, fv, f, 0.0, "0", "c/0.5"); },
+  expectError<NumericalError>([&] { timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0.5"); },
                               "c/0.5/U: NaN in cell 5 component 1");
   f = initialFields(tmp / "c");
   f.p[63] = INFINITY;
-  expectError<NumericalError>([&] { timeErrors(s, fv, f, 0.0, "0", "c/0.5"); },
+  expectError<NumericalError>([&] { timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0.5"); },
                               "c/0.5/p: Inf in cell 63");
 }
 
@@ -139,7 +139,8 @@ TEST(ErrorTable, CsvHasOneColumnPerValueAndJsonTheLatestRow) {
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
   EXPECT_NE(row.find("nan"), std::string::npos) << "rho norms are nan without a rho field";
   const std::string json =
-      summaryJson("c", "sonicLiquidFoam", scene(8, CellValue::Average), {t}, 0.5);
+      summaryJson("c", "sonicLiquidFoam", scene(8, CellValue::Average), {t}, 0.5,
+                  AnalyticExact(scene(8, CellValue::Average).solutionParameters()));
   EXPECT_NE(json.find("\"U_L2\": 0.0015"), std::string::npos) << json;
   EXPECT_NE(json.find("\"rho_L2\": null"), std::string::npos);
   EXPECT_NE(json.find("\"acousticNoise\": 0.5"), std::string::npos);
