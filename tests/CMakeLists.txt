@@ -24,6 +24,8 @@ add_executable(wctgv_tests
   sph/test_pair_kernels.cpp
   sph/test_reproducibility.cpp
   sph/test_sph.cpp
+  reference/test_spectral.cpp
+  run/test_reference_cache.cpp
   run/test_runner.cpp
   study/test_spec.cpp
 )
@@ -53,8 +55,11 @@ add_test(NAME cli.exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.
 add_test(NAME verification.sonicLiquidFoam.inviscid
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --require-order U_L2=1.8
           --require-order p_L2=1.8 -- --mach 0.1 --reynolds inf --end-time 0.2 --write-interval 0.2)
+# Viscous: against the analytic solution the errors stall at its O(Ma^2/Re) model error; against
+# the spectral reference every norm converges (measured orders 2.00 U, 3.13 p, 2.00 omega, 2.01 ke).
 add_test(NAME verification.sonicLiquidFoam.re100
-  COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --require-order omega_L2=1.8
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --against spectral
+          --require-order U_L2=1.8 --require-order p_L2=1.8 --require-order omega_L2=1.8
           --require-order ke_relerr=1.8 -- --mach 0.1 --reynolds 100 --end-time 0.2 --write-interval 0.2)
 set_tests_properties(verification.sonicLiquidFoam.inviscid verification.sonicLiquidFoam.re100
   PROPERTIES LABELS "verification;openfoam" TIMEOUT 900

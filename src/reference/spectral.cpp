@@ -244,8 +244,8 @@ Solver::Solver(const analytic::Parameters& p, const Options& o) {
   if (o.modes < 12 || o.modes > 2048)
     throw UsageError("--modes: expected 12 to 2048 grid points per direction, got " +
                      std::to_string(o.modes));
-  if (!(o.courant > 0.0 && o.courant <= 2.0))
-    throw UsageError("reference courant: expected a number in (0, 2], got " +
+  if (!(o.courant > 0.0 && o.courant <= 8.0))
+    throw UsageError("reference courant: expected a number in (0, 8], got " +
                      formatNumber(o.courant));
   if (!(p.eps > 0.0 && p.eps <= 0.25 + 1e-12))
     throw UsageError("--mach: the reference solves Mach up to 0.5, got " +
