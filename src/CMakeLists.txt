@@ -28,6 +28,7 @@ add_library(wctgv_core
   run/reference.cpp
   run/runners.cpp
   run/sph_runner.cpp
+  run/spectral_runner.cpp
   scene/openfoam.cpp
   scene/scales.cpp
   scene/scene.cpp

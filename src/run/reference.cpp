@@ -35,13 +35,14 @@ std::vector<cplx> coefficients(const Json& j, std::size_t count) {
 
 // What a cached reference belongs to; equal keys give equal results bit for bit.
 Json key(const analytic::Parameters& p, const reference::Options& o,
-         const std::vector<double>& times) {
+         const std::vector<double>& times, bool check) {
   return {{"eps", p.eps},
           {"nu", p.nu},
           {"form", analytic::toString(p.form)},
           {"state", analytic::toString(p.state)},
           {"modes", o.modes},
           {"courant", o.courant},
+          {"check", check},
           {"times", times}};
 }
 
@@ -96,27 +97,28 @@ bool readCache(const std::string& path, const Json& k, const analytic::Parameter
 
 }  // namespace
 
-std::string referenceCachePath(const std::string& casePath, const analytic::Parameters& p) {
+std::string referenceCachePath(const std::string& casePath, const analytic::Parameters& p,
+                               int modes) {
   return casePath + "/postProcessing/wctgv-reference/" + analytic::toString(p.form) + "-" +
-         analytic::toString(p.state) + ".cbor";
+         analytic::toString(p.state) + "-" + std::to_string(modes) + ".cbor";
 }
 
 std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
                                               const analytic::Parameters& parameters,
                                               const std::vector<double>& times,
-                                              const std::string& casePath, std::ostream& log) {
+                                              const std::string& casePath, std::ostream& log,
+                                              const reference::Options& options, bool check) {
   if (against == metrics::Against::Analytic)
     return std::make_unique<metrics::AnalyticExact>(parameters);
-  const reference::Options options;
-  const Json k = key(parameters, options, times);
-  const std::string path = referenceCachePath(casePath, parameters);
+  const Json k = key(parameters, options, times, check);
+  const std::string path = referenceCachePath(casePath, parameters, options.modes);
   reference::Run run{{}, std::nan(""), 0, 0};
   if (readCache(path, k, parameters, options.modes, run)) {
     log << "reference: " << path << " reused (" << options.modes << "^2 modes, self-check "
         << scientificText(run.selfCheck) << ")\n";
   } else {
     const auto start = std::chrono::steady_clock::now();
-    run = reference::solve(parameters, times, options, true);
+    run = reference::solve(parameters, times, options, check);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::error_code ec;
@@ -125,12 +127,13 @@ std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
     const std::vector<std::uint8_t> bytes = Json::to_cbor(toJson(k, run));
     writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
                                            bytes.size()));
-    log << "reference: spectral, " << options.modes << "^2 modes, " << run.steps
-        << " RK4 steps, self-check against " << run.checkModes << "^2 modes "
-        << scientificText(run.selfCheck) << " (" << formatNumber(std::round(seconds * 10) / 10)
-        << " s) -> " << path << "\n";
+    log << "reference: spectral, " << options.modes << "^2 modes, " << run.steps << " RK4 steps";
+    if (check)
+      log << ", self-check against " << run.checkModes << "^2 modes "
+          << scientificText(run.selfCheck);
+    log << " (" << formatNumber(std::round(seconds * 10) / 10) << " s) -> " << path << "\n";
   }
-  if (!(run.selfCheck <= kReferenceTolerance))
+  if (check && !(run.selfCheck <= kReferenceTolerance))
     log << "wctgv: warning: the spectral reference is not converged: " << options.modes << "^2 and "
         << run.checkModes << "^2 modes differ by " << scientificText(run.selfCheck)
         << " (tolerance " << scientificText(kReferenceTolerance)

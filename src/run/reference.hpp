@@ -19,13 +19,17 @@ namespace wctgv::run {
 constexpr double kReferenceTolerance = 1e-6;
 
 // `times` dimensionless, ascending. For the spectral reference `casePath` holds the cache and
-// `log` gets one line on what was computed or reused (and a warning above the tolerance).
+// `log` gets one line on what was computed or reused (and a warning above the tolerance when the
+// self-check is made).
 std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
                                               const analytic::Parameters& parameters,
                                               const std::vector<double>& times,
-                                              const std::string& casePath, std::ostream& log);
+                                              const std::string& casePath, std::ostream& log,
+                                              const reference::Options& options = {},
+                                              bool check = true);
 
-// The cache file of one solution under CASE (by viscous form and initial state).
-std::string referenceCachePath(const std::string& casePath, const analytic::Parameters& parameters);
+// The cache file of one solution under CASE (by viscous form, initial state and modes).
+std::string referenceCachePath(const std::string& casePath, const analytic::Parameters& parameters,
+                               int modes = reference::Options{}.modes);
 
 }  // namespace wctgv::run

@@ -7,9 +7,11 @@ namespace wctgv::run {
 // Each defined in its own file, run/<name>_runner.cpp.
 const Runner& openfoamRunner();
 const Runner& sphRunner();
+const Runner& spectralRunner();
 
 const std::vector<const Runner*>& runners() {
-  static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner()};
+  static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner(),
+                                                     &spectralRunner()};
   return table;
 }
 

@@ -54,7 +54,7 @@ figures (convergence ke workPrecision contours);
       {"mach",
        R"(// The benchmark's headline figure with real solvers: the centre pressure's relative error
 // over time from the classic and the wc initial state, at three Mach numbers, inviscid and
-// at Re 1000.
+// at Re 1000; the spectral reference shows it with no discretisation error.
 name    mach;
 title   "Classic against weakly-compressible initial state across Mach numbers";
 scene
@@ -70,7 +70,29 @@ vary
     mach            (0.05 0.1 0.2);
     initialState    (classic wc);
 }
-solvers (openfoam sph);
+solvers (openfoam sph spectral);
+figures (centrePressure ke);
+)"},
+      {"model-error",
+       R"(// The analytic solution's own error and the headline without discretisation: the
+// spectral reference (the full equations, no model error) measured against the analytic
+// solution like a solver, from the classic and the wc state. The wc errors are the model
+// error (O(Ma^2/Re) viscous, O(Ma^3) inviscid in p); the classic ones the benchmark's O(Ma) noise.
+name    model-error;
+title   "The analytic solution against the spectral reference, t = 1";
+scene
+{
+    cells           64;
+    endTime         1;
+    writeInterval   0.02;
+}
+vary
+{
+    reynolds        (100 1000 inf);
+    mach            (0.05 0.1 0.2 0.3);
+    initialState    (classic wc);
+}
+solvers (spectral);
 figures (centrePressure ke);
 )"},
       {"reynolds", R"(// Kinetic-energy decay against exp(-16 pi^2 t / Re).
@@ -92,8 +114,9 @@ solvers (openfoam sph);
 figures (ke centrePressure);
 )"},
       {"work-precision",
-       R"(// Error against run time over resolutions, for OpenFOAM and two SPH diffusion variants:
-// which solver reaches a given error first.
+       R"(// Error against run time over resolutions, for OpenFOAM, two SPH diffusion variants and the
+// spectral reference with N modes (its errors: the analytic solution's model error): which
+// solver reaches a given error first.
 name    work-precision;
 title   "Work against precision, Re 100, Mach 0.1, t = 0.5";
 scene
@@ -109,7 +132,7 @@ vary
     cells           (16 32 64 128);
     sph.diffusion   (molteniColagrossi antuono);
 }
-solvers (openfoam sph);
+solvers (openfoam sph spectral);
 figures (workPrecision convergence);
 )"},
       {"stability",

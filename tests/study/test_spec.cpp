@@ -95,7 +95,7 @@ TEST(Spec, MistakesFailAtTheirLine) {
 TEST(Spec, EveryBuiltInParsesAndExpands) {
   std::set<std::string> names(builtinNames().begin(), builtinNames().end());
   for (const char* n :
-       {"default", "convergence", "mach", "reynolds", "work-precision", "stability"})
+       {"default", "convergence", "mach", "model-error", "reynolds", "work-precision", "stability"})
     EXPECT_EQ(names.count(n), 1u) << n;
   for (const auto& n : builtinNames()) {
     const Spec s = loadSpec(n);
