@@ -75,7 +75,7 @@ struct RunResult {
 class Runner {
  public:
   virtual ~Runner() = default;
-  // How --solver, a spec's `solvers` and the job list name it: "openfoam", "sph".
+  // How --solver, a spec's `solvers` and the job list name it: "openfoam", "sph", "spectral".
   virtual std::string name() const = 0;
   // The name its results carry (results.csv, summary.json): the scene's solver.
   virtual std::string solverName(const Scene& scene) const = 0;
@@ -108,7 +108,7 @@ class Runner {
 // Every runner, in the order results list them.
 const std::vector<const Runner*>& runners();
 std::vector<std::string> runnerNames();
-// UsageError "WHAT: expected openfoam or sph, got 'NAME'" for an unknown name.
+// UsageError "WHAT: expected openfoam, sph or spectral, got 'NAME'" for an unknown name.
 const Runner& runner(const std::string& name, const std::string& what);
 
 // One run, the unit of a study: clears, runs, writes the record last.

@@ -40,9 +40,10 @@ class SpectralRunner : public Runner {
   std::string name() const override { return "spectral"; }
   std::string solverName(const Scene&) const override { return "spectral"; }
   std::string resultsName() const override { return "wctgv-reference-errors"; }
+  // The physics and the sampling on the cells; not the numerics of the other solvers.
   bool reads(const std::string& key) const override {
     const Field<Scene>* f = findField(sceneFields(), key);
-    return key.rfind("sph.", 0) != 0 && !(f && f->foamOnly);
+    return key == "cellValue" || (key.rfind("sph.", 0) != 0 && !(f && f->foamOnly));
   }
   int slots(const RunOptions&) const override { return 1; }
   std::vector<std::string> flags(const RunOptions&) const override { return {}; }

@@ -502,6 +502,8 @@ std::vector<Row> table(const std::string& dictText) {
   errors("--require-order one case", {"--require-order", "U_L2=1.8"}, kUsage, {"--require-order"});
   errors("scene flag with wctgvDict", {"--mach", "0.1"}, kUsage, {"wctgvDict", "--mach"});
   errors("unknown flag", {"--bogus"}, kCliExtras, {"--bogus"});
+  errors("--against word", {"--against", "exact"}, kUsage,
+         {"--against: expected analytic or spectral, got 'exact'"});
   errors("second case missing", {"{DIR}/nowhere"}, kIo, {"nowhere: no such case directory"});
   rows.push_back({"errors: missing case",
                   "",
@@ -554,6 +556,8 @@ std::vector<Row> table(const std::string& dictText) {
     args.insert(args.end(), flags.begin(), flags.end());
     rows.push_back({"sph: " + name, "ascii", "", nullptr, args, code, n});
   };
+  sph("--against word", {"--against", "exact"}, kUsage,
+      {"--against: expected analytic or spectral, got 'exact'"});
   sph("--threads -1", {"--threads", "-1"}, kCliValidation, {"--threads", "-1"});
   sph("--threads 5000", {"--threads", "5000"}, kCliValidation, {"--threads", "5000"});
   sph("--threads word", {"--threads", "x"}, kCliValidation,
@@ -605,7 +609,7 @@ std::vector<Row> table(const std::string& dictText) {
   spec("vary word for a number", replaceFirst("cells (8 16)", "cells (8 many)"), kInput,
        {at + "3: entry 'cells': expected a number, got 'many'"});
   spec("solvers unknown", replaceFirst("(openfoam sph)", "(openfoam lbm)"), kInput,
-       {at + "4: entry 'solvers': expected openfoam and/or sph, got 'lbm'"});
+       {at + "4: entry 'solvers': expected openfoam, sph and/or spectral, got 'lbm'"});
   spec("solvers not a list", replaceFirst("(openfoam sph)", "openfoam"), kInput,
        {at + "4: entry 'solvers': expected a list ( ... )"});
   spec("figures unknown", replaceFirst("figures (ke)", "figures (pie)"), kInput,
@@ -649,7 +653,28 @@ std::vector<Row> table(const std::string& dictText) {
                   nullptr,
                   {"run-case", "{CASE}", "--solver", "lbm"},
                   kUsage,
-                  {"--solver: expected openfoam or sph, got 'lbm'"}});
+                  {"--solver: expected openfoam, sph or spectral, got 'lbm'"}});
+  rows.push_back({"run-case: --against word",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"run-case", "{CASE}", "--solver", "spectral", "--against", "exact"},
+                  kUsage,
+                  {"--against: expected analytic or spectral, got 'exact'"}});
+  rows.push_back({"reference: --modes 8",
+                  "",
+                  "",
+                  nullptr,
+                  {"reference", "--modes", "8"},
+                  kUsage,
+                  {"--modes: expected 12 to 2048 grid points per direction, got 8"}});
+  rows.push_back({"reference: --mach 0.6",
+                  "",
+                  "",
+                  nullptr,
+                  {"reference", "--mach", "0.6"},
+                  kUsage,
+                  {"--mach: the reference solves Mach up to 0.5, got 0.6"}});
   rows.push_back({"run-case: no --solver",
                   "ascii",
                   "",

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <sstream>
 
 #include "core/error.hpp"
@@ -17,13 +19,20 @@ using wctgv::testing::expectError;
 using wctgv::testing::TempDir;
 
 TEST(Runners, EachIsFoundByItsNameAndHasItsOwnResults) {
-  EXPECT_EQ(runnerNames(), (std::vector<std::string>{"openfoam", "sph"}));
+  EXPECT_EQ(runnerNames(), (std::vector<std::string>{"openfoam", "sph", "spectral"}));
+  std::set<std::string> dirs;
   for (const Runner* r : runners()) {
     EXPECT_EQ(&runner(r->name(), "--solver"), r);
     EXPECT_EQ(r->resultsDir("c"), "c/postProcessing/" + r->resultsName());
+    dirs.insert(r->resultsDir("c"));
+    dirs.insert(r->resultsDir("c", metrics::Against::Spectral));
   }
+  // Measured against either solution, no two runners share a results directory.
+  EXPECT_EQ(dirs.size(), 2 * runners().size());
   EXPECT_EQ(runner("openfoam", "x").resultsDir("c"), "c/postProcessing/wctgv");
   EXPECT_EQ(runner("sph", "x").resultsDir("c"), "c/postProcessing/wctgv-sph");
+  EXPECT_EQ(runner("sph", "x").resultsDir("c", metrics::Against::Spectral),
+            "c/postProcessing/wctgv-sph-spectral");
   Scene s;
   s.solver = FoamSolver::RhoPimpleFoam;
   EXPECT_EQ(runner("openfoam", "x").solverName(s), "rhoPimpleFoam");
@@ -31,8 +40,8 @@ TEST(Runners, EachIsFoundByItsNameAndHasItsOwnResults) {
 }
 
 TEST(Runners, AnUnknownNameIsAUsageErrorListingTheKnownOnes) {
-  expectError<UsageError>([] { runner("spectral", "--solver"); },
-                          "--solver: expected openfoam or sph, got 'spectral'");
+  expectError<UsageError>([] { runner("lbm", "--solver"); },
+                          "--solver: expected openfoam, sph or spectral, got 'lbm'");
 }
 
 TEST(Runners, EachIgnoresTheOtherSolversKeys) {
@@ -51,6 +60,12 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_EQ(sph.slots(o), 2);
   EXPECT_EQ(of.flags(o), (std::vector<std::string>{"--processes", "4"}));
   EXPECT_EQ(sph.flags(o), (std::vector<std::string>{"--threads", "2"}));
+  const Runner& spectral = runner("spectral", "x");
+  for (const char* k : {"courant", "solver", "format", "sph.delta"})
+    EXPECT_FALSE(spectral.reads(k)) << k;
+  for (const char* k : {"mach", "reynolds", "cells", "cellValue", "endTime"})
+    EXPECT_TRUE(spectral.reads(k)) << k;
+  EXPECT_EQ(spectral.slots(o), 1);
 }
 
 TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
