@@ -17,8 +17,8 @@ void BM_ReferenceStep(benchmark::State& state) {
   o.modes = static_cast<int>(state.range(0));
   wctgv::reference::Solver solver(goal(), o);
   for (auto _ : state) solver.advance(solver.time() + solver.maxTimeStep());
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReferenceStep)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
 

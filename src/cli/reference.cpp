@@ -31,13 +31,12 @@ void runReference(const ReferenceOptions& o, std::ostream& out, std::ostream& er
   const reference::Snapshot& s = run.snapshots.back();
   err << "reference: " << o.modes << "^2 modes, " << run.steps << " RK4 steps";
   if (o.check)
-    err << ", self-check against " << run.checkModes << "^2 modes at half the step: "
-        << scientificText(run.selfCheck);
+    err << ", self-check against " << run.checkModes
+        << "^2 modes at half the step: " << scientificText(run.selfCheck);
   err << '\n';
   if (o.check && !(run.selfCheck <= run::kReferenceTolerance))
     err << "wctgv: warning: not converged to " << scientificText(run::kReferenceTolerance)
-        << ": the two runs differ by " << scientificText(run.selfCheck)
-        << " (more --modes)\n";
+        << ": the two runs differ by " << scientificText(run.selfCheck) << " (more --modes)\n";
   printSolution(
       o,
       [&](const std::vector<double>& xs, const std::vector<double>& ys,

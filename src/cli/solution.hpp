@@ -35,9 +35,9 @@ void addSolutionFlags(CLI::App& sub, SolutionOptions& options);
 analytic::Parameters solutionParameters(const SolutionOptions& options);
 // The CSV of the point (x, y) or the grid's cell centres, with `evaluate` filling the fields on the
 // tensor grid (xs, ys) as analytic::Solution::evaluateGrid does.
-using GridEvaluator = std::function<void(const std::vector<double>& xs,
-                                         const std::vector<double>& ys,
-                                         const analytic::FieldArrays& out)>;
+using GridEvaluator =
+    std::function<void(const std::vector<double>& xs, const std::vector<double>& ys,
+                       const analytic::FieldArrays& out)>;
 void printSolution(const SolutionOptions& options, const GridEvaluator& evaluate,
                    std::ostream& out);
 

@@ -80,7 +80,9 @@ void setupRunCase(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "run-case", "Run one solver on a case and measure it: one line of a study's job list");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init` or a study")->required();
-  sub->add_option("--solver", o->solver, "openfoam (the scene's solver), sph or spectral (the reference)")->required();
+  sub->add_option("--solver", o->solver,
+                  "openfoam (the scene's solver), sph or spectral (the reference)")
+      ->required();
   sub->add_option("--processes", o->processes, "MPI ranks of an OpenFOAM run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

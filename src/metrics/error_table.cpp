@@ -57,8 +57,7 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
                 {"initialState", analytic::toString(scene.initialState)},
                 {"cellValue", toString(scene.cellValue)}};
   s["against"] = toString(exact.kind());
-  if (exact.kind() == Against::Spectral)
-    s["referenceSelfCheck"] = json::number(exact.selfCheck());
+  if (exact.kind() == Against::Spectral) s["referenceSelfCheck"] = json::number(exact.selfCheck());
   s["times"] = times.size();
   s["acousticNoise"] = json::number(noise);
   s["acousticNoiseMeanFree"] = json::number(acousticNoise(scene, times, true));
@@ -81,8 +80,9 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
   if (exact.kind() == Against::Spectral)
     s["note"] = "against the spectral solution of the full equations: no model error";
   else
-    s["note"] = sc.isInviscid() ? "inviscid: the analytic solution is exact to O(Ma^4)"
-                                : "viscous: the analytic solution carries an O(Ma^2/Re) model error";
+    s["note"] = sc.isInviscid()
+                    ? "inviscid: the analytic solution is exact to O(Ma^4)"
+                    : "viscous: the analytic solution carries an O(Ma^2/Re) model error";
   return json::dump(s);
 }
 

@@ -18,7 +18,9 @@ Against parseAgainst(const std::string& text, const std::string& what) {
   throw UsageError(what + ": expected analytic or spectral, got '" + text + "'");
 }
 
-double AnalyticExact::selfCheck() const { return std::numeric_limits<double>::quiet_NaN(); }
+double AnalyticExact::selfCheck() const {
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 void AnalyticExact::evaluate(double t, const double* x, const double* y, std::size_t n, double dx,
                              double dy, const analytic::FieldArrays& out) const {

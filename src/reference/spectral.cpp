@@ -20,11 +20,15 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 const cplx kI(0.0, 1.0);
 
-double sinc(double z) { return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z; }
+double sinc(double z) {
+  return std::abs(z) < 1e-8 ? 1.0 - z * z / 6.0 : std::sin(z) / z;
+}
 
 // The largest wavenumber the 2/3 rule keeps on N points: |k| < N/3, so that a product of three
 // kept fields (rho |u|^2) has degree below N and grid sums integrate it exactly.
-int keptModes(int n) { return (n - 1) / 3; }
+int keptModes(int n) {
+  return (n - 1) / 3;
+}
 
 // A buffer FFTW can plan with (its own alignment), freed with it.
 template <class T>
@@ -46,7 +50,9 @@ std::mutex& plannerMutex() {
 }
 
 // The coefficient weight of the half plane kx >= 0 stored: kx > 0 stands for its conjugate too.
-double halfPlaneWeight(int kx) { return kx == 0 ? 1.0 : 2.0; }
+double halfPlaneWeight(int kx) {
+  return kx == 0 ? 1.0 : 2.0;
+}
 
 }  // namespace
 
@@ -79,9 +85,24 @@ struct Solver::Impl {
         real(static_cast<std::size_t>(o.modes) * o.modes),
         spec(static_cast<std::size_t>(o.modes) * (o.modes / 2 + 1)),
         stride((spec + 3) / 4 * 4),
-        gq(real), gu(real), gv(real), gux(real), guy(real), gvx(real), gvy(real), gfx(real),
-        gfy(real), ghx(real), ghy(real), gqu(real), gqv(real),
-        state(3 * stride), stage(3 * stride), rate(3 * stride), sum(3 * stride), work(spec),
+        gq(real),
+        gu(real),
+        gv(real),
+        gux(real),
+        guy(real),
+        gvx(real),
+        gvy(real),
+        gfx(real),
+        gfy(real),
+        ghx(real),
+        ghy(real),
+        gqu(real),
+        gqv(real),
+        state(3 * stride),
+        stage(3 * stride),
+        rate(3 * stride),
+        sum(3 * stride),
+        work(spec),
         work2(spec) {
     auto* w = reinterpret_cast<fftw_complex*>(work.data);
     // Plans first: FFTW_MEASURE overwrites the arrays it plans with.
@@ -232,8 +253,9 @@ struct Solver::Impl {
     for (std::size_t c = 0; c < m; ++c) S[c] += dt / 6.0 * (A[c] + K[c]);
     ++steps;
     if (bad) {
-      throw NumericalError("reference (" + std::to_string(n) + "^2 modes): the state blew up near t = " +
-                               shortestText(time) + " (step " + std::to_string(steps) +
+      throw NumericalError("reference (" + std::to_string(n) +
+                               "^2 modes): the state blew up near t = " + shortestText(time) +
+                               " (step " + std::to_string(steps) +
                                "): non-positive density or |u| > 100",
                            time);
     }
@@ -258,9 +280,15 @@ Solver::Solver(const analytic::Parameters& p, const Options& o) {
 
 Solver::~Solver() = default;
 
-double Solver::time() const { return impl_->time; }
-long Solver::steps() const { return impl_->steps; }
-double Solver::maxTimeStep() const { return impl_->dtMax; }
+double Solver::time() const {
+  return impl_->time;
+}
+long Solver::steps() const {
+  return impl_->steps;
+}
+double Solver::maxTimeStep() const {
+  return impl_->dtMax;
+}
 
 void Solver::advance(double t) {
   Impl& s = *impl_;
@@ -336,7 +364,8 @@ FieldCoefficients requested(const Snapshot& s, const analytic::FieldArrays& out,
     for (int ky = -K; ky <= K; ++ky) {
       for (int kx = 0; kx <= K; ++kx) {
         const std::size_t c = static_cast<std::size_t>(ky + K) * (K + 1) + kx;
-        omega[c] = kI * kTwoPi * (static_cast<double>(kx) * s.v[c] - static_cast<double>(ky) * s.u[c]);
+        omega[c] =
+            kI * kTwoPi * (static_cast<double>(kx) * s.v[c] - static_cast<double>(ky) * s.u[c]);
       }
     }
     add(omega, out.omega, 1.0, 0.0);

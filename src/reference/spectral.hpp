@@ -31,7 +31,7 @@
 namespace wctgv::reference {
 
 struct Options {
-  int modes = 64;         // N, the grid points per direction (>= 12, the solution's mode 4 kept)
+  int modes = 64;  // N, the grid points per direction (>= 12, the solution's mode 4 kept)
   // dt times the fastest linear rate (sound + flow, viscous decay); RK4 is stable up to about
   // 2.8, and 1 keeps its time error near 1e-9 (measured: docs/reference.md).
   double courant = 1.0;

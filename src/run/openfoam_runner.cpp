@@ -135,17 +135,15 @@ class OpenfoamRunner : public Runner {
     const auto selected = foam::selectTimes(reader.times(), o.times);
     std::vector<double> times;
     for (const auto& t : selected) times.push_back(r.scene.scales.fromTime(t.value));
-    const auto exact =
-        exactSolution(o.against, r.scene.solutionParameters(), times, path, out);
+    const auto exact = exactSolution(o.against, r.scene.solutionParameters(), times, path, out);
     for (const auto& t : selected) {
       try {
         metrics::FieldSet f;
         f.U = reader.field(t, "U").values;
         f.p = reader.field(t, "p").values;
         if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
-        r.times.push_back(metrics::timeErrors(r.scene, *exact, fv, f,
-                                              r.scene.scales.fromTime(t.value), t.name,
-                                              path + "/" + t.name));
+        r.times.push_back(metrics::timeErrors(
+            r.scene, *exact, fv, f, r.scene.scales.fromTime(t.value), t.name, path + "/" + t.name));
       } catch (const Error& e) {
         // Reported once by the caller, as one line: the first failure, and how many more.
         r.failed(e);

@@ -125,8 +125,8 @@ std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
     fs::create_directories(fs::path(path).parent_path(), ec);
     if (ec) throw IoError(path + ": cannot create its directory: " + ec.message());
     const std::vector<std::uint8_t> bytes = Json::to_cbor(toJson(k, run));
-    writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                           bytes.size()));
+    writeFileAtomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     log << "reference: spectral, " << options.modes << "^2 modes, " << run.steps << " RK4 steps";
     if (check)
       log << ", self-check against " << run.checkModes << "^2 modes "

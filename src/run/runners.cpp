@@ -11,7 +11,7 @@ const Runner& spectralRunner();
 
 const std::vector<const Runner*>& runners() {
   static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner(),
-                                                     &spectralRunner()};
+                                                   &spectralRunner()};
   return table;
 }
 

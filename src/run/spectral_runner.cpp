@@ -113,9 +113,9 @@ class SpectralRunner : public Runner {
           f.p[c] = s.toPressure(p[c]);
           f.rho[c] = s.toDensity(rho[c]);
         }
-        r.times.push_back(metrics::timeErrors(scene, *exact, fv, f, times[k], selected[k].name,
-                                              casePath + " (spectral, t = " +
-                                                  selected[k].name + ")"));
+        r.times.push_back(
+            metrics::timeErrors(scene, *exact, fv, f, times[k], selected[k].name,
+                                casePath + " (spectral, t = " + selected[k].name + ")"));
       } catch (const Error& e) {
         r.failed(e);
       }

@@ -52,7 +52,8 @@ TEST(CaseErrors, TheInitialStateHasZeroErrorBothWays) {
     foam::writeCase(tmp / "c", s, false);
     const foam::CaseReader reader(tmp / "c");
     const FvMesh fv(reader.mesh());
-    const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv, initialFields(tmp / "c"), 0.0, "0", "c/0");
+    const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv,
+                                    initialFields(tmp / "c"), 0.0, "0", "c/0");
     // Round-off of the dimensional round trip (p_ref = 1e5 against rho0 U0^2 = 9000).
     EXPECT_LT(e.U.linf, 1e-15) << toString(value);
     EXPECT_LT(e.p.linf, 1e-11) << toString(value);
@@ -97,7 +98,8 @@ TEST(CaseErrors, VorticityAndCentrePressureConvergeAtSecondOrder) {
     foam::writeCase(tmp / "c", s, false);
     const foam::CaseReader reader(tmp / "c");
     const FvMesh fv(reader.mesh());
-    const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv, initialFields(tmp / "c"), 0.0, "0", "c/0");
+    const TimeErrors e = timeErrors(s, AnalyticExact(s.solutionParameters()), fv,
+                                    initialFields(tmp / "c"), 0.0, "0", "c/0");
     h.push_back(1.0 / n);
     omega.push_back(e.omega.l2);
     centre.push_back(std::abs(e.pCentreRelError));
@@ -117,12 +119,14 @@ TEST(CaseErrors, NaNIsANumericalErrorNamingCellAndField) {
   const FvMesh fv(reader.mesh());
   FieldSet f = initialFields(tmp / "c");
   f.U[3 * 5 + 1] = NAN;
-  expectError<NumericalError>([&] { timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0.5"); },
-                              "c/0.5/U: NaN in cell 5 component 1");
+  expectError<NumericalError>(
+      [&] { timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0.5"); },
+      "c/0.5/U: NaN in cell 5 component 1");
   f = initialFields(tmp / "c");
   f.p[63] = INFINITY;
-  expectError<NumericalError>([&] { timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0.5"); },
-                              "c/0.5/p: Inf in cell 63");
+  expectError<NumericalError>(
+      [&] { timeErrors(s, AnalyticExact(s.solutionParameters()), fv, f, 0.0, "0", "c/0.5"); },
+      "c/0.5/p: Inf in cell 63");
 }
 
 TEST(ErrorTable, CsvHasOneColumnPerValueAndJsonTheLatestRow) {

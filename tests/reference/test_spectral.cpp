@@ -1,5 +1,3 @@
-#include "reference/spectral.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +5,7 @@
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
+#include "reference/spectral.hpp"
 #include "support/expect_error.hpp"
 
 namespace wctgv::reference {
@@ -149,10 +148,11 @@ TEST(Spectral, ViscousTheAnalyticModelErrorScalesAsMa2AndFallsWithRe) {
 TEST(Spectral, TheClassicStateCarriesNoiseOfOrderMa) {
   // The benchmark's headline without discretisation: the classic start's centre pressure leaves
   // the analytic one by O(Ma) of F^2/2, the wc start's by far less.
-  const Parameters wc = params(0.1, 0), classic = params(0.1, 0, ViscousForm::D,
-                                                         InitialState::Classic);
+  const Parameters wc = params(0.1, 0),
+                   classic = params(0.1, 0, ViscousForm::D, InitialState::Classic);
   const std::vector<double> times = {0.05, 0.1, 0.15, 0.2};
-  const reference::Run a = solve(wc, times, modes(16), false), b = solve(classic, times, modes(16), false);
+  const reference::Run a = solve(wc, times, modes(16), false),
+                       b = solve(classic, times, modes(16), false);
   const analytic::Solution exact(wc);
   double wcNoise = 0, classicNoise = 0;
   for (std::size_t k = 0; k < times.size(); ++k) {
@@ -170,8 +170,8 @@ TEST(Spectral, EachViscousFormGivesItsOwnSolution) {
   const Parameters d = params(0.2, 50, ViscousForm::D), n = params(0.2, 50, ViscousForm::N);
   const Snapshot sd = solve(d, {t}, modes(20), false).snapshots[0];
   const Snapshot sn = solve(n, {t}, modes(20), false).snapshots[0];
-  const double analyticGap = std::abs(analytic::Solution(d).at(0.1, 0.2, t).p -
-                                      analytic::Solution(n).at(0.1, 0.2, t).p);
+  const double analyticGap =
+      std::abs(analytic::Solution(d).at(0.1, 0.2, t).p - analytic::Solution(n).at(0.1, 0.2, t).p);
   const double x = 0.1, y = 0.2;
   double pd, pn;
   sd.evaluate(&x, &y, 1, {nullptr, nullptr, &pd});

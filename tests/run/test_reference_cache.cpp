@@ -19,7 +19,9 @@ analytic::Parameters params(double mach) {
                               analytic::InitialState::WeaklyCompressible};
 }
 
-double centre(const metrics::Exact& e, double t) { return e.centrePressure(t); }
+double centre(const metrics::Exact& e, double t) {
+  return e.centrePressure(t);
+}
 
 TEST(ReferenceCache, SolvesOnceAndReusesWhileTheSceneIsUnchanged) {
   TempDir tmp;

@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <set>
-
 #include <sstream>
 
 #include "core/error.hpp"
@@ -95,6 +94,61 @@ TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
     EXPECT_NEAR(m.times[i].pCentreRelError, r.times[i].pCentreRelError, 1e-9);
   }
   EXPECT_EQ(readFile(sph.resultsDir(c) + "/errors.csv").size(), csv.size());
+}
+
+TEST(SphRunner, MeasuredAgainstTheSpectralReferenceItWritesBesideTheAnalyticResults) {
+  TempDir tmp;
+  Scene s;
+  s.cells = 16;
+  s.endTime = 0.02;
+  s.writeInterval = 0.01;
+  const std::string c = tmp / "c";
+  foam::writeCase(c, s, false);
+  const Runner& sph = runner("sph", "x");
+  std::ostringstream log;
+  Quiet quiet;
+  RunOptions o;
+  o.threads = 1;
+  const RunResult analytic = runCase(sph, c, o, quiet, log);
+  o.against = metrics::Against::Spectral;
+  const RunResult spectral = runCase(sph, c, o, quiet, log);
+  ASSERT_TRUE(spectral.record.ok) << spectral.record.message;
+  EXPECT_TRUE(readRunRecord(sph.resultsDir(c, o.against)).has_value());
+  EXPECT_NE(
+      readFile(sph.resultsDir(c, o.against) + "/summary.json").find("\"against\": \"spectral\""),
+      std::string::npos);
+  ASSERT_EQ(spectral.times.size(), 3u);
+  // The same initial state: the same errors at t = 0; then the two solutions part by the analytic
+  // solution's model error (Mach 0.1, Re 100), which is small against the particles' own error.
+  EXPECT_NEAR(spectral.times[0].U.l2, analytic.times[0].U.l2, 1e-13);
+  const double a = analytic.times[2].U.l2, b = spectral.times[2].U.l2;
+  EXPECT_NE(a, b);
+  EXPECT_NEAR(a, b, 0.05 * a);
+  // Measuring the files again reuses the cached reference.
+  MeasureOptions mo;
+  mo.against = metrics::Against::Spectral;
+  std::ostringstream again;
+  const Measured m = sph.measure(c, mo, again);
+  EXPECT_NE(again.str().find("reused"), std::string::npos) << again.str();
+  EXPECT_NEAR(m.times[2].U.l2, b, 1e-12);
+}
+
+TEST(SpectralRunner, ItsErrorsAgainstTheAnalyticSolutionAreTheModelError) {
+  TempDir tmp;
+  Scene s;
+  s.cells = 16;
+  s.endTime = 0.2;
+  s.writeInterval = 0.2;
+  const std::string c = tmp / "c";
+  foam::writeCase(c, s, false);
+  std::ostringstream log;
+  Quiet quiet;
+  const RunResult r = runCase(runner("spectral", "x"), c, RunOptions{}, quiet, log);
+  ASSERT_TRUE(r.record.ok);
+  ASSERT_EQ(r.times.size(), 2u);
+  // Mach 0.1, Re 100, t = 0.2: 3.5e-4 relative (docs/reference.md), on 16^2 cell averages.
+  EXPECT_NEAR(r.times[1].U.l2Rel, 3.5e-4, 0.3e-4);
+  EXPECT_LT(r.times[0].U.l2Rel, 1e-14);
 }
 
 TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {

@@ -76,8 +76,9 @@ TEST(Spec, MistakesFailAtTheirLine) {
                           "f.dict:1: entry 'cells': expected a list ( ... )");
   expectError<InputError>([] { parseSpec("vary { cells (); }", "f.dict"); },
                           "entry 'cells': expected at least one value in ( )");
-  expectError<InputError>([] { parseSpec("solvers (openfoam lbm);", "f.dict"); },
-                          "f.dict:1: entry 'solvers': expected openfoam, sph and/or spectral, got 'lbm'");
+  expectError<InputError>(
+      [] { parseSpec("solvers (openfoam lbm);", "f.dict"); },
+      "f.dict:1: entry 'solvers': expected openfoam, sph and/or spectral, got 'lbm'");
   expectError<InputError>([] { parseSpec("figures (ke pie);", "f.dict"); },
                           "entry 'figures': unknown figure 'pie'; expected one of: ke, ");
   expectError<InputError>([] { parseSpec("processes 0;", "f.dict"); },
