@@ -147,8 +147,9 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
   const std::vector<std::pair<std::string, Sampler>> samplers = {{"openfoam", openfoamFields},
                                                                  {"sph", sphFields}};
   auto record = [&](const Case& c, const run::Runner& r) {
-    return c.runs(r.name()) ? run::readRunRecord(r.resultsDir(studyDir + "/cases/" + c.name))
-                            : std::nullopt;
+    return c.runs(r.name())
+               ? run::readRunRecord(r.resultsDir(studyDir + "/cases/" + c.name, c.against))
+               : std::nullopt;
   };
   auto finished = [&](const Case& c, const run::Runner& r) {
     const auto rec = record(c, r);

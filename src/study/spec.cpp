@@ -65,7 +65,7 @@ const std::vector<std::string>& figureNames() {
 Spec parseSpec(std::string_view text, const std::string& file) {
   const Dictionary d = Dictionary::parse(text, file);
   d.rejectUnknown(
-      {"FoamFile", "name", "title", "scene", "vary", "solvers", "processes", "figures"});
+      {"FoamFile", "name", "title", "scene", "vary", "solvers", "processes", "figures", "against"});
   Spec s;
   s.file = file;
   s.text = std::string(text);
@@ -117,6 +117,13 @@ Spec parseSpec(std::string_view text, const std::string& file) {
   } else {
     s.solvers = runners;
   }
+  if (d.find("against")) {
+    try {
+      s.against = metrics::parseAgainst(d.word("against"), "against");
+    } catch (const UsageError& e) {
+      throw InputError(foam::where(d, d.require("against")) + e.what());
+    }
+  }
   if (d.find("processes")) {
     const long p = d.integer("processes");
     if (p < 1 || p > 1024)
@@ -150,6 +157,7 @@ std::vector<Case> expand(const Spec& spec) {
   for (;;) {
     Dictionary d = spec.scene;
     Case c;
+    c.against = spec.against;
     std::vector<bool> runs(spec.solvers.size(), true);
     for (std::size_t a = 0; a < spec.vary.size(); ++a) {
       const Axis& axis = spec.vary[a];

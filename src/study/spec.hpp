@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "foam/dictionary.hpp"
+#include "metrics/exact.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::study {
@@ -40,6 +41,9 @@ struct Spec {
   std::vector<std::string> solvers;  // runner names (run/runner.hpp); all when not given
   int processes = 1;
   std::vector<std::string> figures;
+  // What every run is measured against (`against spectral;`): its errors and records are read
+  // from the runner's results directory for that solution.
+  metrics::Against against = metrics::Against::Analytic;
 };
 
 struct Case {
@@ -47,6 +51,7 @@ struct Case {
   Scene scene;
   std::vector<std::pair<std::string, std::string>> varied;  // key, value as written
   std::vector<std::string> solvers;                         // the runners that run it
+  metrics::Against against = metrics::Against::Analytic;    // the spec's
   bool runs(const std::string& solver) const;
 };
 

@@ -128,10 +128,10 @@ std::vector<Run> readRuns(const std::vector<Case>& cases, const std::string& dir
     for (const run::Runner* runner : run::runners()) {
       if (!c.runs(runner->name())) continue;
       Run r{&c, runner, runner->solverName(c.scene), "missing", {}, {}};
-      if (const auto rec = run::readRunRecord(runner->resultsDir(path))) {
+      if (const auto rec = run::readRunRecord(runner->resultsDir(path, c.against))) {
         r.record = *rec;
         r.status = rec->ok ? "ok" : "failed";
-        r.errors = readErrorsCsv(runner->resultsDir(path) + "/errors.csv");
+        r.errors = readErrorsCsv(runner->resultsDir(path, c.against) + "/errors.csv");
       }
       runs.push_back(std::move(r));
     }
@@ -236,6 +236,7 @@ std::string summaryJson(const Spec& spec, const std::string& command, const std:
   s["title"] = spec.title;
   s["command"] = command;
   s["figures"] = spec.figures;
+  s["against"] = metrics::toString(spec.against);
   json::Json vary = json::Json::array();
   for (const auto& a : spec.vary) vary.push_back(a.key);
   s["vary"] = vary;
@@ -263,7 +264,7 @@ std::string summaryJson(const Spec& spec, const std::string& command, const std:
     json::Json params = json::Json::object();
     for (const auto& p : paramsOf(r.c->scene)) params[p.key] = p.json;
     j["params"] = params;
-    j["errorsCsv"] = r.runner->resultsDir("cases/" + r.c->name) + "/errors.csv";
+    j["errorsCsv"] = r.runner->resultsDir("cases/" + r.c->name, r.c->against) + "/errors.csv";
     if (r.errors.rows.empty()) {
       j["latest"] = nullptr;
     } else {
@@ -328,14 +329,20 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
   run::RunOptions ro;
   ro.processes = spec.processes;
   ro.threads = o.sphThreads;
+  ro.against = spec.against;
   std::vector<Job> jobs;
   for (const Case& c : cases) {
     const std::string path = fs::absolute(casesDir(dir) + "/" + c.name).lexically_normal().string();
     for (const run::Runner* runner : run::runners()) {
-      if (!c.runs(runner->name()) || run::readRunRecord(runner->resultsDir(path))) continue;
+      if (!c.runs(runner->name()) || run::readRunRecord(runner->resultsDir(path, c.against)))
+        continue;
       std::vector<std::string> argv = {exe, "run-case", path, "--solver", runner->name()};
       for (auto& f : runner->flags(ro)) argv.push_back(std::move(f));
-      jobs.push_back({path, runner, runner->slots(ro), std::move(argv)});
+      if (c.against != metrics::Against::Analytic) {
+        argv.push_back("--against");
+        argv.push_back(metrics::toString(c.against));
+      }
+      jobs.push_back({path, runner, c.against, runner->slots(ro), std::move(argv)});
     }
   }
   return jobs;
@@ -369,7 +376,7 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     const std::string name = fs::path(j.casePath).filename().string();
     out << "[" << done << "/" << jobs.size() << "] " << name << " " << j.runner->name() << ": ";
     const auto record = process::succeeded(status)
-                            ? run::readRunRecord(j.runner->resultsDir(j.casePath))
+                            ? run::readRunRecord(j.runner->resultsDir(j.casePath, j.against))
                             : std::nullopt;
     if (!record) {
       ++failures;

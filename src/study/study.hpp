@@ -22,9 +22,10 @@ namespace wctgv::study {
 struct Job {
   std::string casePath;
   const run::Runner* runner;
-  int slots = 1;                  // cores it occupies
-  std::vector<std::string> argv;  // `wctgv run-case ...`
-  std::string command() const;    // argv as one shell-quoted line
+  metrics::Against against = metrics::Against::Analytic;  // where its record is written
+  int slots = 1;                                          // cores it occupies
+  std::vector<std::string> argv;                          // `wctgv run-case ...`
+  std::string command() const;                            // argv as one shell-quoted line
 };
 
 struct StudyOptions {

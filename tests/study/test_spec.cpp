@@ -93,6 +93,16 @@ TEST(Spec, MistakesFailAtTheirLine) {
                           "/nonexistent/spec: no such spec file or built-in study; built-in: ");
 }
 
+TEST(Spec, AgainstNamesTheSolutionEveryRunIsMeasuredAgainst) {
+  EXPECT_EQ(parseSpec("solvers (sph);", "f.dict").against, metrics::Against::Analytic);
+  const Spec s = parseSpec("solvers (sph);\nagainst spectral;", "f.dict");
+  EXPECT_EQ(s.against, metrics::Against::Spectral);
+  for (const Case& c : expand(s)) EXPECT_EQ(c.against, metrics::Against::Spectral);
+  expectError<InputError>([] { parseSpec("against exact;", "f.dict"); },
+                          "f.dict:1: entry 'against': against: expected analytic or spectral, got "
+                          "'exact'");
+}
+
 TEST(Spec, EveryBuiltInParsesAndExpands) {
   std::set<std::string> names(builtinNames().begin(), builtinNames().end());
   for (const char* n :
