@@ -100,13 +100,17 @@ void setupRunCase(CLI::App& app) {
       "Run one solver on a case and measure it: one line of a study's job list (after the case "
       "check of docs/cases.md; CASE may be relative)");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init` or a study")->required();
-  sub->add_option("--solver", o->solver, "openfoam (the scene's solver) or sph")->required();
+  sub->add_option("--solver", o->solver,
+                  "openfoam (the scene's solver), sph or spectral (the reference)")
+      ->required();
   sub->add_option("--processes", o->processes, "MPI ranks of an OpenFOAM run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads", o->threads, "OpenMP threads of an SPH run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--against", o->against, "measure against analytic or spectral")
+      ->capture_default_str();
   sub->callback([o]() {
     installInterruptHandlers();
     runRunCase(*o, std::cout);
@@ -118,11 +122,12 @@ void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   run::RunOptions ro;
   ro.processes = o.processes;
   ro.threads = o.threads;
+  ro.against = metrics::parseAgainst(o.against, "--against");
   run::Quiet quiet;
   const auto r = run::runCase(runner, o.casePath, ro, quiet, out).record;
   out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
       << r.wallSeconds << " s wall, " << r.cpuSeconds << " s CPU -> "
-      << runner.resultsDir(o.casePath) << "/run\n";
+      << runner.resultsDir(o.casePath, ro.against) << "/run\n";
 }
 
 }  // namespace wctgv::cli

@@ -24,6 +24,7 @@ struct StudyOptions {
 struct RunCaseOptions {
   std::string casePath, solver;
   int processes = 1, threads = 1;
+  std::string against = "analytic";
 };
 
 void setupStudy(CLI::App& app);

@@ -20,6 +20,7 @@
 #include "foam/format.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/error_table.hpp"
+#include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "run/stopwatch.hpp"
 
@@ -63,6 +64,7 @@ class OpenfoamRunner : public Runner {
     for (const auto& e : fs::directory_iterator(casePath))
       if (e.path().filename().string().rfind("processor", 0) == 0) fs::remove_all(e.path());
     fs::remove_all(resultsDir(casePath));
+    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
   }
 
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,
@@ -109,6 +111,7 @@ class OpenfoamRunner : public Runner {
 
     MeasureOptions checked;
     checked.caseChecked = true;
+    checked.against = o.against;
     Measured measured = measure(casePath, checked, log);
     if (measured.failures > 0) log << "wctgv: error: " << measured.firstMessage << "\n";
     if (measured.failures > 0 && r.ok) {
@@ -166,7 +169,7 @@ class OpenfoamRunner : public Runner {
     // errors.csv keeps every time measured so far: the earlier rows that this selection leaves
     // out are measured again with it, so that every row is of the same scene and code.
     std::vector<foam::TimeDir> earlier;
-    for (double t : metrics::measuredTimes(resultsDir(path) + "/errors.csv"))
+    for (double t : metrics::measuredTimes(resultsDir(path, o.against) + "/errors.csv"))
       for (const auto& w : written) {
         const double tw = r.scene.scales.fromTime(w.value);
         const bool chosen = std::any_of(selected.begin(), selected.end(),
@@ -177,14 +180,18 @@ class OpenfoamRunner : public Runner {
           earlier.push_back(w);
       }
     const metrics::FvMesh fv(reader.mesh());
+    std::vector<double> times;
+    for (const auto& t : selected) times.push_back(r.scene.scales.fromTime(t.value));
+    for (const auto& t : earlier) times.push_back(r.scene.scales.fromTime(t.value));
+    const auto exact = exactSolution(o.against, r.scene.solutionParameters(), times, path, out);
     auto measureTime = [&](const foam::TimeDir& t, std::vector<metrics::TimeErrors>& into) {
       try {
         metrics::FieldSet f;
         f.U = reader.field(t, "U").values;
         f.p = reader.field(t, "p").values;
         if (reader.hasField(t, "rho")) f.rho = reader.field(t, "rho").values;
-        into.push_back(metrics::timeErrors(r.scene, fv, f, r.scene.scales.fromTime(t.value), t.name,
-                                           path + "/" + t.name));
+        into.push_back(metrics::timeErrors(r.scene, *exact, fv, f, r.scene.scales.fromTime(t.value),
+                                           t.name, path + "/" + t.name));
       } catch (const Error& e) {
         // Reported once by the caller, as one line: the first failure, and how many more.
         r.failed(e);
@@ -198,7 +205,7 @@ class OpenfoamRunner : public Runner {
         [](const metrics::TimeErrors& a, const metrics::TimeErrors& b) { return a.time < b.time; });
     // A run where every time failed must not replace the results of an earlier, good one.
     if (!r.times.empty())
-      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, all);
+      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, all, *exact);
     const long afterZero = std::count_if(r.times.begin(), r.times.end(),
                                          [](const metrics::TimeErrors& t) { return t.time > 0; });
     out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
@@ -206,7 +213,8 @@ class OpenfoamRunner : public Runner {
         << (afterZero >= 2 ? scientificText(metrics::acousticNoise(r.scene, r.times))
                            : std::string("n/a (needs two times after 0)"))
         << " -> "
-        << (r.times.empty() ? std::string("nothing written") : resultsDir(path) + "/errors.csv")
+        << (r.times.empty() ? std::string("nothing written")
+                            : resultsDir(path, o.against) + "/errors.csv")
         << (r.times.empty() || earlier.empty()
                 ? std::string()
                 : " (with " + std::to_string(all.size() - r.times.size()) +

@@ -13,6 +13,8 @@
 
 #include "core/error.hpp"
 #include "metrics/case_errors.hpp"
+#include "metrics/error_table.hpp"
+#include "metrics/exact.hpp"
 #include "run/record.hpp"
 #include "scene/scene.hpp"
 
@@ -26,6 +28,8 @@ struct RunOptions {
   bool referenceEngine = false;
   // Set by runCase, which checks the case before it clears anything: run() checks it otherwise.
   bool caseChecked = false;
+  // What the run is measured against (its errors files: Runner::resultsDir(CASE, against)).
+  metrics::Against against = metrics::Against::Analytic;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.
@@ -47,6 +51,7 @@ struct MeasureOptions {
   // `wctgv errors`: with 'all' or 'latest', a case without a time after 0 is an InputError ("run
   // the solver first") rather than the errors of its initial state alone.
   bool requireRun = false;
+  metrics::Against against = metrics::Against::Analytic;
 };
 
 // One case measured: each selected time against the analytic solution, the errors files written
@@ -80,14 +85,16 @@ struct RunResult {
 class Runner {
  public:
   virtual ~Runner() = default;
-  // How --solver, a spec's `solvers` and the job list name it: "openfoam", "sph".
+  // How --solver, a spec's `solvers` and the job list name it: "openfoam", "sph", "spectral".
   virtual std::string name() const = 0;
   // The name its results carry (results.csv, summary.json): the scene's solver.
   virtual std::string solverName(const Scene& scene) const = 0;
-  // CASE/postProcessing/<resultsName>: errors.csv, summary.json and the run record.
+  // CASE/postProcessing/<resultsName>: errors.csv, summary.json and the run record; measured
+  // against the spectral reference, <resultsName>-spectral.
   virtual std::string resultsName() const = 0;
-  std::string resultsDir(const std::string& casePath) const {
-    return casePath + "/postProcessing/" + resultsName();
+  std::string resultsDir(const std::string& casePath,
+                         metrics::Against against = metrics::Against::Analytic) const {
+    return casePath + "/postProcessing/" + metrics::resultsName(resultsName(), against);
   }
   // False for a wctgvDict key ("sph.delta", "format") the solver ignores: a study varying it
   // runs this solver once.
@@ -111,7 +118,7 @@ class Runner {
 // Every runner, in the order results list them.
 const std::vector<const Runner*>& runners();
 std::vector<std::string> runnerNames();
-// UsageError "WHAT: expected openfoam or sph, got 'NAME'" for an unknown name.
+// UsageError "WHAT: expected openfoam, sph or spectral, got 'NAME'" for an unknown name.
 const Runner& runner(const std::string& name, const std::string& what);
 
 // The case check of foam/case_check.hpp: InputError on a contradiction with `scene`, each warning

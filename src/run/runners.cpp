@@ -11,9 +11,11 @@ namespace wctgv::run {
 // Each defined in its own file, run/<name>_runner.cpp.
 const Runner& openfoamRunner();
 const Runner& sphRunner();
+const Runner& spectralRunner();
 
 const std::vector<const Runner*>& runners() {
-  static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner()};
+  static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner(),
+                                                   &spectralRunner()};
   return table;
 }
 
@@ -48,7 +50,7 @@ RunResult runCase(const Runner& runner, const std::string& casePath, const RunOp
   RunOptions checked = options;
   checked.caseChecked = true;
   RunResult r = runner.run(casePath, checked, observer, log);
-  writeRunRecord(runner.resultsDir(casePath), r.record);
+  writeRunRecord(runner.resultsDir(casePath, options.against), r.record);
   return r;
 }
 

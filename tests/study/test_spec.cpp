@@ -76,8 +76,9 @@ TEST(Spec, MistakesFailAtTheirLine) {
                           "f.dict:1: entry 'cells': expected a list ( ... )");
   expectError<InputError>([] { parseSpec("vary { cells (); }", "f.dict"); },
                           "entry 'cells': expected at least one value in ( )");
-  expectError<InputError>([] { parseSpec("solvers (openfoam lbm);", "f.dict"); },
-                          "f.dict:1: entry 'solvers': expected openfoam and/or sph, got 'lbm'");
+  expectError<InputError>(
+      [] { parseSpec("solvers (openfoam lbm);", "f.dict"); },
+      "f.dict:1: entry 'solvers': expected openfoam, sph and/or spectral, got 'lbm'");
   expectError<InputError>([] { parseSpec("figures (ke pie);", "f.dict"); },
                           "entry 'figures': unknown figure 'pie'; expected one of: ke, ");
   expectError<InputError>([] { parseSpec("processes 0;", "f.dict"); },
@@ -92,10 +93,20 @@ TEST(Spec, MistakesFailAtTheirLine) {
                           "/nonexistent/spec: no such spec file or built-in study; built-in: ");
 }
 
+TEST(Spec, AgainstNamesTheSolutionEveryRunIsMeasuredAgainst) {
+  EXPECT_EQ(parseSpec("solvers (sph);", "f.dict").against, metrics::Against::Analytic);
+  const Spec s = parseSpec("solvers (sph);\nagainst spectral;", "f.dict");
+  EXPECT_EQ(s.against, metrics::Against::Spectral);
+  for (const Case& c : expand(s)) EXPECT_EQ(c.against, metrics::Against::Spectral);
+  expectError<InputError>([] { parseSpec("against exact;", "f.dict"); },
+                          "f.dict:1: entry 'against': against: expected analytic or spectral, got "
+                          "'exact'");
+}
+
 TEST(Spec, EveryBuiltInParsesAndExpands) {
   std::set<std::string> names(builtinNames().begin(), builtinNames().end());
   for (const char* n :
-       {"default", "convergence", "mach", "reynolds", "work-precision", "stability"})
+       {"default", "convergence", "mach", "model-error", "reynolds", "work-precision", "stability"})
     EXPECT_EQ(names.count(n), 1u) << n;
   for (const auto& n : builtinNames()) {
     const Spec s = loadSpec(n);
