@@ -23,14 +23,12 @@ namespace {
 
 const char* const summaryName = "wctgv reference";
 
-// The write times of the scene, dimensionless, and as time directories would name them.
+// The scene's write times as time directories would name them.
 std::vector<foam::TimeDir> writeTimes(const Scene& scene) {
-  std::vector<foam::TimeDir> times{{"0", 0.0}};
-  const long writes = std::lround(scene.endTime / scene.writeInterval);
-  for (long k = 1; k <= writes; ++k) {
-    const double t = std::min(scene.endTime, static_cast<double>(k) * scene.writeInterval);
+  std::vector<foam::TimeDir> times;
+  for (double t : scene.writeTimes()) {
     const double value = scene.scales.toTime(t);
-    times.push_back({foam::number(value), value});
+    times.push_back({t == 0.0 ? std::string("0") : foam::number(value), value});
   }
   return times;
 }
@@ -133,12 +131,10 @@ class SpectralRunner : public Runner {
   // self-check, which would be the run's cost four times over.
   std::unique_ptr<metrics::Exact> solved(const std::string& casePath, const Scene& scene,
                                          std::ostream& log) const {
-    std::vector<double> times;
-    for (const auto& t : writeTimes(scene)) times.push_back(scene.scales.fromTime(t.value));
     reference::Options options;
     options.modes = modes(scene);
-    return exactSolution(metrics::Against::Spectral, scene.solutionParameters(), times, casePath,
-                         log, options, false);
+    return exactSolution(metrics::Against::Spectral, scene.solutionParameters(), scene.writeTimes(),
+                         casePath, log, options, false);
   }
 };
 

@@ -97,10 +97,7 @@ class SphRunner : public Runner {
     sph::Solver solver(scene, o.referenceEngine ? sph::Engine::Reference : sph::Engine::Vector);
     const auto& s = scene.scales;
     const std::string outDir = casePath + "/sph/";
-    const long writes = std::lround(scene.endTime / scene.writeInterval);
-    std::vector<double> writeTimes{0.0};
-    for (long k = 1; k <= writes; ++k)
-      writeTimes.push_back(std::min(scene.endTime, static_cast<double>(k) * scene.writeInterval));
+    const std::vector<double> writeTimes = scene.writeTimes();
     const auto exact =
         exactSolution(o.against, scene.sphSolutionParameters(), writeTimes, casePath, out);
 
@@ -121,8 +118,8 @@ class SphRunner : public Runner {
     removeEarlierRun(outDir);
     record(0.0);
     try {
-      for (long k = 1; k <= writes; ++k) {
-        const double t = writeTimes[static_cast<std::size_t>(k)];
+      for (std::size_t k = 1; k < writeTimes.size(); ++k) {
+        const double t = writeTimes[k];
         solver.advance(t, step);
         record(t);
       }

@@ -93,6 +93,14 @@ analytic::Parameters Scene::sphSolutionParameters() const {
   return analytic::Parameters{scales.eps(), scales.nu(), analytic::ViscousForm::D, initialState};
 }
 
+std::vector<double> Scene::writeTimes() const {
+  std::vector<double> times{0.0};
+  const long writes = std::lround(endTime / writeInterval);
+  for (long k = 1; k <= writes; ++k)
+    times.push_back(std::min(endTime, static_cast<double>(k) * writeInterval));
+  return times;
+}
+
 double Scene::timeStep() const {
   const double dx = cellSize();
   double dt = courant * dx / (1.0 / scales.mach + 1.0);

@@ -44,6 +44,8 @@ struct Scene {
   // dx^2 / (4 nu), shortened so that a whole number of steps fills each write interval.
   double timeStep() const;
   double cellSize() const { return 1.0 / cells; }  // dimensionless
+  // 0 and every write interval up to endTime (the last one shortened to end there), dimensionless.
+  std::vector<double> writeTimes() const;
 };
 
 // The top-level parameters, in wctgvDict's order (the SPH ones are sphFields()).

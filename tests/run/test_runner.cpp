@@ -67,14 +67,20 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_EQ(spectral.slots(o), 1);
 }
 
-TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
-  TempDir tmp;
+// A 16^2 case to t = 0.02, written every 0.01 (or as given).
+std::string smallCase(const TempDir& tmp, double endTime = 0.02, double writeInterval = 0.01) {
   Scene s;
   s.cells = 16;
-  s.endTime = 0.02;
-  s.writeInterval = 0.01;
+  s.endTime = endTime;
+  s.writeInterval = writeInterval;
   const std::string c = tmp / "c";
   foam::writeCase(c, s, false);
+  return c;
+}
+
+TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
+  TempDir tmp;
+  const std::string c = smallCase(tmp);
   const Runner& sph = runner("sph", "x");
   std::ostringstream log;
   Quiet quiet;
@@ -98,12 +104,7 @@ TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
 
 TEST(SphRunner, MeasuredAgainstTheSpectralReferenceItWritesBesideTheAnalyticResults) {
   TempDir tmp;
-  Scene s;
-  s.cells = 16;
-  s.endTime = 0.02;
-  s.writeInterval = 0.01;
-  const std::string c = tmp / "c";
-  foam::writeCase(c, s, false);
+  const std::string c = smallCase(tmp);
   const Runner& sph = runner("sph", "x");
   std::ostringstream log;
   Quiet quiet;
@@ -135,12 +136,7 @@ TEST(SphRunner, MeasuredAgainstTheSpectralReferenceItWritesBesideTheAnalyticResu
 
 TEST(SpectralRunner, ItsErrorsAgainstTheAnalyticSolutionAreTheModelError) {
   TempDir tmp;
-  Scene s;
-  s.cells = 16;
-  s.endTime = 0.2;
-  s.writeInterval = 0.2;
-  const std::string c = tmp / "c";
-  foam::writeCase(c, s, false);
+  const std::string c = smallCase(tmp, 0.2, 0.2);
   std::ostringstream log;
   Quiet quiet;
   const RunResult r = runCase(runner("spectral", "x"), c, RunOptions{}, quiet, log);
