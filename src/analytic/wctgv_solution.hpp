@@ -3,7 +3,8 @@
 // Derived by the perturbation expansion of Antuono & Marrone (2024) in eps = Ma^2:
 //   M. Antuono, S. Marrone, "Weakly Compressible Approximation of the Taylor-Green Vortex
 //   Solution", Studies in Applied Mathematics (2024) e12792, doi:10.1111/sapm.12792.
-// The contract is shared/wctgv-solution.md; every formula below is that document's.
+// docs/solution.md states the solution in full (derivation, validity); every formula below is
+// that document's.
 //
 // Dimensionless problem on [0,1]^2, periodic, linear state equation p = (rho - 1)/eps:
 //   rho_t + div(rho u) = 0,   rho (u_t + u.grad u) = -grad p + V(u)

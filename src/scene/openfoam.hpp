@@ -21,7 +21,7 @@ FoamSolver parseFoamSolver(const std::string& text, const std::string& what);
 FoamFormat parseFoamFormat(const std::string& text, const std::string& what);
 CellValue parseCellValue(const std::string& text, const std::string& what);
 
-// The viscous term each OpenFOAM solver discretises (shared/wctgv-solution.md): sonicLiquidFoam
+// The viscous term each OpenFOAM solver discretises (docs/solution.md): sonicLiquidFoam
 // has laplacian(mu, U), form D; rhoPimpleFoam laminar the full Stokes stress, form N.
 analytic::ViscousForm viscousFormOf(FoamSolver solver);
 

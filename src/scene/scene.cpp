@@ -49,7 +49,7 @@ const std::vector<Field<Scene>>& sceneFields() {
           [](const std::string& w, const std::string& what) {
             return analytic::parseViscousForm(w.c_str(), what.c_str());
           },
-          "D, N or K (shared/wctgv-solution.md)"),
+          "D, N or K (docs/solution.md)"),
       field::choice(
           "initialState", &Scene::initialState,
           [](analytic::InitialState i) { return analytic::toString(i); },

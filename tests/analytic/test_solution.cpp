@@ -28,7 +28,7 @@ struct ReferenceRow {
   double t, x, y, u, v, p, rho, omega;
 };
 
-// shared/wctgv-solution.md, "Reference values (eps = 0.01, nu = 0.01)".
+// docs/solution.md, "Reference values (eps = 0.01, nu = 0.01)".
 const ReferenceRow kReference[] = {
     {ViscousForm::D, 0.0, 0.1, 0.2, 1.814095796023e-01, -7.695257892855e-01, -1.252834248053e-01,
      9.987471657519e-01, 7.021256107789e+00},

@@ -32,7 +32,7 @@ TEST(SolutionCommand, PrintsHeaderAndOnePoint) {
   const auto l = lines(out.str());
   ASSERT_EQ(l.size(), 2u);
   EXPECT_EQ(l[0], "x,y,t,u,v,p,rho,omega");
-  // The N row of the reference table of shared/wctgv-solution.md.
+  // The N row of the reference table of docs/solution.md.
   const double expected[] = {0.1,
                              0.2,
                              0.25,
