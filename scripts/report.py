@@ -27,6 +27,7 @@ try:
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
     from matplotlib.patches import Rectangle
+    import matplotlib.ticker
 except ImportError as missing:
     # `python3` on PATH may be a pyenv/venv interpreter without Debian's python3-matplotlib,
     # while /usr/bin/python3 has it: retry there once rather than fail the whole report.
@@ -433,49 +434,63 @@ def colours(n):
 
 # ---------------------------------------------------------------- figures
 
+SOLVER_COLOUR = ["tab:green", "tab:purple", "tab:orange", "tab:brown"]  # by solver, in order
+
+
 def fig_ke(study, sec):
-    sec.table = Table(["case", "solver", "Re", "status", "ke_relerr (latest)"],
-                      none_as={"Re": "inf"})
+    sec.table = Table(["case", "solver", "Re", "status", "ke(0)", "ke change to latest",
+                       "exact change", "ke_relerr (latest)"], none_as={"Re": "inf"})
     for r in study.runs:
-        sec.table.add(r.case, r.solver, r.p("reynolds"), r.status, r.last("ke_relerr"))
-    runs = [r for r in study.runs if r.ok and r.has_series("ke")]
+        change, exact = ke_change(r) if r.ok else (None, None)
+        ke0 = float(r.series["ke"][0]) if r.has_series("ke") else None
+        sec.table.add(r.case, r.solver, r.p("reynolds"), r.status, ke0, change, exact,
+                      r.last("ke_relerr"))
+    runs = [r for r in study.runs if r.ok and r.has_series("ke") and ke_change(r)[0] is not None]
     if not runs:
         sec.note = "No ok run with a kinetic-energy time series: figure skipped."
         return
+    # ke(t)/ke(0) - 1 on a linear axis, one panel per Reynolds number: relative to each run's
+    # own discrete t = 0 value, so a cell-average deficit at t = 0 is not read as a loss.
+    # Colour: solver; line style: initial state; shade and width: resolution (finest darkest).
     res = distinct([r.p("reynolds") for r in runs])
-    by_re = len(res) > 1
-    fig, ax = plt.subplots(figsize=(8.5, 5.2))
-    run_colour = dict(zip(map(id, runs), colours(len(runs))))
-    re_colour = dict(zip(range(len(res)), colours(len(res))))
-    seen = {}
-    for r in runs:
-        t, ke = r.series["time"], r.series["ke"]
-        if by_re:
-            i = next(i for i, v in enumerate(res) if same_value(v, r.p("reynolds")))
-            mates = [q for q in runs if q.solver == r.solver and same_value(q.p("reynolds"),
-                                                                             r.p("reynolds"))]
-            k = seen.setdefault((i, r.solver), 0)
-            seen[(i, r.solver)] += 1
-            c, ls = shade(re_colour[i], k, len(mates)), SOLVER_LINESTYLE.get(r.solver, ":")
-        else:
-            c, ls = run_colour[id(r)], "-"
-        ax.semilogy(t, ke, color=c, ls=ls, lw=1.6, label=study.label(r))
-    for re in res:
-        # The exact curve of the run with the longest record at this Reynolds number.
-        best = max((r for r in runs if same_value(r.p("reynolds"), re) and
-                    r.has_series("ke_exact")), key=lambda r: len(r.series["time"]), default=None)
+    ncol = min(len(res), 4)
+    nrow = -(-len(res) // ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(max(8.0, 5.2 * ncol), 4.6 * nrow),
+                             squeeze=False)
+    solvers = study.solvers(runs)
+    cells = distinct([r.p("cells") for r in runs])
+    inits = distinct([r.p("initialState") for r in runs])
+    styles = ["-", "--", ":", "-."]
+    for n, re in enumerate(res):
+        ax = axes[n // ncol][n % ncol]
+        here = [r for r in runs if same_value(r.p("reynolds"), re)]
+        for r in here:
+            si = solvers.index(r.solver)
+            ci = next(i for i, v in enumerate(cells) if same_value(v, r.p("cells")))
+            k = len(cells) - 1 - ci  # finest first
+            ii = next(i for i, v in enumerate(inits) if same_value(v, r.p("initialState")))
+            t, ke = r.series["time"], r.series["ke"]
+            ax.plot(t, 100.0 * (ke / ke[0] - 1.0),
+                    color=shade(SOLVER_COLOUR[si % len(SOLVER_COLOUR)], k, len(cells)),
+                    ls=styles[ii % len(styles)], lw=2.0 - 0.8 * k / max(len(cells) - 1, 1),
+                    label=study.label(r))
+        best = max((r for r in here if r.has_series("ke_exact")),
+                   key=lambda r: len(r.series["time"]), default=None)
         if best is not None:
             t, ke = best.series["time"], best.series["ke_exact"]
-            ax.semilogy(t, ke, "k--", lw=1.0, label=f"exact F²/4, Re={fmt_re(re)}")
-            if by_re and np.isfinite(ke[-1]):
-                # Several black dashed lines: name each at its end.
-                ax.annotate(f"Re={fmt_re(re)}", (t[-1], ke[-1]), textcoords="offset points",
-                            xytext=(4, 0), va="center", fontsize=8)
-    ax.set_xlabel(f"time t {DL}")
-    ax.set_ylabel(f"kinetic energy per unit mass {DL}")
-    ax.set_title("Kinetic energy decay" + (" (colour: Re, line style: solver)" if by_re else ""))
-    ax.grid(True, which="both", alpha=0.3)
-    legend(ax, loc="lower left")
+            ax.plot(t, 100.0 * (ke / ke[0] - 1.0), color="k", lw=1.0, ls=(0, (5, 3)),
+                    label="exact F(t)² - 1")
+        ax.axhline(0, color="0.5", lw=0.5)
+        ax.set_title(f"Re={fmt_re(re)}", fontsize=10)
+        ax.set_xlabel(f"time t {DL}")
+        ax.set_ylabel("ke(t) / ke(0) - 1 [%]")
+        ax.grid(True, alpha=0.3)
+        legend(ax, loc="lower left")
+    for n in range(len(res), nrow * ncol):
+        axes[n // ncol][n % ncol].set_visible(False)
+    fig.suptitle("Kinetic energy relative to each run's own t = 0 value (colour: solver, "
+                 "line style: initial state, darker: finer)", fontsize=11)
+    fig.tight_layout()
     save_figure(fig, study, sec)
 
 
@@ -496,13 +511,12 @@ def noise_groups(study):
 
 def noise_table(study):
     """The acoustic noise of classic against wc, per solver and the other parameters: the
-    table of the centre-pressure figure and the headline of the key findings."""
+    table of the centre-pressure figure (the findings' sentences: noise_findings)."""
     others, groups = noise_groups(study)
     table = Table(["solver"] + [KEY_SHORT.get(k, k) for k in others] + [
         "noise classic", "noise wc", "ratio wc/classic",
         "mean-free noise classic", "mean-free noise wc", "mean-free ratio wc/classic"],
         none_as={"Re": "inf"})
-    findings = []
 
     def pick(runs, init):
         r = next((r for r in runs if r.p("initialState") == init and r.ok), None)
@@ -517,51 +531,53 @@ def noise_table(study):
             continue
         rt = ratio(nw, nc)
         table.add(key[0], *key[1:], nc, nw, rt, nmc, nmw, ratio(nmw, nmc))
-        if rt is not None:
-            mine = relevant(others, key[0])
-            what = ", ".join(f"{KEY_SHORT.get(k, k)}={fmt_re(v) if k == 'reynolds' else fmt(v)}"
-                             for k, v in zip(others, key[1:]) if k in mine)
-            findings.append((f"noise ratio wc/classic ({key[0]}, {what})", rt))
-    return table, findings
+    return table
 
 
 def fig_centre_pressure(study, sec):
-    sec.table, sec.findings = noise_table(study)
+    sec.table = noise_table(study)
     runs = [r for r in study.runs if r.ok and r.has_series("pCentre_relerr")]
     if not runs:
         sec.note = "No ok run with a centre-pressure time series: figure skipped."
         return
     machs = distinct([r.p("mach") for r in runs])
     res = distinct([r.p("reynolds") for r in runs])
-    size = (max(7.0, 4.6 * len(machs) + 1), 4.0 * len(res))
-    fig, axes = plt.subplots(len(res), len(machs), figsize=size, squeeze=False, sharex=True)
+    # A row per solver (and Reynolds number), each with its own y scale: one solver's larger
+    # errors must not flatten the other's classic/wc curves, which are the headline.
+    rows = [(s, re) for s in study.solvers(runs) for re in res
+            if any(r.solver == s and same_value(r.p("reynolds"), re) for r in runs)]
+    size = (max(7.5, 5.0 * len(machs) + 1), 3.4 * len(rows) + 0.6)
+    fig, axes = plt.subplots(len(rows), len(machs), figsize=size, squeeze=False, sharex=True)
     rest = [k for k in study.vary if k not in ("mach", "reynolds", "initialState")]
-    for i, re in enumerate(res):
+    for i, (solver, re) in enumerate(rows):
         for j, ma in enumerate(machs):
             ax = axes[i][j]
-            here = [r for r in runs if same_value(r.p("mach"), ma) and
+            here = [r for r in runs if r.solver == solver and same_value(r.p("mach"), ma) and
                     same_value(r.p("reynolds"), re)]
-            # Several runs of one initial state in a panel (e.g. cells varied): shades of it.
+            # Several runs of one initial state in a panel (e.g. cells varied): shades of it,
+            # the finest darkest and thickest.
+            here.sort(key=lambda r: -num(r.p("cells")) if finite(r.p("cells")) else 0)
             seen = {}
             for r in here:
                 init = r.p("initialState")
-                n = sum(1 for q in here if q.p("initialState") == init and q.solver == r.solver)
-                k = seen.setdefault((init, r.solver), 0)
-                seen[(init, r.solver)] += 1
+                n = sum(1 for q in here if q.p("initialState") == init)
+                k = seen.setdefault(init, 0)
+                seen[init] += 1
                 c = shade(INIT_COLOUR.get(init, "tab:gray"), k, n)
                 ax.plot(r.series["time"], r.series["pCentre_relerr"], color=c,
-                        ls=SOLVER_LINESTYLE.get(r.solver, ":"), lw=1.5,
-                        label=study.label(r, ["initialState"] + rest))
+                        ls="-" if init == "wc" else "--", lw=1.8 - 0.5 * k / max(n - 1, 1),
+                        label=study.label(r, ["initialState"] + rest, solver=False))
             ax.axhline(0, color="k", lw=0.6)
-            ax.set_title(f"Ma={fmt(ma)}, Re={fmt_re(re)}", fontsize=10)
+            ax.set_title(f"{solver}: Ma={fmt(ma)}, Re={fmt_re(re)}", fontsize=10)
             ax.grid(True, alpha=0.3)
-            if i == len(res) - 1:
+            if i == len(rows) - 1:
                 ax.set_xlabel(f"time t {DL}")
             if j == 0:
-                ax.set_ylabel(f"centre-pressure rel. error {DL}")
+                ax.set_ylabel("(p_c - p_c,exact) / p_c,exact")
             if here:
-                legend(ax, loc="best")
-    fig.suptitle("Centre-pressure error (p_c - p_c,exact)/p_c,exact: classic (blue) vs wc (red)")
+                legend(ax, loc="upper right")
+    fig.suptitle("Centre-pressure error: classic start (blue, dashed) vs wc start (red, solid);"
+                 " each row its own scale")
     fig.tight_layout()
     save_figure(fig, study, sec)
 
@@ -664,7 +680,6 @@ def fig_work_precision(study, sec):
     if not pts:
         sec.note = "No ok run with both a wall time and a velocity error: figure skipped."
         return
-    sec.findings.append(("work-precision winner", work_precision_winner(study, pts)))
     groups = group_by(pts, lambda r: (r.solver,) + tuple(r.p(k) for k in
                                                           relevant(rest, r.solver)))
     fig, ax = plt.subplots(figsize=(8, 5.2))
@@ -715,15 +730,20 @@ def running_noise(r):
     return np.where(rms > 0, rms, np.nan)  # t = 0 has no error yet: nothing to put on a log axis
 
 
+CLASS_COLOUR = {"accurate": "#7bc47f", "degraded": "#f0b44c", "blown up": "#e06666",
+                "not run": "#cccccc"}
+
+
 def fig_stability(study, sec):
     shown = list(study.vary)
     sec.table = Table(["case", "solver"] + [KEY_SHORT.get(k, k) for k in shown] + [
-        "status", "failedAt", "ke_relerr (latest)", "acousticNoise", "message"],
+        "status", "class", "failedAt", "ke change", "U_L2rel", "acousticNoise", "message"],
         none_as={"Re": "inf"})
     for r in study.runs:
         # A failed run's latest values are those just before the blow-up: worth showing.
-        sec.table.add(r.case, r.solver, *[r.p(k) for k in shown], r.status, r.failed_at,
-                      r.last("ke_relerr"), r.noise, r.message or None)
+        sec.table.add(r.case, r.solver, *[r.p(k) for k in shown], r.status, classify(r),
+                      r.failed_at, ke_change(r)[0], r.last("U_L2rel"), r.noise,
+                      r.message or None)
     if not study.runs:
         sec.note = "The study has no runs: figure skipped."
         return
@@ -737,7 +757,9 @@ def fig_stability(study, sec):
     for j, solver in enumerate(solvers):
         stability_map(study, axes[0][j], solver, keys[solver])
         stability_growth(study, axes[1][j], axes[2][j], solver, keys[solver])
-    fig.suptitle("Stability: map of the runs (top), error growth over time (below)")
+    fig.suptitle("Stability map (top): green accurate, amber degraded (kinetic-energy change off "
+                 f"the exact one by > {KE_DEGRADED:.0%}, or U_L2rel > {U_DEGRADED:.0%}),\n"
+                 "red blew up, grey not run; error growth over time (below)", fontsize=11)
     fig.tight_layout()
     save_figure(fig, study, sec)
 
@@ -763,23 +785,24 @@ def stability_map(study, ax, solver, keys):
                     (yk is None or same_value(r.p(yk), yv))]
             if not here:
                 continue
-            if any(r.status == "failed" for r in here):
-                face = "#e06666"
-            elif any(r.ok for r in here):
-                face = "#7bc47f"
-            else:
-                face = "#cccccc"
+            classes = [classify(r) for r in here]
+            face = next((CLASS_COLOUR[c] for c in ("blown up", "degraded", "accurate")
+                         if c in classes), CLASS_COLOUR["not run"])
             ax.add_patch(Rectangle((i - 0.5, j - 0.5), 1, 1, facecolor=face, edgecolor="white",
                                    lw=2))
             lines = []
-            for r in here:
-                if r.ok:
-                    word = "stable"
-                elif r.status == "failed":
+            for r, c in zip(here, classes):
+                if c == "blown up":
                     word = (f"blow-up at t={fmt(r.failed_at)}" if finite(r.failed_at)
                             else "failed")
+                elif c == "degraded":
+                    ch, ex = ke_change(r)
+                    word = (f"degraded: ke {pct(ch - (ex or 0.0))}" if ch is not None
+                            else "degraded")
+                    if ch is not None and abs(ch - (ex or 0.0)) <= KE_DEGRADED:
+                        word = f"degraded: U_L2rel {g4(r.last('U_L2rel'))}"
                 else:
-                    word = "missing"
+                    word = c
                 pre = study.label(r, extra, solver=False) + ": " if len(here) > 1 else ""
                 if pre + word not in lines:  # runs the solver does not tell apart
                     lines.append(pre + word)
@@ -793,7 +816,7 @@ def stability_map(study, ax, solver, keys):
     ax.set_yticklabels([fmt_re(v) if yk == "reynolds" else fmt(v) for v in ys] if yk else [""])
     ax.set_xlabel(xk or "(no varied parameter)")
     ax.set_ylabel(yk or "")
-    ax.set_title(f"{solver}: green stable, red blow-up, grey not run")
+    ax.set_title(solver, fontsize=10)
 
 
 def fit_font(ax, lines, nx, ny):
@@ -913,44 +936,64 @@ def fig_contours(study, sec):
     meta, cols = got
     solvers = meta["solvers"]
     x, y = cols["x"], cols["y"]
-    ncol = 1 + 2 * len(solvers)
-    fig, axes = plt.subplots(2, ncol, figsize=(3.5 * ncol + 0.5, 6.6), squeeze=False)
+    # Per field two rows: the fields (analytic, then each solver) and below each solver's
+    # error; three panels across keep the figure readable at the page's width.
+    ncol = 1 + len(solvers)
+    fig, axes = plt.subplots(4, ncol, figsize=(4.0 * ncol + 0.4, 13.6), squeeze=False)
     for i, field in enumerate(("p", "omega")):
+        top, low = axes[2 * i], axes[2 * i + 1]
         exact = cols[f"{field}_exact"]
-        # One colour scale per row for exact and solvers, so the shapes compare at a glance.
-        lo, hi = np.nanmin(exact), np.nanmax(exact)
-        levels = np.linspace(lo, hi, 21) if hi > lo else 21
-        panel(axes[i][0], x, y, exact, f"{field} analytic", levels, "viridis")
+        # Pressure mean-free: a solver's mean pressure follows its total mass (rho = 1 + eps p),
+        # an offset that would saturate the maps and hide the shape of its error.
+        def shown(v):
+            return v - np.nanmean(v) if field == "p" else v
+        name = "p - mean(p)" if field == "p" else "omega"
+        panel(top[0], x, y, shown(exact), f"{name}: analytic", "viridis")
+        low[0].axis("off")
+        low[0].text(0.5, 0.5, f"{name}:\nerror of each solver\n= solver - exact\n(its own scale)", ha="center", va="center",
+                    fontsize=11, color="0.3", transform=low[0].transAxes)
         for j, s in enumerate(solvers):
             v = cols[f"{field}_{s}"]
             if not np.isfinite(v).any():
-                not_available(axes[i][1 + j], f"{field} {s}")
-                not_available(axes[i][1 + len(solvers) + j], f"{field} error {s}")
+                not_available(top[1 + j], f"{name}: {s}")
+                not_available(low[1 + j], f"{name} error: {s}")
                 sec.table.add(s, field, None, None)
                 continue
-            err = v - exact
+            err = shown(v) - shown(exact)
             good = np.isfinite(err)
-            sec.table.add(s, field, float(np.sqrt(np.mean(err[good] ** 2))),
+            sec.table.add(s, name, float(np.sqrt(np.mean(err[good] ** 2))),
                           float(np.max(np.abs(err[good]))))
-            panel(axes[i][1 + j], x, y, v, f"{field} {s}", levels, "viridis")
-            m = float(np.nanmax(np.abs(err)))
-            elev = np.linspace(-m, m, 21) if m > 0 else 21
-            panel(axes[i][1 + len(solvers) + j], x, y, err, f"{field} error {s} (solver - exact)",
-                  elev, "RdBu_r")
+            # Each solver its own colour range, fields and errors alike.
+            panel(top[1 + j], x, y, shown(v), f"{name}: {s}", "viridis")
+            panel(low[1 + j], x, y, err, f"{name} error: {s}", "RdBu_r", symmetric=True)
     fig.suptitle(f"case {meta.get('case', '?')}, t = {fmt(meta.get('time'))}, "
-                 f"{meta['cells']}² grid of cell centres")
+                 f"{meta['cells']}² cell centres; each panel its own colour range")
     fig.tight_layout()
     save_figure(fig, study, sec)
 
 
-def panel(ax, x, y, v, title, levels, cmap):
+def panel(ax, x, y, v, title, cmap, symmetric=False):
+    lo, hi = float(np.nanmin(v)), float(np.nanmax(v))
+    if symmetric:
+        m = max(abs(lo), abs(hi))
+        lo, hi = -m, m
+    if not (hi > lo):
+        lo, hi = lo - 1.0, hi + 1.0
+    # Round levels (1, 2, 2.5, 5 x 10^k steps) and ticks, printed to 2 significant digits
+    # with an exponent shared by the bar, and zero as 0 rather than round-off.
+    levels = matplotlib.ticker.MaxNLocator(nbins=16, symmetric=symmetric).tick_values(lo, hi)
     cs = ax.contourf(x, y, v, levels=levels, cmap=cmap, extend="both")
-    bar = ax.figure.colorbar(cs, ax=ax, shrink=0.85, format="%.2g")
-    bar.ax.tick_params(labelsize=7)
+    ticks = matplotlib.ticker.MaxNLocator(nbins=6, symmetric=symmetric).tick_values(lo, hi)
+    ticks = ticks[(ticks >= levels[0] - 1e-12 * (hi - lo)) & (ticks <= levels[-1] + 1e-12 * (hi - lo))]
+    step = ticks[1] - ticks[0] if len(ticks) > 1 else hi - lo
+    bar = ax.figure.colorbar(cs, ax=ax, shrink=0.85, ticks=ticks,
+                             format=matplotlib.ticker.FuncFormatter(
+                                 lambda t, _: "0" if abs(t) < 1e-6 * step else f"{t:.3g}"))
+    bar.ax.tick_params(labelsize=8)
     ax.set_aspect("equal")
-    ax.set_title(title, fontsize=9)
-    ax.set_xlabel(f"x {DL}", fontsize=8)
-    ax.set_ylabel(f"y {DL}", fontsize=8)
+    ax.set_title(title, fontsize=9.5)
+    ax.set_xlabel("x", fontsize=8)
+    ax.set_ylabel("y", fontsize=8)
     ax.tick_params(labelsize=7)
 
 
@@ -968,47 +1011,358 @@ RENDER = {"centrePressure": fig_centre_pressure, "ke": fig_ke, "convergence": fi
           "contours": fig_contours}
 
 
-# ---------------------------------------------------------------- key findings and documents
+# ---------------------------------------------------------------- findings
 
-def key_findings(study, sections):
+# Thresholds of the stability classes (stated in the definitions and the map's legend).
+KE_DEGRADED = 0.10  # |ke change from t = 0 minus the exact change| past this: degraded
+U_DEGRADED = 0.10   # U_L2rel past this: degraded
+# The noise ratio wc/classic expected by the benchmark is about Ma; beyond TOO_COARSE the wc
+# start is barely quieter than the classic one: the discretisation error sets both.
+TOO_COARSE = 0.5
+# The order a second-order finite-volume scheme should show (Gauss linear, backward).
+EXPECTED_ORDER = {"sonicLiquidFoam": 2.0, "rhoPimpleFoam": 2.0}
+MAX_ORDER_FINDINGS = 8
+
+
+class Finding:
+    """One finding: a sentence made from the numbers, the measured value beside the expected
+    one where theory gives one, and its caveat where one applies."""
+
+    def __init__(self, measure, where, sentence, measured, expected=None, caveat=None):
+        self.measure, self.where, self.sentence = measure, where, sentence
+        self.measured, self.expected, self.caveat = measured, expected, caveat
+
+    def json(self):
+        return {"measure": self.measure, "where": self.where, "sentence": self.sentence,
+                "value": jsonable(self.measured), "expected": jsonable(self.expected),
+                "caveat": self.caveat}
+
+
+def g4(v):
+    """A number for a sentence: 4 significant digits (full precision stays in the files)."""
+    return fmt(float(v)) if finite(v) else fmt(v)
+
+
+def pct(v):
+    if finite(v) and v == 0:
+        return "0"
+    return f"{100.0 * v:+.4g}%" if finite(v) else "nan"
+
+
+def cells_text(n):
+    return f"{fmt(n)}²" if finite(n) else "?"
+
+
+def where_text(keys, values, solver=None):
+    """'Ma=0.1, Re=inf, N=64' for the keys that mean something for the solver."""
+    mine = relevant(keys, solver) if solver else keys
+    return ", ".join(f"{KEY_SHORT.get(k, k)}={fmt_re(v) if k == 'reynolds' else fmt(v)}"
+                     for k, v in zip(keys, values) if k in mine)
+
+
+def noise_findings(study):
+    others, groups = noise_groups(study)
+    rows = []
+    for key, runs in groups:
+        solver, values = key[0], dict(zip(others, key[1:]))
+        c = next((r for r in runs if r.p("initialState") == "classic" and r.ok), None)
+        w = next((r for r in runs if r.p("initialState") == "wc" and r.ok), None)
+        if not (c and w and finite(c.noise) and finite(w.noise) and c.noise > 0):
+            continue
+        rows.append((solver, values, c, w, w.noise / c.noise))
     found = []
-    by = {s.name: s for s in sections}
-    found += noise_table(study)[1]  # the headline, whenever the study holds classic/wc pairs
-    orders = [o for o in study.orders if finite(o.get("order"))]
-    if len(orders) > MAX_ORDER_FINDINGS:
-        # A long list would bury the headline: keep the velocity orders, point to the rest.
-        norm = "U_L2" if any(o.get("norm") == "U_L2" for o in orders) else orders[0].get("norm")
-        shown = [o for o in orders if o.get("norm") == norm]
-        found.append(("observed orders", f"{len(orders)} in all, the {norm} ones below; "
-                                         "every norm in the convergence table"))
-        orders = shown
-    for o in orders:
-        fixed = order_label(o)
-        found.append((f"order {o.get('norm')} ({o.get('solver')}"
-                      + (f", {fixed}" if fixed else "") + ")", o["order"]))
-    for solver in study.solvers():
-        rs = [r for r in study.runs if r.solver == solver]
-        n = {k: sum(1 for r in rs if r.status == k) for k in ("ok", "failed", "missing")}
-        found.append((f"runs {solver}", f"{n['ok']} stable, {n['failed']} blow-up/failed, "
-                                        f"{n['missing']} not run"))
-    if "workPrecision" in by:
-        found += by["workPrecision"].findings
+    for solver, values, c, w, ratio in rows:
+        ma, n = values.get("mach"), values.get("cells")
+        re = values.get("reynolds")
+        flow = "inviscid" if re is None else f"Re {fmt(re)}"
+        at = f"At Mach {fmt(ma)}, {flow}" + (f", on {cells_text(n)}" if finite(n) else "")
+        rest = [k for k in others if k not in ("mach", "reynolds", "cells")]
+        extra = where_text(rest, [values[k] for k in rest], solver)
+        if extra:
+            at += f" ({extra})"
+        if ratio < 1:
+            verb = f"the weakly-compressible start cuts {solver}'s centre-pressure noise " \
+                   f"{g4(1 / ratio)}x ({g4(c.noise)} to {g4(w.noise)})"
+        else:
+            verb = f"the weakly-compressible start does not cut {solver}'s centre-pressure " \
+                   f"noise ({g4(c.noise)} classic, {g4(w.noise)} wc)"
+        sentence = f"{at} {verb}: ratio wc/classic {g4(ratio)}"
+        expected = ma if finite(ma) else None
+        if expected is not None:
+            sentence += (f"; the benchmark predicts about Ma = {g4(ma)} (classic O(Ma), "
+                         "wc O(Ma²) or better).")
+        else:
+            sentence += "."
+        caveat = None
+        # The same comparison at the study's other resolutions, to show the trend.
+        other = [(r[1].get("cells"), r[4]) for r in rows
+                 if r[0] == solver and finite(r[1].get("cells")) and finite(n)
+                 and r[1].get("cells") != n
+                 and all(same_value(r[1].get(k), values.get(k)) for k in others if k != "cells")]
+        finer_text = "; ".join(f"on {cells_text(m)} it is {g4(q)}" for m, q in sorted(other))
+        if ratio > TOO_COARSE:
+            caveat = (f"{cells_text(n) if finite(n) else 'This resolution'} is too coarse to show "
+                      f"the headline: the wc start's noise ({g4(w.noise)}) is nearly the classic "
+                      f"start's ({g4(c.noise)}), both set by the discretisation error rather "
+                      "than by the initial state")
+            caveat += f" ({finer_text})." if finer_text else "; refine the mesh to see the ratio fall."
+        elif expected is not None and ratio > 1.5 * expected:
+            caveat = ("The ratio is above Ma because the wc start's remaining noise is mostly "
+                      "discretisation error, which falls as the mesh is refined"
+                      + (f" ({finer_text})." if finer_text else "."))
+        found.append(Finding("noise ratio",
+                             f"{solver}, {where_text(others, [values[k] for k in others], solver)}",
+                             sentence, ratio, expected, caveat))
     return found
 
 
-MAX_ORDER_FINDINGS = 8
-NO_FINDINGS = "No key findings: the study has no runs to report on."
+def order_findings(study):
+    orders = [o for o in study.orders if finite(o.get("order"))]
+    found = []
+    if len(orders) > MAX_ORDER_FINDINGS:
+        # A long list would bury the headline: the velocity orders, the rest in the table.
+        norm = "U_L2" if any(o.get("norm") == "U_L2" for o in orders) else orders[0].get("norm")
+        orders = [o for o in orders if o.get("norm") == norm]
+    for o in orders:
+        solver, norm, order = o.get("solver"), o.get("norm"), o["order"]
+        cells = o.get("cells") or []
+        errors = o.get("errors") or []
+        fixed = o.get("fixed") or {}
+        label = order_label(o)
+        span = ", ".join(fmt(c) for c in cells)
+        sentence = (f"{solver}'s {norm} converges at observed order {g4(order)} over N = {span}"
+                    + (f" ({label})" if label else "")) if order > 0 else (
+            f"{solver}'s {norm} does not converge over N = {span}"
+            + (f" ({label})" if label else "") + f": observed order {g4(order)}")
+        expected = EXPECTED_ORDER.get(solver)
+        sentence += (f"; a second-order scheme expects {g4(expected)}." if expected else ".")
+        notes = []
+        if order < 0 and len(errors) >= 2:
+            notes.append(f"A negative order means the error grew under refinement "
+                         f"({g4(errors[0])} at N = {fmt(cells[0])} to {g4(errors[-1])} at "
+                         f"N = {fmt(cells[-1])})")
+            if fixed.get("initialState") == "classic" or study_const(study, "initialState") == "classic":
+                notes.append("with the classic start the error at the latest time is the "
+                             "acoustic noise that start injects, O(Ma) on every mesh and damped "
+                             "less on a finer one, not the discretisation error: read the wc "
+                             "start's order")
+            else:
+                notes.append("the error at this time is not the discretisation error")
+        ma = fixed.get("mach", study_const(study, "mach"))
+        re = fixed.get("reynolds", study_const(study, "reynolds"))
+        if finite(ma) and finite(re) and errors and finite(errors[-1]) and norm and \
+                norm.startswith(("U_", "p_", "pMeanFree_", "omega_")):
+            floor = ma * ma / re
+            if abs(errors[-1]) < 5 * floor and (expected is None or order < expected - 0.5):
+                notes.append(f"the finest error ({g4(errors[-1])}) is at the viscous floor, the "
+                             f"analytic solution's own O(Ma²/Re) model error (Ma²/Re = "
+                             f"{g4(floor)} here, docs/solution.md): it hides the solver's order")
+        if len(cells) == 2:
+            notes.append("from two resolutions: a slope between them, not a fit")
+        caveat = "; ".join(notes)
+        caveat = caveat[0].upper() + caveat[1:] + "." if caveat else None
+        found.append(Finding("observed order", f"{solver}, {norm}" + (f", {label}" if label else ""),
+                             sentence, order, expected, caveat))
+    return found
+
+
+def study_const(study, key):
+    """The value of a key every run shares (None when runs differ or none has it)."""
+    vals = distinct([r.p(key) for r in study.runs if key in r.params])
+    return vals[0] if len(vals) == 1 else None
+
+
+def ke_change(r):
+    """(ke(t_end) - ke(0)) / ke(0) and the exact change F(t_end)^2 - 1, from the series."""
+    if not r.has_series("ke"):
+        return None, None
+    ke, t = r.series["ke"], r.series["time"]
+    if not (len(ke) and finite(ke[0]) and ke[0] > 0 and finite(ke[-1])):
+        return None, None
+    exact = None
+    if r.has_series("ke_exact") and finite(r.series["ke_exact"][0]) and r.series["ke_exact"][0] > 0:
+        exact = float(r.series["ke_exact"][-1] / r.series["ke_exact"][0] - 1)
+    return float(ke[-1] / ke[0] - 1), exact
+
+
+def ke_findings(study):
+    found = []
+    for (solver, re), runs in group_by([r for r in study.runs if r.ok],
+                                        lambda r: (r.solver, r.p("reynolds"))):
+        got = [(r, *ke_change(r)) for r in runs]
+        got = [g for g in got if g[1] is not None]
+        if not got:
+            continue
+        dev = [(g[1] - (g[2] or 0.0), g) for g in got]
+        worst = max(dev, key=lambda d: abs(d[0]))[1]
+        lo, hi = min(g[1] for g in got), max(g[1] for g in got)
+        t_end = worst[0].series["time"][-1]
+        exact = worst[2]
+        flow = "inviscid" if re is None else f"Re {fmt(re)}"
+        span = pct(lo) if len(got) == 1 or math.isclose(lo, hi) else f"{pct(lo)} to {pct(hi)}"
+        sentence = (f"{solver}'s kinetic energy ({flow}) changes by {span} from its own t = 0 "
+                    f"value to t = {fmt(float(t_end))} over its {len(got)} run(s)"
+                    + (f"; the exact change is {pct(exact)}" if exact is not None else "")
+                    + f"; the largest departure is {study.label(worst[0], solver=False)}.")
+        caveat = None
+        r0 = worst[0]
+        if r0.has_series("ke_exact"):
+            d0 = float(r0.series["ke"][0] / r0.series["ke_exact"][0] - 1)
+            if abs(d0) > 1e-4:
+                caveat = (f"At t = 0 the discrete energy is already {pct(d0)} off F²/4 "
+                          "(the cells or particles hold averages or samples of the field, not "
+                          "its exact integral): changes are measured from that value, not read "
+                          "as a loss.")
+        found.append(Finding("ke change", f"{solver}, Re={fmt_re(re)}", sentence,
+                             worst[1], exact, caveat))
+    return found
+
+
+def classify(r):
+    """'blown up', 'degraded' or 'accurate' (see the definitions), or 'not run'."""
+    if r.status == "failed":
+        return "blown up"
+    if not r.ok:
+        return "not run"
+    change, exact = ke_change(r)
+    u = r.last("U_L2rel")
+    if change is not None and abs(change - (exact or 0.0)) > KE_DEGRADED:
+        return "degraded"
+    if finite(u) and u > U_DEGRADED:
+        return "degraded"
+    return "accurate"
+
+
+def stability_findings(study):
+    found = []
+    for solver in study.solvers():
+        rs = [r for r in study.runs if r.solver == solver]
+        cls = {k: [r for r in rs if classify(r) == k]
+               for k in ("accurate", "degraded", "blown up", "not run")}
+        parts = [f"{len(v)} {k}" for k, v in cls.items() if v]
+        sentence = f"Of {solver}'s {len(rs)} runs: " + ", ".join(parts)
+        bits = []
+        if cls["blown up"]:
+            first = min(cls["blown up"], key=lambda r: num(r.failed_at)
+                        if finite(r.failed_at) else math.inf)
+            bits.append(f"the first blow-up at t = {fmt(first.failed_at)} "
+                        f"({study.label(first, solver=False)})")
+        if cls["degraded"]:
+            worst = max(cls["degraded"], key=lambda r: abs((ke_change(r)[0] or 0.0)))
+            ch = ke_change(worst)[0]
+            bits.append(f"the worst degraded run ({study.label(worst, solver=False)}) changed its "
+                        f"kinetic energy by {pct(ch)} with U_L2rel {g4(worst.last('U_L2rel'))}")
+        sentence += ("; " + "; ".join(bits) if bits else "") + "."
+        found.append(Finding("stability", solver, sentence, len(cls["accurate"]), len(rs), None))
+    return found
+
+
+def work_precision_findings(study):
+    if "workPrecision" not in study.figures:
+        return []
+    pts = [r for r in study.runs if r.ok and finite(r.wall_s) and r.wall_s > 0
+           and finite(r.last("U_L2")) and r.last("U_L2") > 0]
+    if not pts:
+        return []
+    text = work_precision_winner(study, pts)
+    return [Finding("work-precision", "U_L2 against wall time",
+                    f"Work against precision (U_L2 at the latest time against wall time): {text}.",
+                    None, None, "Wall times are of this machine and its load; errors are not.")]
+
+
+# The findings, one generator per measure: a new measure (e.g. errors against a reference
+# solution) is one more line here and its definition below.
+FINDINGS = [noise_findings, order_findings, ke_findings, stability_findings,
+            work_precision_findings]
+
+DEFINITIONS = {
+    "noise": "acoustic noise: the RMS over the written times of the centre-pressure error "
+             "(p_c - p_c,exact) / (F²/2), p_c the pressure at the domain's centre (0.5, 0.5) and "
+             "F²/2 the leading-order exact centre pressure (summary.json: acousticNoise).",
+    "mean-free noise": "the same with each field's domain mean removed before the centre value "
+                       "is compared (acousticNoiseMeanFree): a drifting mean pressure is a mass "
+                       "or volume error, not sound.",
+    "noise ratio": "noise of the weakly-compressible (wc) start over that of the classic start, "
+                   "same solver and parameters otherwise. The benchmark expects about Ma: the "
+                   "classic start injects O(Ma) noise, the wc start O(Ma²) or less "
+                   "(docs/solution.md).",
+    "observed order": "the least-squares slope of log(error) against log(h), h = 1/cells, at "
+                      "the latest time: 2 means the error falls 4x when h halves.",
+    "ke change": "(ke(t) - ke(0)) / ke(0): the kinetic energy per unit mass sum(rho u²/2 V) / "
+                 "sum(rho V) relative to the run's own value at t = 0; exact: F(t)² - 1 = "
+                 "exp(-16 π² t / Re) - 1, zero inviscid.",
+    "stability": f"blown up: the run stopped (NaN/Inf, or a density outside its band); degraded: "
+                 f"it finished but its kinetic-energy change departs from the exact one by more "
+                 f"than {KE_DEGRADED:.0%} or its U_L2rel exceeds {U_DEGRADED:.0%} at the latest "
+                 "time; accurate: neither.",
+    "work-precision": "which solver reaches a given U_L2 in less wall time, at the smallest "
+                      "error every solver reaches.",
+    "U_L2rel": "the L2 velocity error divided by the L2 norm of the exact velocity.",
+    "viscous floor": "in a viscous run the analytic solution itself is exact only to "
+                     "O(Ma²/Re) (docs/solution.md, Validity): errors cannot converge below it.",
+}
+# The figures' own measures, defined when the figure is shown.
+FIGURE_MEASURES = {"centrePressure": ["noise", "mean-free noise", "noise ratio"],
+                   "ke": ["ke change"], "convergence": ["observed order"],
+                   "workPrecision": ["work-precision"], "stability": ["stability", "U_L2rel"],
+                   "contours": []}
+
+
+def key_findings(study, sections):
+    found = []
+    for make in FINDINGS:
+        found += make(study)
+    return found
+
+
+def definitions(study, findings, sections):
+    """(term, text) for every measure the findings and the figures show, norms included."""
+    terms = []
+    for f in findings:
+        if f.measure not in terms:
+            terms.append(f.measure)
+        if f.caveat and "viscous floor" in f.caveat and "viscous floor" not in terms:
+            terms.append("viscous floor")
+    for sec in sections:
+        for t in FIGURE_MEASURES.get(sec.name, []):
+            if t not in terms:
+                terms.append(t)
+    out = [(t, DEFINITIONS[t]) for t in terms if t in DEFINITIONS]
+    if "convergence" in study.figures or any(f.measure == "observed order" for f in findings):
+        out += [(n["name"], n.get("meaning") or "") for n in study.order_norms]
+    return out
+
+
+NO_FINDINGS = "No findings: the study has no runs to report on."
+
+
+def findings_table(findings):
+    t = Table(["measure", "where", "measured", "expected"])
+    for f in findings:
+        t.add(f.measure, f.where, f.measured, f.expected)
+    return t
 
 
 def made_by(study):
     return (f"Made by `{study.command_line()}` from the study run by `{study.command}`.")
 
 
+def md_findings(study, findings, sections):
+    if not findings:
+        return [f"*{NO_FINDINGS}*", ""]
+    out = []
+    for n, f in enumerate(findings, 1):
+        out.append(f"{n}. {f.sentence}" + (f" *Caveat: {f.caveat}*" if f.caveat else ""))
+    out += ["", "### Definitions", ""]
+    out += [f"- **{t}**: {d}" for t, d in definitions(study, findings, sections)]
+    out += ["", "### The findings in numbers", "", findings_table(findings).markdown(), ""]
+    return out
+
+
 def write_markdown(study, findings, sections):
     out = [f"# {study.title}", "",
            f"Study `{study.name}`, run by `{study.command}`; report by `{study.command_line()}`.",
-           "", "## Key findings", "",
-           findings.markdown() if findings.rows else f"*{NO_FINDINGS}*", ""]
+           "", "## Key findings", ""] + md_findings(study, findings, sections)
     for sec in sections:
         out += [f"## {sec.title}", ""]
         if sec.file:
@@ -1028,7 +1382,23 @@ th,td{border:1px solid #ccc;padding:.25em .6em;text-align:left}th{background:#f2
 td.n{text-align:right;font-variant-numeric:tabular-nums}
 tr:nth-child(even) td{background:#fafafa}img{max-width:100%;border:1px solid #eee}
 code{background:#f4f4f4;padding:0 .25em}.note{color:#a15c00;font-style:italic}
-.made{color:#666;font-size:.85em}"""
+.made{color:#666;font-size:.85em}ol.findings li{margin:.5em 0}
+.caveat{color:#7a4a00}.caveat b{font-weight:600}dl.defs dt{font-weight:600;margin-top:.4em}
+dl.defs dd{margin-left:1.5em}"""
+
+
+def html_findings(study, findings, sections):
+    e = html.escape
+    if not findings:
+        return [f"<p class=\"note\">{NO_FINDINGS}</p>"]
+    out = ["<ol class=\"findings\" id=\"findings\">"]
+    for f in findings:
+        cav = f"<br><span class=\"caveat\"><b>Caveat:</b> {e(f.caveat)}</span>" if f.caveat else ""
+        out.append(f"<li>{e(f.sentence)}{cav}</li>")
+    out.append("</ol><h3>Definitions</h3><dl class=\"defs\">")
+    out += [f"<dt>{e(t)}</dt><dd>{e(d)}</dd>" for t, d in definitions(study, findings, sections)]
+    out += ["</dl>", "<h3>The findings in numbers</h3>", findings_table(findings).html()]
+    return out
 
 
 def write_html(study, findings, sections):
@@ -1038,8 +1408,7 @@ def write_html(study, findings, sections):
            f"<h1>{e(study.title)}</h1>",
            f"<p>Study <code>{e(study.name)}</code>, run by <code>{e(study.command)}</code>; "
            f"report by <code>{e(study.command_line())}</code>.</p>",
-           "<h2>Key findings</h2>",
-           findings.html() if findings.rows else f"<p class=\"note\">{NO_FINDINGS}</p>"]
+           "<h2>Key findings</h2>"] + html_findings(study, findings, sections)
     for sec in sections:
         out.append(f"<h2>{e(sec.title)}</h2>")
         if sec.file:
@@ -1058,7 +1427,9 @@ def write_html(study, findings, sections):
 
 def write_summary(study, findings, sections):
     doc = {"study": study.name, "command": study.command, "reportCommand": study.command_line(),
-           "keyFindings": [{"name": n, "value": jsonable(v)} for n, v in findings.rows],
+           "keyFindings": [f.json() for f in findings],
+           "definitions": [{"term": t, "text": d} for t, d in
+                           definitions(study, findings, sections)],
            "figures": []}
     for sec in sections:
         t = sec.table.json() if sec.table is not None else {"columns": [], "rows": []}
@@ -1098,7 +1469,7 @@ def main(argv):
                 if name in RENDER and os.path.exists(stale):
                     os.unlink(stale)
             sections.append(sec)
-        findings = Table(["finding", "value"], key_findings(study, sections))
+        findings = key_findings(study, sections)
         write_markdown(study, findings, sections)
         write_html(study, findings, sections)
         write_summary(study, findings, sections)

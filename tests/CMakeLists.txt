@@ -74,3 +74,10 @@ set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_end_to_end.sh $<TARGET_FILE:wctgv>)
 set_tests_properties(study.end_to_end PROPERTIES LABELS "openfoam;study" TIMEOUT 600)
+
+# The report on a synthetic study output (no solver runs): every figure and the findings in
+# the html, the findings' sentences made from the numbers, their caveats and expected values.
+add_test(NAME study.report
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/test_report.py
+          ${PROJECT_SOURCE_DIR}/scripts/report.py)
+set_tests_properties(study.report PROPERTIES LABELS "study" TIMEOUT 300)

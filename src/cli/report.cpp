@@ -16,6 +16,9 @@ void setupReport(CLI::App& app) {
       "report", "Write a study's error report: report/index.html, report.md, summary.json, plots");
   sub->add_option("STUDY", o->studyDir, "a directory `wctgv study` wrote")->required();
   sub->add_option("--out", o->outDir, "where to write it (default STUDY/report)");
+  sub->add_option("--contour-case", o->contourCase,
+                  "the case whose fields the contours show (default: the finest case both "
+                  "solvers ran, wc preferred)");
   sub->callback([o]() { runReport(*o, std::cout); });
 }
 
@@ -24,7 +27,7 @@ void runReport(const ReportOptions& o, std::ostream& out) {
     throw IoError(o.studyDir + "/summary.json: not found; run `wctgv study SPEC " + o.studyDir +
                   "` first");
   const std::string outDir = o.outDir.empty() ? o.studyDir + "/report" : o.outDir;
-  study::writeContourData(o.studyDir, outDir, out);
+  study::writeContourData(o.studyDir, outDir, out, o.contourCase);
   out.flush();
   study::renderReport(o.studyDir, outDir);
   out << "report: " << outDir << "/index.html (also report.md, summary.json)\n";

@@ -13,7 +13,8 @@ namespace wctgv::cli {
 
 struct ReportOptions {
   std::string studyDir;
-  std::string outDir;  // default STUDY/report
+  std::string outDir;       // default STUDY/report
+  std::string contourCase;  // default: writeContourData chooses
 };
 
 void setupReport(CLI::App& app);

@@ -137,7 +137,8 @@ std::string scriptsDir() {
 
 }  // namespace
 
-bool writeContourData(const std::string& studyDir, const std::string& outDir, std::ostream& out) {
+bool writeContourData(const std::string& studyDir, const std::string& outDir, std::ostream& out,
+                      const std::string& caseName) {
   const std::string specPath = studyDir + "/study.dict";
   const Spec spec = parseSpec(readFile(specPath), specPath);
   const auto cases = expand(spec);
@@ -158,6 +159,7 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
   const Case* best = nullptr;
   long bestRank = -1;
   for (const Case& c : cases) {
+    if (!caseName.empty() && c.name != caseName) continue;
     int done = 0;
     for (const auto& [name, sampler] : samplers) done += finished(c, run::runner(name, "report"));
     if (done == 0) continue;
@@ -167,6 +169,12 @@ bool writeContourData(const std::string& studyDir, const std::string& outDir, st
       best = &c;
       bestRank = rank;
     }
+  }
+  if (!best && !caseName.empty()) {
+    std::string names;
+    for (const Case& c : cases) names += (names.empty() ? "" : ", ") + c.name;
+    throw UsageError("--contour-case " + caseName +
+                     ": expected a case of the study that a solver finished (" + names + ")");
   }
   if (!best) return false;
   const std::string path = studyDir + "/cases/" + best->name;

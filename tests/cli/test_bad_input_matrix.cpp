@@ -66,6 +66,24 @@ Mutation truncateAt(double fraction) {
         s.substr(0, static_cast<std::size_t>(fraction * static_cast<double>(s.size()))));
   };
 }
+// A dictionary cut at about `fraction` of its length, but always inside an entry: just before
+// the first ';' outside a comment from there on, so the last entry has lost its end. A plain cut
+// could fall in a comment after complete entries, leaving a shorter dictionary that is valid
+// (its later entries at their defaults), and comment edits would move the row across that line.
+Mutation truncateInEntry(double fraction) {
+  return [fraction](const std::string& s) {
+    std::size_t at = static_cast<std::size_t>(fraction * static_cast<double>(s.size()));
+    if (at == 0) return std::optional<std::string>(std::string());
+    for (std::size_t k = at; k < s.size(); ++k) {
+      if (s[k] == ';') {
+        const std::size_t lineStart = s.rfind('\n', k) == std::string::npos ? 0 : s.rfind('\n', k);
+        if (s.substr(lineStart, k - lineStart).find("//") == std::string::npos)
+          return std::optional<std::string>(s.substr(0, k));
+      }
+    }
+    return std::optional<std::string>(s.substr(0, at));
+  };
+}
 Mutation contents(std::string text) {
   return [text](const std::string&) { return std::optional<std::string>(text); };
 }
@@ -231,7 +249,7 @@ std::vector<Row> table(const std::string& dictText) {
   dict.push_back(
       {"sph not a dictionary", replaceFirst("sph\n{", "sph 1;\nsphx\n{"), kInput, {D + ":"}});
   for (double f : {0.0, 0.3, 0.6, 0.9, 0.99})
-    dict.push_back({"truncated at " + std::to_string(f), truncateAt(f), kInput, {D}});
+    dict.push_back({"truncated at " + std::to_string(f), truncateInEntry(f), kInput, {D}});
   dict.push_back({"missing file", removeFile(), kIo, {D}});
   std::string deep;
   for (int i = 0; i < 500000; ++i) deep += "a{";
