@@ -63,6 +63,8 @@ void setupSph(CLI::App& app) {
   sub->add_option("--engine", o->engine,
                   "vector (default) or reference: the scalar engine, for comparisons")
       ->check(CLI::IsMember({"vector", "reference"}));
+  sub->add_flag("--with-errors", o->withErrors,
+                "particles.vtp also carries the exact solution and the errors (for ParaView)");
   // Ctrl-C stops after the current step with what was written so far complete and measured.
   sub->callback([o]() {
     installInterruptHandlers();
@@ -81,6 +83,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   run::RunOptions ro;
   ro.threads = o.threads;
   ro.referenceEngine = o.engine == "reference";
+  ro.withErrors = o.withErrors;
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {

@@ -13,8 +13,9 @@ namespace wctgv::cli {
 
 struct SphOptions {
   std::string casePath;
-  int threads = 0;        // 0: OpenMP's default
-  bool progress = false;  // force the progress line even when stderr is not a terminal
+  int threads = 0;          // 0: OpenMP's default
+  bool progress = false;    // force the progress line even when stderr is not a terminal
+  bool withErrors = false;  // exact and error arrays in particles.vtp
   // The settings users change most, written into the case's wctgvDict before the run so that
   // the case stays the record of what ran; empty: as the case has it.
   std::string shifting, diffusion;

@@ -130,6 +130,12 @@ void writeInitialFields(const std::string& timeDir, const Scene& scene) {
 
 }  // namespace
 
+std::string foamFileName(const std::string& casePath) {
+  fs::path p = fs::absolute(casePath).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // "CASE/"
+  return p.filename().string() + ".foam";
+}
+
 void writeCase(const std::string& casePath, const Scene& scene, bool force) {
   scene.validate();
   StagedDirectory stage(casePath, force);
@@ -143,6 +149,8 @@ void writeCase(const std::string& casePath, const Scene& scene, bool force) {
   throwIfInterrupted(casePath);
   writeInitialFields(dir + "/0", scene);
   writeFileAtomic(sceneDictPath(dir), sceneDictText(scene));
+  // CASE/CASE.foam: empty, the file ParaView's OpenFOAM reader opens a case by.
+  writeFileAtomic(dir + "/" + foamFileName(casePath), "");
   // The last moment a stop leaves no case: after the rename the case is complete.
   throwIfInterrupted(casePath);
   stage.commit();

@@ -1,8 +1,8 @@
 // A complete OpenFOAM case of the WC-TGV from a Scene: the template of foamCase/<solver>/ with
 // the scene's values substituted, the periodic mesh in constant/polyMesh, the initial fields in
-// 0/, and the scene itself in system/wctgvDict. The case is built in a temporary sibling directory
-// and renamed into place, so a failure leaves nothing behind and a user's case is never half
-// replaced.
+// 0/, the scene itself in system/wctgvDict, and the empty CASE.foam that ParaView opens. The
+// case is built in a temporary sibling directory and renamed into place, so a failure leaves
+// nothing behind and a user's case is never half replaced.
 //
 // Cell values. A finite-volume solver's unknowns are cell averages, so by default each cell gets
 // the exact average of the analytic field over it (every term of the solution is a product of
@@ -27,6 +27,10 @@ std::map<std::string, std::string> templateValues(const Scene& scene);
 // template file and line for a placeholder without a value.
 void instantiateTemplate(const std::string& templateDir, const std::string& caseDir,
                          const std::map<std::string, std::string>& values);
+
+// "CASE.foam" for the case directory CASE: the empty file `writeCase` puts in the case for
+// ParaView's OpenFOAM reader (File > Open CASE/CASE.foam).
+std::string foamFileName(const std::string& casePath);
 
 // Writes the whole case (see above). IoError when `casePath` exists and is not empty and `force`
 // is false, or cannot be written.

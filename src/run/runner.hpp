@@ -24,6 +24,8 @@ struct RunOptions {
   // The particle solver's engine (results equal to round-off): the vectorised default or the
   // scalar reference that the tests and the benchmark compare it against.
   bool referenceEngine = false;
+  // The particle solver's particles.vtp also carries the exact solution and the errors.
+  bool withErrors = false;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.

@@ -97,9 +97,14 @@ class SphRunner : public Runner {
     const std::string outDir = casePath + "/sph/";
     const long writes = std::lround(scene.endTime / scene.writeInterval);
 
+    const analytic::Solution exact(scene.solutionParameters());
+    const analytic::Solution* withErrors = o.withErrors ? &exact : nullptr;
+    std::vector<std::pair<double, std::string>> series;  // particles.pvd
     auto record = [&](double t) {
       const std::string name = sph::timeName(s.toTime(t));
-      sph::writeParticles(outDir + name, solver.particles(), s, t);
+      sph::writeParticles(outDir + name, solver.particles(), s, t, withErrors);
+      series.emplace_back(s.toTime(t), name);
+      sph::writeSeries(outDir, series);
       times.push_back(measureParticles(scene, solver.particles(), t, name));
     };
     const Stopwatch stepping(RUSAGE_SELF);
@@ -129,7 +134,7 @@ class SphRunner : public Runner {
     } catch (const NumericalError& e) {
       // Keep what was measured and the last good state: a blow-up is a result.
       const std::string name = sph::timeName(s.toTime(solver.time())) + ".lastGood";
-      sph::writeParticles(outDir + name, solver.particles(), s, solver.time());
+      sph::writeParticles(outDir + name, solver.particles(), s, solver.time(), withErrors);
       writeErrors();
       r.ok = false;
       r.message = std::string(e.what()) + "; last good state in " + outDir + name;

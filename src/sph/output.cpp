@@ -38,7 +38,8 @@ std::string timeName(double t) {
   return buffer;
 }
 
-void writeParticles(const std::string& finalDir, const Particles& p, const Scales& s, double time) {
+void writeParticles(const std::string& finalDir, const Particles& p, const Scales& s, double time,
+                    const analytic::Solution* exact) {
   // Built beside its final name and renamed there: a run killed mid-write leaves no time
   // directory with one file of two (and the next run sweeps the staging directory away).
   StagedDirectory stage(finalDir, true);
@@ -82,6 +83,37 @@ void writeParticles(const std::string& finalDir, const Particles& p, const Scale
   appendRaw(data, a[4].data(), n * sizeof(double));
   array("Float64", "rho", 1, n * sizeof(double));
   appendRaw(data, a[5].data(), n * sizeof(double));
+  if (exact) {
+    std::vector<double> Ue(3 * n, 0.0), Uerr(3 * n, 0.0), pe(n), perr(n), re(n), rerr(n);
+    double meanP = 0.0, meanPe = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const analytic::PointValues v = exact->at(p.x[i], p.y[i], time);
+      Ue[3 * i] = s.toVelocity(v.u);
+      Ue[3 * i + 1] = s.toVelocity(v.v);
+      Uerr[3 * i] = a[2][i] - Ue[3 * i];
+      Uerr[3 * i + 1] = a[3][i] - Ue[3 * i + 1];
+      pe[i] = s.toPressure(v.p);
+      perr[i] = a[4][i] - pe[i];
+      re[i] = s.toDensity(v.rho);
+      rerr[i] = a[5][i] - re[i];
+      meanP += a[4][i];
+      meanPe += pe[i];
+    }
+    std::vector<double> perrMeanFree(n);
+    const double shift = n ? (meanP - meanPe) / static_cast<double>(n) : 0.0;
+    for (std::size_t i = 0; i < n; ++i) perrMeanFree[i] = perr[i] - shift;
+    auto add = [&](const char* name, const std::vector<double>& v, int comps) {
+      array("Float64", name, comps, v.size() * sizeof(double));
+      appendRaw(data, v.data(), v.size() * sizeof(double));
+    };
+    add("U_exact", Ue, 3);
+    add("p_exact", pe, 1);
+    add("rho_exact", re, 1);
+    add("U_error", Uerr, 3);
+    add("p_error", perr, 1);
+    add("p_error_meanFree", perrMeanFree, 1);
+    add("rho_error", rerr, 1);
+  }
   xml += "</PointData>\n<Points>\n";
   array("Float64", "Points", 3, pts.size() * sizeof(double));
   appendRaw(data, pts.data(), pts.size() * sizeof(double));
@@ -100,6 +132,18 @@ void writeParticles(const std::string& finalDir, const Particles& p, const Scale
   xml += "\n</AppendedData>\n</VTKFile>\n";
   writeFileAtomic(dir + "/particles.vtp", xml);
   stage.commit();
+}
+
+void writeSeries(const std::string& sphDir,
+                 const std::vector<std::pair<double, std::string>>& times) {
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" "
+      "byte_order=\"LittleEndian\">\n<Collection>\n";
+  for (const auto& [t, name] : times)
+    xml += "<DataSet timestep=\"" + shortestText(t) + "\" part=\"0\" file=\"" + name +
+           "/particles.vtp\"/>\n";
+  xml += "</Collection>\n</VTKFile>\n";
+  writeFileAtomic(sphDir + "/particles.pvd", xml);
 }
 
 Particles readParticles(const std::string& file, const Scales& s, double& time) {

@@ -5,7 +5,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "analytic/wctgv_solution.hpp"
 #include "scene/scales.hpp"
 #include "sph/solver.hpp"
 
@@ -15,7 +18,17 @@ namespace wctgv::sph {
 std::string timeName(double dimensionalTime);
 
 // Writes both files under dir/, the directory as a whole atomically (staged beside it, renamed).
-void writeParticles(const std::string& dir, const Particles& p, const Scales& scales, double time);
+// With `exact`, particles.vtp also carries the exact solution at each particle and the errors,
+// dimensional like the rest: U_exact, p_exact, rho_exact, U_error, p_error, rho_error (error =
+// solver - exact), and the mean-free p_error_meanFree (each field's particle mean removed).
+void writeParticles(const std::string& dir, const Particles& p, const Scales& scales, double time,
+                    const analytic::Solution* exact = nullptr);
+
+// sphDir/particles.pvd: the ParaView collection of the written times, each a (dimensional time,
+// directory name) with its particles.vtp, so ParaView opens the run as one time series. Written
+// atomically; called after each write, so an interrupted run's series lists what it kept.
+void writeSeries(const std::string& sphDir,
+                 const std::vector<std::pair<double, std::string>>& times);
 
 // Reads `particles` back (dimensionless): for tests and restarts. InputError on a bad file.
 Particles readParticles(const std::string& file, const Scales& scales, double& time);

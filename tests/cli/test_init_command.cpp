@@ -39,6 +39,9 @@ TEST(InitCommand, WritesTheCaseAndSaysWhat) {
       << out.str();
   EXPECT_TRUE(err.str().empty());
   EXPECT_TRUE(std::filesystem::exists(tmp / "c/system/wctgvDict"));
+  // The empty file ParaView's OpenFOAM reader opens the case by.
+  ASSERT_TRUE(std::filesystem::exists(tmp / "c/c.foam"));
+  EXPECT_EQ(std::filesystem::file_size(tmp / "c/c.foam"), 0u);
 }
 
 TEST(InitCommand, WarnsAboveMachPointThree) {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <random>
@@ -258,6 +260,59 @@ TEST(Output, ParticlesRoundTripAndVtpIsWellFormed) {
       "bad:1: expected 3584 bytes of data after the header, got 5");
 }
 
+// The array `name` of a particles.vtp written by writeParticles (raw appended, UInt64 sizes).
+std::vector<double> vtpArray(const std::string& vtp, const std::string& name) {
+  const auto tag = vtp.find("Name=\"" + name + "\"");
+  if (tag == std::string::npos) return {};
+  const auto at = vtp.find("offset=\"", tag) + 8;
+  const std::size_t offset = std::stoul(vtp.substr(at, vtp.find('"', at) - at));
+  const std::size_t base = vtp.find("<AppendedData encoding=\"raw\">\n_") + 31;
+  std::uint64_t bytes = 0;
+  std::memcpy(&bytes, vtp.data() + base + offset, sizeof bytes);
+  std::vector<double> v(bytes / sizeof(double));
+  std::memcpy(v.data(), vtp.data() + base + offset + sizeof bytes, bytes);
+  return v;
+}
+
+TEST(Output, WithErrorsTheVtpCarriesTheExactSolutionAndTheErrors) {
+  TempDir tmp;
+  Scene s = scene(8, 100);
+  s.scales.length = 2.0;
+  s.scales.velocity = 3.0;
+  s.scales.density = 1000.0;
+  const Solver solver(s);
+  Particles p = solver.particles();
+  p.rho[5] += 1e-3;  // an error the arrays must show, at one particle only
+  p.u[5] += 0.01;
+  const double t = 0.3;
+  const analytic::Solution exact(s.solutionParameters());
+  writeParticles(tmp / "0", p, s.scales, t, &exact);
+  const std::string vtp = readFile(tmp / "0/particles.vtp");
+  const auto pe = vtpArray(vtp, "p_exact"), perr = vtpArray(vtp, "p_error"),
+             pnum = vtpArray(vtp, "p"), ue = vtpArray(vtp, "U_exact"),
+             uerr = vtpArray(vtp, "U_error"), mf = vtpArray(vtp, "p_error_meanFree");
+  ASSERT_EQ(pe.size(), 64u);
+  ASSERT_EQ(ue.size(), 3 * 64u);
+  ASSERT_EQ(mf.size(), 64u);
+  ASSERT_EQ(vtpArray(vtp, "rho_error").size(), 64u);
+  double meanErr = 0.0;
+  for (std::size_t i = 0; i < 64; ++i) {
+    const analytic::PointValues v = exact.at(p.x[i], p.y[i], t);
+    EXPECT_NEAR(pe[i], s.scales.toPressure(v.p), 1e-9 * 9000.0) << i;
+    EXPECT_NEAR(ue[3 * i], s.scales.toVelocity(v.u), 1e-12) << i;
+    EXPECT_EQ(perr[i], pnum[i] - pe[i]) << i;
+    EXPECT_NEAR(uerr[3 * i], s.scales.toVelocity(p.u[i]) - ue[3 * i], 1e-12) << i;
+    meanErr += perr[i] / 64.0;
+  }
+  // The perturbed particle: its velocity error is 0.01 U0 more than its neighbour's share.
+  EXPECT_NEAR(uerr[3 * 5] - (s.scales.toVelocity(solver.particles().u[5]) - ue[3 * 5]), 0.03,
+              1e-12);
+  for (std::size_t i = 0; i < 64; ++i) EXPECT_NEAR(mf[i], perr[i] - meanErr, 1e-9) << i;
+  // Without `exact`, none of them.
+  writeParticles(tmp / "1", p, s.scales, t);
+  EXPECT_EQ(readFile(tmp / "1/particles.vtp").find("_exact"), std::string::npos);
+}
+
 TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
   TempDir tmp;
   Scene s = scene(16, 100);
@@ -276,6 +331,18 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
     EXPECT_TRUE(std::filesystem::exists(tmp / ("c/" + std::string(f)))) << f;
   const std::string csv = readFile(tmp / "c/postProcessing/wctgv-sph/errors.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  // ParaView's series of every written time, with the dimensional times.
+  const std::string pvd = readFile(tmp / "c/sph/particles.pvd");
+  EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"0/particles.vtp\"/>\n"
+                     "<DataSet timestep=\"0.01\" part=\"0\" file=\"0.01/particles.vtp\"/>\n"
+                     "<DataSet timestep=\"0.02\" part=\"0\" file=\"0.02/particles.vtp\"/>\n"
+                     "</Collection>"),
+            std::string::npos)
+      << pvd;
+  EXPECT_EQ(readFile(tmp / "c/sph/0.02/particles.vtp").find("p_error"), std::string::npos);
+  o.withErrors = true;
+  cli::runSph(o, out, err);
+  EXPECT_NE(readFile(tmp / "c/sph/0.02/particles.vtp").find("Name=\"p_error\""), std::string::npos);
 }
 
 TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
