@@ -1,18 +1,42 @@
 #include "cli/study.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <iostream>
 #include <memory>
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
+#include "core/text.hpp"
 #include "run/runner.hpp"
 #include "study/builtin.hpp"
 #include "study/spec.hpp"
 #include "study/study.hpp"
 
 namespace wctgv::cli {
+namespace {
+
+// "progress t = T" in run-case's log about once a second (an in-process solver's steps): what
+// `wctgv study` reads for its progress line.
+class ProgressLog : public run::Observer {
+ public:
+  explicit ProgressLog(std::ostream& out) : out_(out) {}
+  void step(double time, double, long, long) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < 1.0) return;
+    last_ = now;
+    out_ << "progress t = " << shortestText(time) << "\n" << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
 
 void setupStudy(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
@@ -33,13 +57,16 @@ void setupStudy(CLI::App& app) {
                 "make the cases and write DIR/jobs.txt (a shell command a line) instead of "
                 "running them; a later `wctgv study SPEC DIR` collects");
   sub->add_option("--print", o->print, "print a built-in study's spec and exit");
+  sub->add_flag("--progress", o->progress,
+                "print the progress line (runs done/running/left, simulated times, ETA) even "
+                "when stderr is not a terminal: then a line every 10 s");
   sub->callback([o]() {
     installInterruptHandlers();
-    runStudy(*o, std::cout);
+    runStudy(*o, std::cout, std::cerr);
   });
 }
 
-void runStudy(const StudyOptions& o, std::ostream& out) {
+void runStudy(const StudyOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.print.empty()) {
     const char* text = study::builtinSpec(o.print);
     if (!text) throw UsageError("--print: no built-in study '" + o.print + "'");
@@ -52,6 +79,9 @@ void runStudy(const StudyOptions& o, std::ostream& out) {
   so.cores = o.cores;
   so.sphThreads = o.sphThreads;
   so.force = o.force;
+  const bool terminal = ::isatty(2) != 0;
+  so.progress = o.progress || terminal ? &err : nullptr;
+  so.redraw = terminal;
   const auto cases = study::prepare(spec, o.dir, so);
   const auto jobs = study::pendingJobs(spec, cases, o.dir, so);
   if (o.emitJobs) {
@@ -98,10 +128,10 @@ void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   run::RunOptions ro;
   ro.processes = o.processes;
   ro.threads = o.threads;
-  run::Quiet quiet;
-  const auto r = run::runCase(runner, o.casePath, ro, quiet, out).record;
+  ProgressLog progress(out);
+  const auto r = run::runCase(runner, o.casePath, ro, progress, out).record;
   out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
-      << r.wallSeconds << " s wall, " << r.cpuSeconds << " s CPU -> "
+      << fourDigits(r.wallSeconds) << " s wall, " << fourDigits(r.cpuSeconds) << " s CPU -> "
       << runner.resultsDir(o.casePath) << "/run\n";
 }
 

@@ -16,7 +16,8 @@ struct StudyOptions {
   std::string spec, dir;
   int cores = 0, sphThreads = 1;
   bool force = false, emitJobs = false;
-  std::string print;  // --print NAME: the built-in spec's text
+  bool progress = false;  // the progress line even when stderr is not a terminal
+  std::string print;      // --print NAME: the built-in spec's text
 };
 
 struct RunCaseOptions {
@@ -25,7 +26,7 @@ struct RunCaseOptions {
 };
 
 void setupStudy(CLI::App& app);
-void runStudy(const StudyOptions& options, std::ostream& out);
+void runStudy(const StudyOptions& options, std::ostream& out, std::ostream& err);
 void setupRunCase(CLI::App& app);
 void runRunCase(const RunCaseOptions& options, std::ostream& out);
 

@@ -38,7 +38,8 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
   return pid;
 }
 
-std::pair<pid_t, int> wait(pid_t pid, const std::function<void()>& onInterrupt) {
+std::pair<pid_t, int> wait(pid_t pid, const std::function<void()>& onInterrupt,
+                           const std::function<void()>& onPoll) {
   int status = 0;
   bool passedOn = false;
   for (;;) {
@@ -51,7 +52,10 @@ std::pair<pid_t, int> wait(pid_t pid, const std::function<void()>& onInterrupt) 
       passedOn = true;
       onInterrupt();
     }
-    if (onInterrupt && done == 0) ::usleep(20000);
+    if (onInterrupt && done == 0) {
+      if (onPoll) onPoll();
+      ::usleep(20000);
+    }
   }
 }
 

@@ -17,7 +17,9 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& logPath,
 // Waits for `pid` (or for any child when -1); returns the pid and its wait status. With
 // `onInterrupt`, polls: when SIGINT/SIGTERM has arrived (core/interrupt.hpp) it calls it once,
 // to pass the signal on to the children, and keeps waiting for them to end.
-std::pair<pid_t, int> wait(pid_t pid = -1, const std::function<void()>& onInterrupt = {});
+// `onPoll`, with `onInterrupt`, is called at each poll (every 20 ms) while nothing has ended.
+std::pair<pid_t, int> wait(pid_t pid = -1, const std::function<void()>& onInterrupt = {},
+                           const std::function<void()>& onPoll = {});
 // Runs to completion; the wait status. A SIGINT/SIGTERM received meanwhile is passed on.
 int run(const std::vector<std::string>& argv, const std::string& logPath,
         const std::string& cwd = "");

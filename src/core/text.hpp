@@ -41,6 +41,14 @@ inline std::string formatNumber(double value) {
   return buffer;
 }
 
+// printf("%.4g"): a number in a human-facing line (progress, run times); files keep full
+// precision.
+inline std::string fourDigits(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
 // printf("%.4e"): the columns of the tables printed on the terminal.
 inline std::string scientificText(double value) {
   char buffer[32];

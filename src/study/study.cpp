@@ -3,8 +3,12 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <ostream>
 #include <thread>
@@ -335,37 +339,148 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
       if (!c.runs(runner->name()) || run::readRunRecord(runner->resultsDir(path))) continue;
       std::vector<std::string> argv = {exe, "run-case", path, "--solver", runner->name()};
       for (auto& f : runner->flags(ro)) argv.push_back(std::move(f));
-      jobs.push_back({path, runner, runner->slots(ro), std::move(argv)});
+      jobs.push_back({path, runner, runner->slots(ro), std::move(argv), c.scene.endTime,
+                      c.scene.scales.toTime(1.0)});
     }
   }
   return jobs;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The last line of `file` starting with `prefix` (searched in its last 64 KiB): the number
+// after it, or -1.
+double lastNumberAfter(const std::string& file, const std::string& prefix) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return -1;
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 65536);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  for (std::size_t end = tail.size(); end > 0;) {
+    const std::size_t begin = tail.rfind('\n', end - 1);
+    const std::size_t start = begin == std::string::npos ? 0 : begin + 1;
+    if (tail.compare(start, prefix.size(), prefix) == 0) {
+      char* stop = nullptr;
+      const double v = std::strtod(tail.c_str() + start + prefix.size(), &stop);
+      if (stop != tail.c_str() + start + prefix.size()) return v;
+    }
+    if (begin == std::string::npos) break;
+    end = begin;
+  }
+  return -1;
+}
+
+// The simulated (dimensionless) time a running job has reached, -1 when not known yet.
+double reachedTime(const Job& j) {
+  if (j.runner->name() == "sph")
+    return lastNumberAfter(j.casePath + "/log.run-sph", "progress t = ");
+  const Scene scene = foam::readScene(j.casePath);
+  const double t = lastNumberAfter(j.casePath + "/log." + j.runner->solverName(scene), "Time = ");
+  return t < 0 ? t : t / j.timeScale;
+}
+
+std::string duration(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 60) return std::to_string(s) + " s";
+  if (s < 3600) return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+  return std::to_string(s / 3600) + " h " + std::to_string((s % 3600) / 60) + " min";
+}
+
+}  // namespace
+
 int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& out) {
   const int cores = o.cores > 0 ? o.cores : machineCores();
   std::map<pid_t, std::size_t> running;
+  std::map<std::size_t, Clock::time_point> started;
+  std::vector<double> walls;  // of the finished runs
   int free = cores, failures = 0;
   std::size_t next = 0, done = 0;
+  Clock::time_point shown = Clock::now();
+  bool drawn = false;
+  auto clearLine = [&] {
+    if (drawn && o.redraw) *o.progress << "\r\033[K" << std::flush;
+    drawn = false;
+  };
+  // "study: 3 done, 2 running, 3 left; <case> openfoam t = 0.42/1, ...; ETA 1 min 5 s"
+  auto showProgress = [&] {
+    if (!o.progress) return;
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - shown).count() < (o.redraw ? 1.0 : 10.0)) return;
+    shown = now;
+    std::string line = "study: " + std::to_string(done) + " done, " +
+                       std::to_string(running.size()) + " running, " +
+                       std::to_string(jobs.size() - next) + " left";
+    double remaining = 0, projected = 0;
+    int known = 0;
+    std::string each;
+    for (const auto& [pid, k] : running) {
+      const Job& j = jobs[k];
+      double t = -1;
+      try {
+        t = reachedTime(j);
+      } catch (const Error&) {  // a log or dictionary being written: next time
+      }
+      const double elapsed = std::chrono::duration<double>(now - started[k]).count();
+      each += (each.empty() ? "; " : ", ") + fs::path(j.casePath).filename().string() + " " +
+              j.runner->name() + " t = " + (t < 0 ? std::string("?") : fourDigits(t)) + "/" +
+              fourDigits(j.endTime);
+      if (t > 0 && j.endTime > 0) {
+        const double total = elapsed * j.endTime / std::min(t, j.endTime);
+        remaining += std::max(0.0, total - elapsed);
+        projected += total;
+        ++known;
+      }
+    }
+    line += each;
+    // The runs left each take the mean of those finished (else of the running ones' projected
+    // totals), spread over the slots the runs fill.
+    double mean = 0;
+    for (double w : walls) mean += w / static_cast<double>(walls.size());
+    if (walls.empty() && known > 0) mean = projected / known;
+    if (mean > 0 || (known > 0 && next == jobs.size())) {
+      const double width = std::max<double>(1.0, std::min<double>(cores, jobs.size()));
+      const double eta =
+          (remaining + mean * static_cast<double>(jobs.size() - next)) /
+          std::max(1.0, std::min(width, static_cast<double>(running.size() + jobs.size() - next)));
+      line += "; ETA " + duration(eta);
+    }
+    if (o.redraw)
+      *o.progress << "\r\033[K" << line << std::flush;
+    else
+      *o.progress << line << "\n" << std::flush;
+    drawn = true;
+  };
   while (!running.empty() || next < jobs.size()) {
     // A job wider than the machine runs alone rather than never.
     while (next < jobs.size() && (std::min(jobs[next].slots, cores) <= free)) {
       const Job& j = jobs[next];
       running[process::spawn(j.argv, j.casePath + "/log.run-" + j.runner->name())] = next;
+      started[next] = Clock::now();
       free -= std::min(j.slots, cores);
       ++next;
     }
     // Ctrl-C: the runs get it too (in a terminal, or passed on here) and stop between steps
     // without a record, so the study resumes them; no new run starts.
-    const auto [pid, status] = process::wait(-1, [&running] {
-      for (const auto& [child, job] : running) ::kill(child, SIGINT);
-    });
+    const auto [pid, status] = process::wait(
+        -1,
+        [&running] {
+          for (const auto& [child, job] : running) ::kill(child, SIGINT);
+        },
+        showProgress);
     if (interruptSignal()) next = jobs.size();
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const Job& j = jobs[it->second];
+    const std::size_t index = it->second;
+    const Job& j = jobs[index];
     running.erase(it);
     free += std::min(j.slots, cores);
     ++done;
+    walls.push_back(std::chrono::duration<double>(Clock::now() - started[index]).count());
+    clearLine();
     const std::string name = fs::path(j.casePath).filename().string();
     out << "[" << done << "/" << jobs.size() << "] " << name << " " << j.runner->name() << ": ";
     const auto record = process::succeeded(status)
@@ -376,12 +491,13 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
       out << "no result, run-case " << process::describe(status) << " (log: " << j.casePath
           << "/log.run-" << j.runner->name() << ")\n";
     } else if (record->ok) {
-      out << "ok in " << shortestText(std::round(record->wallSeconds * 100) / 100) << " s\n";
+      out << "ok in " << fourDigits(record->wallSeconds) << " s\n";
     } else {
       out << "failed at t = " << shortestText(record->failedAt) << ": " << record->message << "\n";
     }
     out.flush();
   }
+  clearLine();
   throwIfInterrupted("study");
   return failures;
 }

@@ -24,6 +24,8 @@ struct Job {
   const run::Runner* runner;
   int slots = 1;                  // cores it occupies
   std::vector<std::string> argv;  // `wctgv run-case ...`
+  double endTime = 0;             // the scene's, dimensionless
+  double timeScale = 1;           // dimensional seconds per unit of dimensionless time
   std::string command() const;    // argv as one shell-quoted line
 };
 
@@ -33,6 +35,11 @@ struct StudyOptions {
                            // parallel scale better than threads within one)
   bool force = false;      // replace a study made from another spec
   std::string executable;  // the wctgv that runs the jobs; empty: this process's executable
+  // Where the progress line goes while runs are in flight (runs done/running/left, each
+  // running run's simulated time, an ETA); null: none. `redraw`: one line redrawn in place
+  // about every second (a terminal), else a line every 10 s (a log).
+  std::ostream* progress = nullptr;
+  bool redraw = false;
 };
 
 // Makes DIR (and the cases not made yet) for the spec; UsageError when DIR holds another
@@ -42,7 +49,10 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
 std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
                              const std::string& dir, const StudyOptions& options);
 // Runs the jobs, up to `cores` slots at a time, each one's output in CASE/log.run-<solver>;
-// prints a line as each ends. Returns how many failed to produce a record.
+// prints a line as each ends, and the progress line to options.progress. A running run's
+// simulated time is read from its log: OpenFOAM's last "Time = " line, the particle solver's
+// last "progress t = " line (run-case prints one a second). Returns how many failed to produce a
+// record.
 int runJobs(const std::vector<Job>& jobs, const StudyOptions& options, std::ostream& out);
 // Writes results.csv and summary.json from the records and errors.csv files there are.
 void collect(const Spec& spec, const std::vector<Case>& cases, const std::string& dir,
