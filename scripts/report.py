@@ -616,7 +616,7 @@ def fig_convergence(study, sec):
         sec.note = ("No solver and parameter group has two or more cell counts: no "
                     "convergence to show, figure skipped.")
         return
-    ncol = min(len(panels), 4)
+    ncol = min(len(panels), 2)  # two across: readable at the page's width
     nrow = -(-len(panels) // ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(5.4 * ncol, 4.5 * nrow), squeeze=False)
     drew = False

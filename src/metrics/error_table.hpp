@@ -10,7 +10,7 @@
 
 namespace wctgv::metrics {
 
-// The CSV's columns, in order, with each row's value; documented in the README.
+// The CSV's columns, in order, with each row's value; documented in docs/usage.md (`wctgv errors`).
 std::vector<std::string> errorColumns();
 std::vector<double> errorRow(const TimeErrors& t);
 

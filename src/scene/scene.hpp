@@ -27,7 +27,7 @@ struct Scene {
   double endTime = 1.0;        // dimensionless end time
   double writeInterval = 0.1;  // dimensionless time between written times
   // Acoustic Courant number (c0 + U0) dt / dx. 0.2 keeps the time error of backward (BDF2) in
-  // sonicLiquidFoam below the spatial error being measured (README, `wctgv init`).
+  // sonicLiquidFoam below the spatial error being measured (docs/usage.md, `wctgv init`).
   double courant = 0.2;
 
   SphParams sph;  // the particle solver's numerics, same scene

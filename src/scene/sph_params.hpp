@@ -48,7 +48,7 @@ struct SphParams {
   // Renormalised by default: on the lattice that the vortex shears, the standard divergence is
   // not zero for the (linear, divergence-free) local strain, so the particles' total volume
   // drifts and the mean pressure with it; the renormalised one is exact for linear u, at a few
-  // flops a pair (measurements: README, `wctgv sph`).
+  // flops a pair (measurements: docs/sph.md).
   Continuity continuity = Continuity::Renormalised;
   // Smoothing length over particle spacing; the kernel reaches 2h (~80 neighbours at 2.5). 2.5
   // rather than 2: where the vortex stretches the lattice the sums over 2h stay resolved; at

@@ -6,7 +6,7 @@ namespace wctgv::study {
 namespace {
 
 // Each spec says in its comments why its settings are what they are; the costs are measured on
-// 2 cores (README, `wctgv study`).
+// 2 cores (docs/performance.md, "Studies").
 const std::map<std::string, const char*>& specs() {
   static const std::map<std::string, const char*> s = {
       {"default",
@@ -20,7 +20,7 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-    // Without shifting the particles disorder by t ~ 0.2 in an inviscid run (README).
+    // Without shifting the particles disorder by t ~ 0.2 in an inviscid run (docs/sph.md).
     sph { shifting true; }
 }
 vary

@@ -161,7 +161,7 @@ long lineOf(const std::string& text, const std::string& key, bool inSph) {
 // --- the table ------------------------------------------------------------------------------
 
 constexpr int kUsage = 2, kInput = 3, kIo = 4;
-// CLI11's own parse errors keep CLI11's codes (README): conversion, extras, missing required.
+// CLI11's own parse errors keep CLI11's codes (docs/usage.md): conversion, extras, missing required.
 constexpr int kCliConversion = 104, kCliExtras = 109, kCliRequired = 106, kCliValidation = 105,
               kCliArgumentMismatch = 114;
 

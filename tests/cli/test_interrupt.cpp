@@ -103,7 +103,7 @@ TEST(InterruptKill, AStaleStagingDirectoryIsSweptByTheNextInit) {
 std::vector<std::string> timeDirs(const std::string& sphDir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(sphDir))
-    names.push_back(e.path().filename().string());
+    if (e.is_directory()) names.push_back(e.path().filename().string());  // not particles.pvd
   std::sort(names.begin(), names.end(),
             [](const std::string& a, const std::string& b) { return std::stod(a) < std::stod(b); });
   return names;
@@ -148,6 +148,13 @@ TEST(InterruptSph, StopsAfterAStepWithEveryWrittenTimeCompleteAndMeasured) {
     EXPECT_TRUE(fs::is_regular_file(c + "/sph/" + t + "/particles.vtp"));
   }
   EXPECT_EQ(csvRows(c + "/postProcessing/wctgv-sph/errors.csv"), static_cast<long>(times.size()));
+  // ParaView's series lists exactly the times kept.
+  const std::string pvd = readFile(c + "/sph/particles.pvd");
+  long listed = 0;
+  for (std::size_t at = 0; (at = pvd.find("<DataSet ", at)) != std::string::npos; ++at) ++listed;
+  EXPECT_EQ(listed, static_cast<long>(times.size())) << pvd;
+  for (const auto& t : times)
+    EXPECT_NE(pvd.find("file=\"" + t + "/particles.vtp\""), std::string::npos) << t;
 
   // A rerun (shortened, so the test stays short) starts clean: the earlier run's later times go.
   const std::string dictPath = foam::sceneDictPath(c);
