@@ -170,9 +170,9 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
       const double q = orders[static_cast<std::size_t>(
           std::find(norms.begin(), norms.end(), column) - norms.begin())];
       if (!(q >= min))
-        throw CheckFailed("observed order of " + norm + " is " + formatNumber(q) +
+        throw CheckFailed("observed order of " + norm + " is " + fourDigits(q) +
                           ", required >= " + formatNumber(min));
-      out << "check: order of " << norm << " " << formatNumber(q) << " >= " << formatNumber(min)
+      out << "check: order of " << norm << " " << fourDigits(q) << " >= " << formatNumber(min)
           << ": ok\n";
     }
   }

@@ -77,8 +77,8 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
   out << "wrote " << o.casePath << ": " << scene.cells << "x" << scene.cells << " cells, "
       << toString(scene.solver) << ", " << analytic::toString(scene.initialState) << " state, Ma "
       << formatNumber(scene.scales.mach) << ", Re " << o.reynolds << ", dt "
-      << formatNumber(scene.timeStep()) << " (dimensionless), " << toString(scene.format) << ", "
-      << formatNumber(seconds) << " s\n";
+      << fourDigits(scene.timeStep()) << " (dimensionless), " << toString(scene.format) << ", "
+      << fourDigits(seconds) << " s\n";
 }
 
 }  // namespace wctgv::cli

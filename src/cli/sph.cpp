@@ -27,7 +27,7 @@ class ProgressLine : public run::Observer {
     if (!show_ || now < 2.0 || now - lastShown_ < 0.5) return;
     lastShown_ = now;
     const double rate = static_cast<double>(steps) / now;
-    err_ << "\rsph: t = " << formatNumber(time) << " / " << formatNumber(endTime) << ", step "
+    err_ << "\rsph: t = " << fourDigits(time) << " / " << formatNumber(endTime) << ", step "
          << steps << " / " << totalSteps << ", " << static_cast<long>(rate) << " steps/s, ETA "
          << static_cast<long>(static_cast<double>(totalSteps - steps) / rate) << " s   "
          << std::flush;

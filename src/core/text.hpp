@@ -49,10 +49,10 @@ inline std::string fourDigits(double value) {
   return buffer;
 }
 
-// printf("%.4e"): the columns of the tables printed on the terminal.
+// printf("%.3e"): the columns of the tables printed on the terminal (4 significant digits).
 inline std::string scientificText(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4e", value);
+  std::snprintf(buffer, sizeof buffer, "%.3e", value);
   return buffer;
 }
 

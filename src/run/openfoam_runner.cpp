@@ -151,12 +151,16 @@ class OpenfoamRunner : public Runner {
         << "\n";
     out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
            "pCentre_relerr\n";
+    auto cell = [](double v) {  // 10 wide: the columns line up with the header
+      std::string s = scientificText(v);
+      if (s.size() < 10) s.resize(10, ' ');
+      return s;
+    };
     for (const auto& t : r.times)
-      out << "  " << std::left << std::setw(11) << t.timeName << ' ' << scientificText(t.U.l2)
-          << "  " << scientificText(t.p.l2) << "  " << scientificText(t.pMeanFree.l2) << "   "
-          << (t.hasRho ? scientificText(t.rho.l2) : std::string("-         ")) << "  "
-          << scientificText(t.omega.l2) << "  " << scientificText(t.keRelError) << "  "
-          << scientificText(t.pCentreRelError) << '\n';
+      out << "  " << std::left << std::setw(11) << t.timeName << ' ' << cell(t.U.l2) << "  "
+          << cell(t.p.l2) << "  " << cell(t.pMeanFree.l2) << "   "
+          << (t.hasRho ? cell(t.rho.l2) : std::string("-         ")) << "  " << cell(t.omega.l2)
+          << "  " << cell(t.keRelError) << "  " << scientificText(t.pCentreRelError) << '\n';
     return r;
   }
 };

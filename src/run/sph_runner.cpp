@@ -59,8 +59,8 @@ void printTimes(std::ostream& out, const std::vector<metrics::TimeErrors>& times
   out << "  time        U_L2        p_L2        ke_relerr   pCentre_relerr\n";
   for (const auto& t : times) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %-11s %.4e  %.4e  %.4e  %.4e\n", t.timeName.c_str(), t.U.l2,
-                  t.p.l2, t.keRelError, t.pCentreRelError);
+    std::snprintf(line, sizeof line, "  %-11s %-10.3e  %-10.3e  %-10.3e  %.3e\n",
+                  t.timeName.c_str(), t.U.l2, t.p.l2, t.keRelError, t.pCentreRelError);
     out << line;
   }
 }
@@ -154,9 +154,9 @@ class SphRunner : public Runner {
     out << casePath << ": sph " << scene.cells << "x" << scene.cells << " particles, h/dx "
         << formatNumber(scene.sph.hOverDx) << ", delta " << formatNumber(scene.sph.delta) << " ("
         << toString(scene.sph.diffusion) << "), " << solver.steps() << " steps of dt "
-        << formatNumber(solver.timeStep()) << " in " << formatNumber(seconds) << " s ("
-        << formatNumber(pairs / seconds) << " pair interactions/s), acoustic noise "
-        << formatNumber(r.acousticNoise) << "\n";
+        << fourDigits(solver.timeStep()) << " in " << fourDigits(seconds) << " s ("
+        << fourDigits(pairs / seconds) << " pair interactions/s), acoustic noise "
+        << fourDigits(r.acousticNoise) << "\n";
     printTimes(out, times);
     out << "  -> " << resultsDir(casePath) << "/errors.csv, particles in " << outDir << "\n";
     return result;

@@ -440,12 +440,12 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     // totals), spread over the slots the runs fill.
     double mean = 0;
     for (double w : walls) mean += w / static_cast<double>(walls.size());
-    if (walls.empty() && known > 0) mean = projected / known;
+    if (walls.empty() && known > 0) mean = projected / static_cast<double>(known);
     if (mean > 0 || (known > 0 && next == jobs.size())) {
-      const double width = std::max<double>(1.0, std::min<double>(cores, jobs.size()));
+      const double left = static_cast<double>(jobs.size() - next);
+      const double inFlight = static_cast<double>(running.size()) + left;
       const double eta =
-          (remaining + mean * static_cast<double>(jobs.size() - next)) /
-          std::max(1.0, std::min(width, static_cast<double>(running.size() + jobs.size() - next)));
+          (remaining + mean * left) / std::max(1.0, std::min(static_cast<double>(cores), inFlight));
       line += "; ETA " + duration(eta);
     }
     if (o.redraw)
