@@ -26,6 +26,7 @@ add_executable(wctgv_tests
   sph/test_sph.cpp
   run/test_runner.cpp
   study/test_spec.cpp
+  study/test_study.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)

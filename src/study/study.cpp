@@ -409,7 +409,8 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
   auto showProgress = [&] {
     if (!o.progress) return;
     const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - shown).count() < (o.redraw ? 1.0 : 10.0)) return;
+    const double every = o.progressEvery > 0 ? o.progressEvery : o.redraw ? 1.0 : 10.0;
+    if (std::chrono::duration<double>(now - shown).count() < every) return;
     shown = now;
     std::string line = "study: " + std::to_string(done) + " done, " +
                        std::to_string(running.size()) + " running, " +

@@ -40,6 +40,7 @@ struct StudyOptions {
   // about every second (a terminal), else a line every 10 s (a log).
   std::ostream* progress = nullptr;
   bool redraw = false;
+  double progressEvery = 0;  // seconds between progress lines; 0: 1 redrawn, 10 in a log
 };
 
 // Makes DIR (and the cases not made yet) for the spec; UsageError when DIR holds another
