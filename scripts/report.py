@@ -1253,7 +1253,8 @@ def stability_findings(study):
             bits.append(f"the worst degraded run ({study.label(worst, solver=False)}) changed its "
                         f"kinetic energy by {pct(ch)} with U_L2rel {g4(worst.last('U_L2rel'))}")
         sentence += ("; " + "; ".join(bits) if bits else "") + "."
-        found.append(Finding("stability", solver, sentence, len(cls["accurate"]), len(rs), None))
+        found.append(Finding("stability", f"{solver}: accurate runs of {len(rs)}", sentence,
+                             len(cls["accurate"]), None, None))
     return found
 
 

@@ -140,7 +140,7 @@ void writeSeries(const std::string& sphDir,
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" "
       "byte_order=\"LittleEndian\">\n<Collection>\n";
   for (const auto& [t, name] : times)
-    xml += "<DataSet timestep=\"" + shortestText(t) + "\" part=\"0\" file=\"" + name +
+    xml += "<DataSet timestep=\"" + timeName(t) + "\" part=\"0\" file=\"" + name +
            "/particles.vtp\"/>\n";
   xml += "</Collection>\n</VTKFile>\n";
   writeFileAtomic(sphDir + "/particles.pvd", xml);

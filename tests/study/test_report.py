@@ -177,6 +177,7 @@ class ReportTest(unittest.TestCase):
         self.assertIn("first blow-up at t = 0.5", f["sentence"])
         self.assertIn("-97%", f["sentence"])
         self.assertIn("4 accurate", self.finding("stability", "sonicLiquidFoam")["sentence"])
+        self.assertEqual(f["value"], 2)  # accurate runs
         table = next(x for x in self.summary["figures"] if x["name"] == "stability")
         cls = {(r[0], r[1]): r[table["columns"].index("class")] for r in table["rows"]}
         self.assertEqual(cls[("cells-32_initialState-classic", "sph")], "degraded")
