@@ -414,7 +414,7 @@ def legend(ax, **kw):
             return None
         handles, labels = [h for h, _ in keep], [lab for _, lab in keep]
     count = len(handles)
-    args = {"fontsize": 8 if count <= 8 else 6.5, "ncol": 1 if count <= 10 else 2,
+    args = {"fontsize": 8 if count <= 10 else 6.5, "ncol": 1 if count <= 10 else 2,
             "framealpha": 0.85}
     args.update(kw)
     return ax.legend(handles, labels, **args)
