@@ -66,6 +66,15 @@ assert any(o["solver"] == "sonicLiquidFoam" for o in summary["orders"]), "no Ope
 print(f"{len(summary['runs'])} runs, {rows} rows, {len(summary['figures'])} figures checked")
 EOF
 
+# --contour-case picks the case the contours show; a name not in the study is refused.
+"$wctgv" report "$tmp/s" --contour-case cells-16_initialState-classic >"$tmp/report2.log" 2>&1 ||
+  fail "report --contour-case: $(cat "$tmp/report2.log")"
+grep -q '"case": "cells-16_initialState-classic"' "$tmp/s/report/data/contours.json" ||
+  fail "contour case not chosen: $(cat "$tmp/s/report/data/contours.json")"
+err=$("$wctgv" report "$tmp/s" --contour-case nosuch 2>&1 >/dev/null)
+[ $? -eq 2 ] && [[ "$err" == *"--contour-case nosuch: expected a case of the study"*"cells-32_initialState-wc"* ]] ||
+  fail "bad --contour-case: $err"
+
 before=$(stat -c %Y "$tmp"/s/cases/*/postProcessing/*/run | sort | md5sum)
 "$wctgv" study "$tmp/tiny.dict" "$tmp/s" >"$tmp/second.log" 2>&1 || fail "rerun: $(cat "$tmp/second.log")"
 grep -q "0 runs to make (all finished)" "$tmp/second.log" || fail "rerun ran again: $(cat "$tmp/second.log")"
