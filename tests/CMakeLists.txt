@@ -28,6 +28,7 @@ add_executable(wctgv_tests
   run/test_reference_cache.cpp
   run/test_runner.cpp
   study/test_spec.cpp
+  study/test_study.cpp
 )
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
@@ -79,3 +80,10 @@ set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_end_to_end.sh $<TARGET_FILE:wctgv>)
 set_tests_properties(study.end_to_end PROPERTIES LABELS "openfoam;study" TIMEOUT 600)
+
+# The report on a synthetic study output (no solver runs): every figure and the findings in
+# the html, the findings' sentences made from the numbers, their caveats and expected values.
+add_test(NAME study.report
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/test_report.py
+          ${PROJECT_SOURCE_DIR}/scripts/report.py)
+set_tests_properties(study.report PROPERTIES LABELS "study" TIMEOUT 300)

@@ -28,6 +28,8 @@ struct RunOptions {
   bool referenceEngine = false;
   // What the run is measured against (its errors files: Runner::resultsDir(CASE, against)).
   metrics::Against against = metrics::Against::Analytic;
+  // The particle solver's particles.vtp also carries the exact solution and the errors.
+  bool withErrors = false;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.

@@ -60,8 +60,8 @@ void printTimes(std::ostream& out, const std::vector<metrics::TimeErrors>& times
   out << "  time        U_L2        p_L2        ke_relerr   pCentre_relerr\n";
   for (const auto& t : times) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %-11s %.4e  %.4e  %.4e  %.4e\n", t.timeName.c_str(), t.U.l2,
-                  t.p.l2, t.keRelError, t.pCentreRelError);
+    std::snprintf(line, sizeof line, "  %-11s %-10.3e  %-10.3e  %-10.3e  %.3e\n",
+                  t.timeName.c_str(), t.U.l2, t.p.l2, t.keRelError, t.pCentreRelError);
     out << line;
   }
 }
@@ -101,9 +101,15 @@ class SphRunner : public Runner {
     const auto exact =
         exactSolution(o.against, scene.sphSolutionParameters(), writeTimes, casePath, out);
 
+    // The ParaView arrays are the analytic solution's (sph/ knows no other).
+    const analytic::Solution analyticSolution(scene.sphSolutionParameters());
+    const analytic::Solution* withErrors = o.withErrors ? &analyticSolution : nullptr;
+    std::vector<std::pair<double, std::string>> series;  // particles.pvd
     auto record = [&](double t) {
       const std::string name = sph::timeName(s.toTime(t));
-      sph::writeParticles(outDir + name, solver.particles(), s, t);
+      sph::writeParticles(outDir + name, solver.particles(), s, t, withErrors);
+      series.emplace_back(s.toTime(t), name);
+      sph::writeSeries(outDir, series);
       times.push_back(measureParticles(scene, *exact, solver.particles(), t, name));
     };
     const Stopwatch stepping(RUSAGE_SELF);
@@ -133,7 +139,7 @@ class SphRunner : public Runner {
     } catch (const NumericalError& e) {
       // Keep what was measured and the last good state: a blow-up is a result.
       const std::string name = sph::timeName(s.toTime(solver.time())) + ".lastGood";
-      sph::writeParticles(outDir + name, solver.particles(), s, solver.time());
+      sph::writeParticles(outDir + name, solver.particles(), s, solver.time(), withErrors);
       writeErrors();
       r.ok = false;
       r.message = std::string(e.what()) + "; last good state in " + outDir + name;
@@ -153,9 +159,9 @@ class SphRunner : public Runner {
     out << casePath << ": sph " << scene.cells << "x" << scene.cells << " particles, h/dx "
         << formatNumber(scene.sph.hOverDx) << ", delta " << formatNumber(scene.sph.delta) << " ("
         << toString(scene.sph.diffusion) << "), " << solver.steps() << " steps of dt "
-        << formatNumber(solver.timeStep()) << " in " << formatNumber(seconds) << " s ("
-        << formatNumber(pairs / seconds) << " pair interactions/s), acoustic noise "
-        << formatNumber(r.acousticNoise) << "\n";
+        << fourDigits(solver.timeStep()) << " in " << fourDigits(seconds) << " s ("
+        << fourDigits(pairs / seconds) << " pair interactions/s), acoustic noise "
+        << fourDigits(r.acousticNoise) << "\n";
     printTimes(out, times);
     out << "  -> " << resultsDir(casePath, o.against) << "/errors.csv, particles in " << outDir
         << "\n";
