@@ -85,3 +85,10 @@ set_tests_properties(study.end_to_end PROPERTIES LABELS "openfoam;study" TIMEOUT
 add_test(NAME cli.study.print_lists_builtins COMMAND wctgv study --print)
 set_tests_properties(cli.study.print_lists_builtins PROPERTIES
   PASS_REGULAR_EXPRESSION "^built-in studies: convergence, default[a-z, -]* \\(wctgv study --print NAME shows one\\)\n$")
+
+# The report on a synthetic study output (no solver runs): every figure and the findings in
+# the html, the findings' sentences made from the numbers, their caveats and expected values.
+add_test(NAME study.report
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/test_report.py
+          ${PROJECT_SOURCE_DIR}/scripts/report.py)
+set_tests_properties(study.report PROPERTIES LABELS "study" TIMEOUT 300)

@@ -27,7 +27,7 @@ class ProgressLine : public run::Observer {
     if (!show_ || now < 2.0 || now - lastShown_ < 0.5) return;
     lastShown_ = now;
     const double rate = static_cast<double>(steps) / now;
-    err_ << "\rsph: t = " << formatNumber(time) << " / " << formatNumber(endTime) << ", step "
+    err_ << "\rsph: t = " << fourDigits(time) << " / " << formatNumber(endTime) << ", step "
          << steps << " / " << totalSteps << ", " << static_cast<long>(rate) << " steps/s, ETA "
          << static_cast<long>(static_cast<double>(totalSteps - steps) / rate) << " s   "
          << std::flush;
@@ -69,6 +69,8 @@ void setupSph(CLI::App& app) {
                   "measure against analytic (the first-order solution) or spectral (the full "
                   "equations; errors in CASE/postProcessing/wctgv-sph-spectral/)")
       ->capture_default_str();
+  sub->add_flag("--with-errors", o->withErrors,
+                "particles.vtp also carries the exact solution and the errors (for ParaView)");
   // Ctrl-C stops after the current step with what was written so far complete and measured.
   sub->callback([o]() {
     installInterruptHandlers();
@@ -93,6 +95,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   ro.referenceEngine = o.engine == "reference";
   ro.caseChecked = true;
   ro.against = against;
+  ro.withErrors = o.withErrors;
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {

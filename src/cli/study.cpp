@@ -1,18 +1,42 @@
 #include "cli/study.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <iostream>
 #include <memory>
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
+#include "core/text.hpp"
 #include "run/runner.hpp"
 #include "study/builtin.hpp"
 #include "study/spec.hpp"
 #include "study/study.hpp"
 
 namespace wctgv::cli {
+namespace {
+
+// "progress t = T" in run-case's log about once a second (an in-process solver's steps): what
+// `wctgv study` reads for its progress line.
+class ProgressLog : public run::Observer {
+ public:
+  explicit ProgressLog(std::ostream& out) : out_(out) {}
+  void step(double time, double, long, long) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < 1.0) return;
+    last_ = now;
+    out_ << "progress t = " << shortestText(time) << "\n" << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
 
 void setupStudy(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
@@ -42,14 +66,17 @@ void setupStudy(CLI::App& app) {
              "--print", o->print,
              "print a built-in study's spec and exit; without NAME, list them (" + builtins + ")")
           ->expected(0, 1);
+  sub->add_flag("--progress", o->progress,
+                "print the progress line (runs done/running/left, simulated times, ETA) even "
+                "when stderr is not a terminal: then a line every 10 s");
   sub->callback([o, print]() {
     o->listBuiltins = print->count() > 0 && o->print.empty();
     installInterruptHandlers();
-    runStudy(*o, std::cout);
+    runStudy(*o, std::cout, std::cerr);
   });
 }
 
-void runStudy(const StudyOptions& o, std::ostream& out) {
+void runStudy(const StudyOptions& o, std::ostream& out, std::ostream& err) {
   std::string builtins;
   for (const auto& n : study::builtinNames()) builtins += (builtins.empty() ? "" : ", ") + n;
   if (o.listBuiltins) {
@@ -70,6 +97,9 @@ void runStudy(const StudyOptions& o, std::ostream& out) {
   so.sphThreads = o.sphThreads;
   so.force = o.force;
   so.keep = o.keep;
+  const bool terminal = ::isatty(2) != 0;
+  so.progress = o.progress || terminal ? &err : nullptr;
+  so.redraw = terminal;
   const auto cases = study::prepare(spec, o.dir, so, out);
   const auto jobs = study::pendingJobs(spec, cases, o.dir, so);
   if (o.emitJobs) {
@@ -123,10 +153,10 @@ void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   ro.processes = o.processes;
   ro.threads = o.threads;
   ro.against = metrics::parseAgainst(o.against, "--against");
-  run::Quiet quiet;
-  const auto r = run::runCase(runner, o.casePath, ro, quiet, out).record;
+  ProgressLog progress(out);
+  const auto r = run::runCase(runner, o.casePath, ro, progress, out).record;
   out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
-      << r.wallSeconds << " s wall, " << r.cpuSeconds << " s CPU -> "
+      << fourDigits(r.wallSeconds) << " s wall, " << fourDigits(r.cpuSeconds) << " s CPU -> "
       << runner.resultsDir(o.casePath, ro.against) << "/run\n";
 }
 

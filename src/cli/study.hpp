@@ -17,6 +17,7 @@ struct StudyOptions {
   int cores = 0, sphThreads = 1;
   bool force = false, emitJobs = false;
   bool keep = false;          // another spec: the cases it no longer has to DIR/kept/
+  bool progress = false;      // the progress line even when stderr is not a terminal
   std::string print;          // --print NAME: the built-in spec's text
   bool listBuiltins = false;  // --print without NAME
 };
@@ -28,7 +29,7 @@ struct RunCaseOptions {
 };
 
 void setupStudy(CLI::App& app);
-void runStudy(const StudyOptions& options, std::ostream& out);
+void runStudy(const StudyOptions& options, std::ostream& out, std::ostream& err);
 void setupRunCase(CLI::App& app);
 void runRunCase(const RunCaseOptions& options, std::ostream& out);
 

@@ -1,8 +1,8 @@
 // A complete OpenFOAM case of the WC-TGV from a Scene: the template of foamCase/<solver>/ with
 // the scene's values substituted, the periodic mesh in constant/polyMesh, the initial fields in
-// 0/, and the scene itself in system/wctgvDict. The case is built in a temporary sibling directory
-// and renamed into place, so a failure leaves nothing behind and a user's case is never half
-// replaced.
+// 0/, the scene itself in system/wctgvDict, and the empty CASE.foam that ParaView opens. The
+// case is built in a temporary sibling directory and renamed into place, so a failure leaves
+// nothing behind and a user's case is never half replaced.
 //
 // Cell values. A finite-volume solver's unknowns are cell averages, so by default each cell gets
 // the exact average of the analytic field over it (every term of the solution is a product of
@@ -38,6 +38,10 @@ void instantiateTemplate(const std::string& templateDir, const std::string& case
 // The fields of 0/ (U, p, and T for rhoPimpleFoam), dimensional, as writeCase writes them: the
 // case check compares a case's 0/ with these.
 std::vector<VolField> initialFields(const Scene& scene);
+
+// "CASE.foam" for the case directory CASE: the empty file `writeCase` puts in the case for
+// ParaView's OpenFOAM reader (File > Open CASE/CASE.foam).
+std::string foamFileName(const std::string& casePath);
 
 // Writes the whole case (see above). IoError when `casePath` exists and is not empty and `force`
 // is false, or cannot be written.

@@ -49,7 +49,7 @@ const std::vector<Field<Scene>>& sceneFields() {
           [](const std::string& w, const std::string& what) {
             return analytic::parseViscousForm(w.c_str(), what.c_str());
           },
-          "D, N or K (shared/wctgv-solution.md)"),
+          "D, N or K (docs/solution.md)"),
       field::choice(
           "initialState", &Scene::initialState,
           [](analytic::InitialState i) { return analytic::toString(i); },
@@ -91,6 +91,14 @@ analytic::Parameters Scene::solutionParameters() const {
 
 analytic::Parameters Scene::sphSolutionParameters() const {
   return analytic::Parameters{scales.eps(), scales.nu(), analytic::ViscousForm::D, initialState};
+}
+
+std::vector<double> Scene::writeTimes() const {
+  std::vector<double> times{0.0};
+  const long writes = std::lround(endTime / writeInterval);
+  for (long k = 1; k <= writes; ++k)
+    times.push_back(std::min(endTime, static_cast<double>(k) * writeInterval));
+  return times;
 }
 
 double Scene::timeStep() const {

@@ -27,7 +27,7 @@ struct Scene {
   double endTime = 1.0;        // dimensionless end time
   double writeInterval = 0.1;  // dimensionless time between written times
   // Acoustic Courant number (c0 + U0) dt / dx. 0.2 keeps the time error of backward (BDF2) in
-  // sonicLiquidFoam below the spatial error being measured (README, `wctgv init`).
+  // sonicLiquidFoam below the spatial error being measured (docs/usage.md, `wctgv init`).
   double courant = 0.2;
 
   SphParams sph;  // the particle solver's numerics, same scene
@@ -46,6 +46,9 @@ struct Scene {
   double cellSize() const { return 1.0 / cells; }  // dimensionless
   // The steps of timeStep() to endTime: what the OpenFOAM run will take.
   long plannedSteps() const;
+
+  // 0 and every write interval up to endTime (the last one shortened to end there), dimensionless.
+  std::vector<double> writeTimes() const;
 };
 
 // The top-level parameters, in wctgvDict's order (the SPH ones are sphFields()).
