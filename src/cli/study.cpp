@@ -53,8 +53,8 @@ void setupStudy(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--force", o->force,
-                "start over: replace DIR, finished runs included, when it holds another study or "
-                "other files (another spec alone keeps the runs of its unchanged scenes)");
+                "start over: remove DIR first, finished runs included (without it a rerun "
+                "resumes, and another spec keeps the runs of its unchanged scenes)");
   sub->add_flag("--keep", o->keep,
                 "with another spec: move the cases it no longer has to DIR/kept/ instead of "
                 "removing them");

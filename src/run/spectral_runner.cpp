@@ -1,9 +1,10 @@
 // The spectral reference (reference/) as a runner: the scene's equations solved with N = cells
 // Fourier modes per direction, no discretisation error beyond its own spectral truncation, then
 // sampled on the scene's N x N cells (their averages when the scene's cells hold averages) and
-// measured with the mesh solver's metrics. Against the analytic solution its errors are that
-// solution's model error; against the spectral reference (64 modes) its own truncation error, so
-// in a work-precision study it is the third curve beside the mesh and the particle solver.
+// measured with the mesh solver's metrics, but for the centre pressure, its own point value.
+// Against the analytic solution its errors are that solution's model error; against the spectral
+// reference (64 modes) its own truncation error, so in a work-precision study it is the third curve
+// beside the mesh and the particle solver.
 #include <ostream>
 
 #include "core/error.hpp"
@@ -116,9 +117,15 @@ class SpectralRunner : public Runner {
           f.p[c] = s.toPressure(p[c]);
           f.rho[c] = s.toDensity(rho[c]);
         }
-        r.times.push_back(
+        metrics::TimeErrors t =
             metrics::timeErrors(scene, *exact, fv, f, times[k], selected[k].name,
-                                casePath + " (spectral, t = " + selected[k].name + ")"));
+                                casePath + " (spectral, t = " + selected[k].name + ")");
+        // A perfect solver's centre pressure is its own point value there: reconstructed from
+        // the cells it would carry the cells' interpolation error (1e-2 on 16^2), read as noise,
+        // and hide the initial state's (the benchmark's headline without discretisation error).
+        t.pCentre = numeric->centrePressure(times[k]);
+        t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
+        r.times.push_back(std::move(t));
       } catch (const Error& e) {
         r.failed(e);
       }

@@ -361,13 +361,11 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
   std::vector<Case> cases = expand(spec);
   const std::string specCopy = dir + "/study.dict";
   if (fs::exists(specCopy)) {
-    if (readFile(specCopy) != spec.text) {
-      if (o.force) {
-        fs::remove_all(dir);
-      } else {
-        adopt(cases, dir, o.keep, out);
-        writeFileAtomic(specCopy, spec.text);  // last: a stopped adoption is made again
-      }
+    if (o.force) {
+      fs::remove_all(dir);
+    } else if (readFile(specCopy) != spec.text) {
+      adopt(cases, dir, o.keep, out);
+      writeFileAtomic(specCopy, spec.text);  // last: a stopped adoption is made again
     }
   } else if (fs::exists(dir) && !fs::is_empty(dir)) {
     if (!o.force)
@@ -411,8 +409,8 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
         argv.push_back("--against");
         argv.push_back(metrics::toString(c.against));
       }
-      jobs.push_back({path, runner, c.against, runner->slots(ro), std::move(argv),
-                      c.scene.endTime, c.scene.scales.toTime(1.0)});
+      jobs.push_back({path, runner, c.against, runner->slots(ro), std::move(argv), c.scene.endTime,
+                      c.scene.scales.toTime(1.0)});
     }
   }
   return jobs;

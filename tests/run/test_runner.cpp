@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -145,6 +146,32 @@ TEST(SpectralRunner, ItsErrorsAgainstTheAnalyticSolutionAreTheModelError) {
   // Mach 0.1, Re 100, t = 0.2: 3.5e-4 relative (docs/reference.md), on 16^2 cell averages.
   EXPECT_NEAR(r.times[1].U.l2Rel, 3.5e-4, 0.3e-4);
   EXPECT_LT(r.times[0].U.l2Rel, 1e-14);
+}
+
+// The benchmark's headline with no discretisation error: at Mach 0.1, inviscid, the classic
+// start's centre-pressure noise is O(Ma) (1.04e-2 at t <= 1, docs/reference.md), the wc start's
+// only the analytic solution's O(Ma^4) model error, even on 16^2 cells.
+TEST(SpectralRunner, ItsCentrePressureNoiseIsTheInitialStatesAlone) {
+  double noise[2];
+  for (int classic = 0; classic < 2; ++classic) {
+    TempDir tmp;
+    Scene s;
+    s.cells = 16;
+    s.endTime = 0.5;
+    s.writeInterval = 0.05;
+    s.scales.reynolds = std::numeric_limits<double>::infinity();
+    s.initialState =
+        classic ? analytic::InitialState::Classic : analytic::InitialState::WeaklyCompressible;
+    const std::string c = tmp / "c";
+    foam::writeCase(c, s, false);
+    std::ostringstream log;
+    Quiet quiet;
+    const RunResult r = runCase(runner("spectral", "x"), c, RunOptions{}, quiet, log);
+    ASSERT_TRUE(r.record.ok) << r.record.message;
+    noise[classic] = r.record.acousticNoise;
+  }
+  EXPECT_GT(noise[1], 3e-3);
+  EXPECT_LT(noise[0], 2e-4);
 }
 
 TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {

@@ -80,8 +80,11 @@ TEST(Study, KeepMovesTheDroppedCasesAsideAndForceStartsOver) {
   const auto cases = prepare(third, dir, force, out);
   EXPECT_FALSE(fs::exists(dir + "/kept"));
   EXPECT_EQ(pendingJobs(third, cases, dir, {}).size(), 2u);  // every run made again
+  finishAll(cases, dir);
+  EXPECT_EQ(pendingJobs(third, prepare(third, dir, {}, out), dir, {}).size(), 0u);  // resumes
+  EXPECT_EQ(pendingJobs(third, prepare(third, dir, force, out), dir, {}).size(),
+            2u);  // the same spec too
 }
-
 
 // A stand-in for `wctgv run-case ... --solver sph`: it writes the progress line run-case
 // writes into its log, waits, and ends without a record (so the pool counts it as failed).
@@ -89,7 +92,9 @@ Job fakeSphJob(const std::string& casePath, double reached) {
   std::filesystem::create_directories(casePath);
   std::ostringstream script;
   script << "echo 'progress t = " << reached << "'; sleep 1.2";
-  return {casePath, &run::runner("sph", "test"), metrics::Against::Analytic, 1, {"/bin/sh", "-c", script.str()}, 1.0, 1.0};
+  return {casePath, &run::runner("sph", "test"),     metrics::Against::Analytic,
+          1,        {"/bin/sh", "-c", script.str()}, 1.0,
+          1.0};
 }
 
 TEST(StudyProgress, ShowsRunsDoneRunningLeftTheirSimulatedTimeAndAnEta) {
@@ -99,8 +104,7 @@ TEST(StudyProgress, ShowsRunsDoneRunningLeftTheirSimulatedTimeAndAnEta) {
   o.cores = 1;  // one at a time: the second waits while the first runs
   o.progress = &progress;
   o.progressEvery = 0.2;
-  const int failures =
-      runJobs({fakeSphJob(tmp / "a", 0.25), fakeSphJob(tmp / "b", 0.5)}, o, out);
+  const int failures = runJobs({fakeSphJob(tmp / "a", 0.25), fakeSphJob(tmp / "b", 0.5)}, o, out);
   EXPECT_EQ(failures, 2) << out.str();
   const std::string p = progress.str();
   EXPECT_NE(p.find("study: 0 done, 1 running, 1 left; a sph t = 0.25/1"), std::string::npos) << p;
