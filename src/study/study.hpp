@@ -26,8 +26,8 @@ struct Job {
   metrics::Against against = metrics::Against::Analytic;  // where its record is written
   int slots = 1;                                          // cores it occupies
   std::vector<std::string> argv;                          // `wctgv run-case ...`
-  double endTime = 0;    // the scene's, dimensionless
-  double timeScale = 1;  // dimensional seconds per unit of dimensionless time
+  double endTime = 0;                                     // the scene's, dimensionless
+  double timeScale = 1;         // dimensional seconds per unit of dimensionless time
   std::string command() const;  // argv as one shell-quoted line
 };
 

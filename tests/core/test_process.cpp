@@ -1,5 +1,3 @@
-#include "core/process.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -7,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/process.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
