@@ -120,11 +120,7 @@ class OpenfoamRunner : public Runner {
       r.ok = false;
       r.message = measured.firstMessage;
     }
-    if (!measured.times.empty()) {
-      r.reachedTime = measured.times.back().time;
-      r.acousticNoise = metrics::acousticNoise(measured.scene, measured.times);
-      r.acousticNoiseMeanFree = metrics::acousticNoise(measured.scene, measured.times, true);
-    }
+    summarise(r, measured.scene, measured.times);
     if (!r.ok && !std::isfinite(r.failedAt)) r.failedAt = r.reachedTime;
     result.times = std::move(measured.times);
     return result;

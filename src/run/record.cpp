@@ -19,6 +19,14 @@ std::string orNone(double v) {
 
 }  // namespace
 
+void summarise(RunRecord& record, const Scene& scene,
+               const std::vector<metrics::TimeErrors>& times) {
+  if (times.empty()) return;
+  record.reachedTime = times.back().time;
+  record.acousticNoise = metrics::acousticNoise(scene, times);
+  record.acousticNoiseMeanFree = metrics::acousticNoise(scene, times, true);
+}
+
 void writeRunRecord(const std::string& resultsDir, const RunRecord& r) {
   std::string message = r.message;
   for (char& c : message)

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "metrics/case_errors.hpp"
+#include "scene/scene.hpp"
 
 namespace wctgv::run {
 
@@ -16,6 +20,11 @@ struct RunRecord {
   double wallSeconds = 0, cpuSeconds = 0;  // of the solver alone, not of the measuring
   double acousticNoise = std::nan(""), acousticNoiseMeanFree = std::nan("");
 };
+
+// The latest time and the acoustic noise (with and without the mean) of a run's measured times;
+// none of them when there are none.
+void summarise(RunRecord& record, const Scene& scene,
+               const std::vector<metrics::TimeErrors>& times);
 
 // Under `resultsDir` (a runner's CASE/postProcessing/<name>), made if missing.
 void writeRunRecord(const std::string& resultsDir, const RunRecord& record);

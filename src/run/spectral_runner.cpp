@@ -71,12 +71,7 @@ class SpectralRunner : public Runner {
     Measured m = measure(casePath, mo, log);
     if (m.failures > 0) std::rethrow_exception(m.first);
     result.times = std::move(m.times);
-    if (!result.times.empty()) {
-      result.record.reachedTime = result.times.back().time;
-      result.record.acousticNoise = metrics::acousticNoise(result.scene, result.times);
-      result.record.acousticNoiseMeanFree =
-          metrics::acousticNoise(result.scene, result.times, true);
-    }
+    summarise(result.record, result.scene, result.times);
     return result;
   }
 

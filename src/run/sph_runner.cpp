@@ -150,11 +150,7 @@ class SphRunner : public Runner {
     }
     r.wallSeconds = clock.wall();
     r.cpuSeconds = clock.cpu();
-    if (!times.empty()) {
-      r.reachedTime = times.back().time;
-      r.acousticNoise = metrics::acousticNoise(scene, times);
-      r.acousticNoiseMeanFree = metrics::acousticNoise(scene, times, true);
-    }
+    summarise(r, scene, times);
     if (!r.ok) return result;
     writeErrors();
     const double seconds = stepping.wall();
