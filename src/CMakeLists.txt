@@ -49,9 +49,15 @@ add_library(wctgv_core
   study/study.cpp
 )
 # One source, three instruction sets; pair_kernels.cpp picks one at run time (x86-64 only).
+# -fno-math-errno: with errno, sqrt() is a possible library call that GCC will not vectorise, so
+# every pair loop stayed scalar; the kernels never take the root of a negative, and IEEE sqrt
+# gives the same bits either way.
 set_source_files_properties(sph/pair_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                            "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
-set_source_files_properties(sph/pair_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+                            "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-fno-math-errno")
+set_source_files_properties(sph/pair_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                            "-mavx2;-mfma;-fno-math-errno")
+set_source_files_properties(sph/pair_kernels_generic.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-math-errno")
 target_include_directories(wctgv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
