@@ -1,14 +1,16 @@
-// A Verlet list on the periodic unit square: every particle's neighbours within the kernel
-// radius plus a skin, found once through the cell list and reused over RK stages and steps until
-// some particle has moved half the skin since (so no pair within the radius can be missing).
-// The pair kernels then read j from one contiguous array per particle instead of walking nine
-// cells, and test r < radius themselves.
+// A Verlet list on the periodic unit square in blocks: the particles are sorted by cell (fine
+// cells, row-major) when the list is built, so the particles of a row of adjacent cells are
+// contiguous in memory, and particle i's neighbours within the kernel radius plus a skin are a few
+// contiguous index ranges, one or two per cell row that the disk of that radius around it meets.
+// The pair kernels read each range with unit-stride vector loads instead of gathering every
+// neighbour through its index; they evaluate the range's particles beyond the radius too (zero
+// weight), about 1.5x the pairs of an index list, for no gathers. The list is reused over RK
+// stages and steps until some particle has moved half the skin since (so no pair within the
+// radius can be missing).
 #pragma once
 
 #include <cstdint>
 #include <vector>
-
-#include "sph/cell_list.hpp"
 
 namespace wctgv::sph {
 
@@ -16,22 +18,29 @@ class NeighbourList {
  public:
   NeighbourList(double radius, double skin);
 
-  // Rebuilds when needed (first call, or a particle moved skin/2 since the last build); true if
-  // it did.
-  bool update(const std::vector<double>& x, const std::vector<double>& y);
+  // True on the first call or when a particle has moved skin/2 since the last build.
+  bool due(const std::vector<double>& x, const std::vector<double>& y) const;
+  // The cell-sorted order of particles at (x, y): slot k of the sorted arrays takes particle
+  // order()[k]. Stable and serial, so the same bits whatever the thread count.
+  const std::vector<std::int32_t>& sort(const std::vector<double>& x, const std::vector<double>& y);
+  // Builds the ranges from positions already in sort()'s order.
+  void build(const std::vector<double>& x, const std::vector<double>& y);
 
-  // Particle i's neighbours are index()[start()[i] .. start()[i + 1]).
-  const std::vector<std::int32_t>& start() const { return start_; }
-  const std::vector<std::int32_t>& index() const { return index_; }
+  // Particle i's neighbours are the index ranges [ranges()[2 r], ranges()[2 r + 1]) for r in
+  // [i stride(), i stride() + count()[i]); the particle itself is among them.
+  const std::vector<std::int32_t>& count() const { return count_; }
+  const std::vector<std::int32_t>& ranges() const { return ranges_; }
+  int stride() const { return stride_; }
   long builds() const { return builds_; }
   std::size_t bytes() const;  // what the list holds, for the benchmark's bytes per particle
 
  private:
-  void build(const std::vector<double>& x, const std::vector<double>& y);
+  int cellOf(double x, double y) const;
 
-  double radius_, skin_;
-  CellList cells_;
-  std::vector<std::int32_t> start_, index_, count_;
+  double reach_, skin_;  // radius + skin (with a margin for round-off), skin
+  int nc_;               // cells per side
+  int stride_;           // ranges per particle at most: two per cell row
+  std::vector<std::int32_t> cellStart_, order_, cell_, count_, ranges_;
   std::vector<double> x0_, y0_;  // the positions at the last build
   long builds_ = 0;
 };

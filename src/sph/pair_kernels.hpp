@@ -1,8 +1,9 @@
-// The SPH passes over the neighbour list, written so that the compiler vectorises their inner
-// loop over a particle's neighbours (`omp simd` with gathers, no branches: pairs beyond the
-// radius contribute zeros). The same source is compiled for AVX-512, AVX2 and baseline x86-64
-// (pair_kernels_*.cpp) and the best one the running CPU supports is chosen once, at run time, so
-// one binary is fast on this machine and still runs on one without AVX-512.
+// The SPH passes over the neighbour list, in explicit vectors of W lanes (GCC's vector
+// extensions) over each contiguous range of neighbours: unit-stride loads, no gathers, no
+// branches (pairs beyond the radius, and lanes outside the range, contribute zeros). The same
+// source is compiled for AVX-512, AVX2 and baseline x86-64 (pair_kernels_*.cpp) and the best one
+// the running CPU supports is chosen once, at run time, so one binary is fast on this machine and
+// still runs on one without AVX-512.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +17,11 @@ struct Fields {
   const double *x, *y, *u, *v, *rho, *V, *P;  // V = m/rho, P = the pressure the momentum sums
 };
 
+// Particle i's neighbours: the index ranges [range[2 r], range[2 r + 1]) for r in
+// [i stride, i stride + count[i]) (NeighbourList), the particle itself among them.
 struct Neighbours {
-  const std::int32_t *start, *index;
+  const std::int32_t *count, *range;
+  std::size_t stride;
 };
 
 // Wendland C2 with smoothing length h: (1/r) dW/dr = G t^3, W = A t^4 (2 q + 1), t = 1 - q/2.

@@ -1,9 +1,13 @@
 // The pair kernels' one source (pair_kernels.hpp), included by one file per instruction set with
-// WCTGV_KERNEL_ISA naming its namespace. Each particle's sums run over its neighbour list in the
-// list's order, so a result does not depend on the thread count; it does on the vector width
-// (the order of the partial sums), by round-off.
+// WCTGV_KERNEL_ISA naming its namespace; the vector width W follows from the instruction set the
+// file is compiled for. Each particle's sums run over its ranges in the list's order, lane by lane,
+// and the lanes are added in a fixed order at the end, so a result does not depend on the thread
+// count; it does on W (the order of the partial sums), by round-off.
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "sph/pair_kernels.hpp"
 #include "sph/renormalisation.hpp"
@@ -11,10 +15,66 @@
 namespace wctgv::sph::kernels::WCTGV_KERNEL_ISA {
 namespace {
 
+#if defined(__AVX512F__)
+constexpr int W = 8;
+#elif defined(__AVX__)
+constexpr int W = 4;
+#else
+constexpr int W = 2;
+#endif
+typedef double vd __attribute__((vector_size(8 * W)));
+typedef long long vl __attribute__((vector_size(8 * W)));
+
+inline vd load(const double* p) {
+  vd v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline vd splat(double a) {
+  return vd{} + a;
+}
+inline vd vsqrt(vd a) {
+#if defined(__AVX512F__)
+  return _mm512_mask_sqrt_pd(a, 0xff, a);  // _mm512_sqrt_pd trips GCC 12 -Wmaybe-uninitialized
+#elif defined(__AVX__)
+  return _mm256_sqrt_pd(a);
+#else
+  return _mm_sqrt_pd(a);
+#endif
+}
+inline vd positive(vd a) {
+  return a > vd{} ? a : vd{};
+}  // max(0, a)
+inline double sum(vd a) {
+  double s = a[0];
+  for (int l = 1; l < W; ++l) s += a[l];
+  return s;
+}
 // x_i - x_j on the unit torus, as selects rather than branches.
-inline double wrap(double d) {
-  d = d > 0.5 ? d - 1.0 : d;
-  return d < -0.5 ? d + 1.0 : d;
+inline vd wrap(vd d) {
+  d = d > splat(0.5) ? d - 1.0 : d;
+  return d < splat(-0.5) ? d + 1.0 : d;
+}
+
+// Calls f(k, valid, index) for the W-lane windows over particle i's neighbour ranges: lanes k ..
+// k + W - 1, of which `valid` are in the range and not yet seen. The window at a range's end
+// is moved back to stay inside the arrays (n >= W; a scene has at least 16 particles), its lanes
+// before the range's rest masked, so no array needs padding.
+template <class F>
+inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, F&& f) {
+  vl lane;
+  for (int l = 0; l < W; ++l) lane[l] = l;
+  const std::int32_t* range = nb.range + 2 * nb.stride * i;
+  const auto last = static_cast<std::int32_t>(n) - W;
+  for (std::int32_t r = 0; r < nb.count[i]; ++r) {
+    const std::int32_t a = range[2 * r], b = range[2 * r + 1];
+    for (std::int32_t k = a; k < b; k += W) {
+      const std::int32_t window = std::min(k, last);
+      const vl index = lane + static_cast<long long>(window);
+      const vl valid = (index >= static_cast<long long>(k)) & (index < static_cast<long long>(b));
+      f(static_cast<std::size_t>(window), valid, index);
+    }
+  }
 }
 
 template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
@@ -29,80 +89,80 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double* __restrict P = s.P;
   const double* __restrict gX = t.gradRhoX;
   const double* __restrict gY = t.gradRhoY;
-  const std::int32_t* __restrict index = nb.index;
   const double R2 = w.R2, invH = w.invH, G = w.G, wide = t.viscousWide, narrow = t.viscousNarrow;
   const auto count = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < count; ++li) {
     const auto i = static_cast<std::size_t>(li);
-    const double xi = x[i], yi = y[i], ui = u[i], vi = v[i], rhoi = rho[i];
-    const double pi = t.ownPressure * P[i];
-    const double gXi = Diffusion == DensityDiffusion::Antuono ? gX[i] : 0.0;
-    const double gYi = Diffusion == DensityDiffusion::Antuono ? gY[i] : 0.0;
-    double ax = 0, ay = 0, vx = 0, vy = 0, diff = 0, grx = 0, gry = 0;
-    double gux = 0, guy = 0, gvx = 0, gvy = 0, bxx = 0, bxy = 0, byx = 0, byy = 0;
-    long pairs = 0;
-    const std::int32_t begin = nb.start[i], end = nb.start[i + 1];
-#pragma omp simd reduction(+ : ax, ay, vx, vy, diff, grx, gry, gux, guy, gvx, gvy, bxx, bxy, \
-                               byx, byy, pairs)
-    for (std::int32_t k = begin; k < end; ++k) {
-      const auto j = static_cast<std::size_t>(index[k]);
-      const double dx = wrap(xi - x[j]), dy = wrap(yi - y[j]);
-      const double r2 = dx * dx + dy * dy;
-      const double q = std::sqrt(r2) * invH;
-      const double tw = std::max(0.0, 1.0 - 0.5 * q);
-      const double f = G * tw * tw * tw * V[j];
-      const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
-      const double du = u[j] - ui, dv = v[j] - vi, drho = rho[j] - rhoi;
+    const double ui = u[i], vi = v[i], rhoi = rho[i];
+    const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(ui), vI = splat(vi);
+    const vd rhoI = splat(rhoi), pI = splat(t.ownPressure * P[i]);
+    const vd gXi = splat(Diffusion == DensityDiffusion::Antuono ? gX[i] : 0.0);
+    const vd gYi = splat(Diffusion == DensityDiffusion::Antuono ? gY[i] : 0.0);
+    vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
+    vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{}, pairs{};
+    const auto self = static_cast<long long>(i);
+    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl index) {
+      const vd Vj = valid ? load(V + j) : vd{};
+      const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
+      const vd r2 = dx * dx + dy * dy;
+      const vd q = vsqrt(r2) * invH;
+      const vd tw = positive(1.0 - 0.5 * q);
+      const vd f = G * tw * tw * tw * Vj;
+      const vd gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
+      const vd du = load(u + j) - uI, dv = load(v + j) - vI, drho = load(rho + j) - rhoI;
       gux += du * gx;
       guy += du * gy;
       gvx += dv * gx;
       gvy += dv * gy;
+      // B is symmetric: sum gx dy = sum gy dx.
       bxx -= gx * dx;
       bxy -= gx * dy;
-      byx -= gy * dx;
       byy -= gy * dy;
       if constexpr (Shifting) {
         grx += drho * gx;
         gry += drho * gy;
       }
-      const double pij = pi + P[j];
+      const vd pij = pI + load(P + j);
       ax -= pij * gx;
       ay -= pij * gy;
       if constexpr (Viscous) {
-        const double t1 = std::max(0.0, 1.0 - M_SQRT1_2 * q);
-        const double kv = (wide * tw * tw * tw + narrow * t1 * t1 * t1) * V[j];
+        const vd t1 = positive(1.0 - M_SQRT1_2 * q);
+        const vd kv = (wide * tw * tw * tw + narrow * t1 * t1 * t1) * Vj;
         vx += du * kv;
         vy += dv * kv;
       }
       if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
         diff -= 2.0 * drho * f;
       } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
-        diff -= 2.0 * drho * f + (gXi + gX[j]) * gx + (gYi + gY[j]) * gy;
+        diff -= 2.0 * drho * f + (gXi + load(gX + j)) * gx + (gYi + load(gY + j)) * gy;
       }
-      pairs += r2 < R2 ? 1 : 0;
-    }
-    out.pairs[i] = static_cast<std::uint64_t>(pairs);
+      const vl counted = valid & (r2 < splat(R2)) & (index != self);
+      pairs += counted ? splat(1.0) : vd{};
+    });
+    out.pairs[i] = static_cast<std::uint64_t>(sum(pairs));
     VelocityGradient g;
-    g.gux = gux;
-    g.guy = guy;
-    g.gvx = gvx;
-    g.gvy = gvy;
-    g.b = RenormalisationMatrix{bxx, bxy, byx, byy};
-    const double div = t.renormalised ? g.divergence() : gux + gvy;
-    double drhodt = -rhoi * div + t.diffusionCoefficient * diff;
-    if (t.consistent) g.b.solve(ax, ay, ax, ay);
-    double dudt = (ax + t.K * vx) / rhoi, dvdt = (ay + t.K * vy) / rhoi;
+    g.gux = sum(gux);
+    g.guy = sum(guy);
+    g.gvx = sum(gvx);
+    g.gvy = sum(gvy);
+    const double bXY = sum(bxy);
+    g.b = RenormalisationMatrix{sum(bxx), bXY, bXY, sum(byy)};
+    const double div = t.renormalised ? g.divergence() : g.gux + g.gvy;
+    double drhodt = -rhoi * div + t.diffusionCoefficient * sum(diff);
+    double fx = sum(ax), fy = sum(ay);
+    if (t.consistent) g.b.solve(fx, fy, fx, fy);
+    double dudt = (fx + t.K * sum(vx)) / rhoi, dvdt = (fy + t.K * sum(vy)) / rhoi;
     double xdot = ui, ydot = vi;
     if constexpr (Shifting) {
       const double su = t.shiftU[i], sv = t.shiftV[i];
-      double fx, fy;
-      g.b.solve(gux, guy, fx, fy);
-      dudt += su * fx + sv * fy;
-      g.b.solve(gvx, gvy, fx, fy);
-      dvdt += su * fx + sv * fy;
-      g.b.solve(grx, gry, fx, fy);
-      drhodt += su * fx + sv * fy;
+      double hx, hy;
+      g.b.solve(g.gux, g.guy, hx, hy);
+      dudt += su * hx + sv * hy;
+      g.b.solve(g.gvx, g.gvy, hx, hy);
+      dvdt += su * hx + sv * hy;
+      g.b.solve(sum(grx), sum(gry), hx, hy);
+      drhodt += su * hx + sv * hy;
       xdot += su;
       ydot += sv;
     }
@@ -150,34 +210,33 @@ void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, co
   const double* __restrict y = s.y;
   const double* __restrict rho = s.rho;
   const double* __restrict V = s.V;
-  const std::int32_t* __restrict index = nb.index;
   const double invH = w.invH, G = w.G;
   const auto count = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < count; ++li) {
     const auto i = static_cast<std::size_t>(li);
-    const double xi = x[i], yi = y[i], rhoi = rho[i];
-    double gx = 0, gy = 0, l = 0, bxx = 0, bxy = 0, byx = 0, byy = 0;
-    const std::int32_t begin = nb.start[i], end = nb.start[i + 1];
-#pragma omp simd reduction(+ : gx, gy, l, bxx, bxy, byx, byy)
-    for (std::int32_t k = begin; k < end; ++k) {
-      const auto j = static_cast<std::size_t>(index[k]);
-      const double dx = wrap(xi - x[j]), dy = wrap(yi - y[j]);
-      const double q = std::sqrt(dx * dx + dy * dy) * invH;
-      const double tw = std::max(0.0, 1.0 - 0.5 * q);
-      const double f = G * tw * tw * tw * V[j];
-      const double wx = dx * f, wy = dy * f;
-      const double d = rho[j] - rhoi;
+    const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]);
+    vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{};
+    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
+      const vd Vj = valid ? load(V + j) : vd{};
+      const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
+      const vd q = vsqrt(dx * dx + dy * dy) * invH;
+      const vd tw = positive(1.0 - 0.5 * q);
+      const vd f = G * tw * tw * tw * Vj;
+      const vd wx = dx * f, wy = dy * f;
+      const vd d = load(rho + j) - rhoi;
       bxx -= wx * dx;
       bxy -= wx * dy;
-      byx -= wy * dx;
       byy -= wy * dy;
       gx += d * wx;
       gy += d * wy;
       l -= 2.0 * d * f;
-    }
-    if (gradX) RenormalisationMatrix{bxx, bxy, byx, byy}.solve(gx, gy, gradX[i], gradY[i]);
-    if (lap) lap[i] = l;
+    });
+    const double bXY = sum(bxy);
+    if (gradX)
+      RenormalisationMatrix{sum(bxx), bXY, bXY, sum(byy)}.solve(sum(gx), sum(gy), gradX[i],
+                                                                gradY[i]);
+    if (lap) lap[i] = sum(l);
   }
 }
 
@@ -187,27 +246,27 @@ void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict V = s.V;
-  const std::int32_t* __restrict index = nb.index;
   const double invH = w.invH, G = w.G, A = w.A / w0;
   const auto count = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < count; ++li) {
     const auto i = static_cast<std::size_t>(li);
-    const double xi = x[i], yi = y[i];
-    double sx = 0, sy = 0;
-    const std::int32_t begin = nb.start[i], end = nb.start[i + 1];
-#pragma omp simd reduction(+ : sx, sy)
-    for (std::int32_t k = begin; k < end; ++k) {
-      const auto j = static_cast<std::size_t>(index[k]);
-      const double dx = wrap(xi - x[j]), dy = wrap(yi - y[j]);
-      const double q = std::sqrt(dx * dx + dy * dy) * invH;
-      const double tw = std::max(0.0, 1.0 - 0.5 * q), t2 = tw * tw;
-      const double ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
-      const double f = (1.0 + R * (Fourth ? r2 * r2 : std::pow(ratio, e))) * G * t2 * tw * V[j];
+    const vd xi = splat(x[i]), yi = splat(y[i]);
+    vd sx{}, sy{};
+    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
+      const vd Vj = valid ? load(V + j) : vd{};
+      const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
+      const vd q = vsqrt(dx * dx + dy * dy) * invH;
+      const vd tw = positive(1.0 - 0.5 * q), t2 = tw * tw;
+      const vd ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
+      vd tensile = r2 * r2;
+      if constexpr (!Fourth)
+        for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
+      const vd f = (1.0 + R * tensile) * G * t2 * tw * Vj;
       sx += dx * f;
       sy += dy * f;
-    }
-    double ux = -C * sx, uy = -C * sy;
+    });
+    double ux = -C * sum(sx), uy = -C * sum(sy);
     const double len = std::sqrt(ux * ux + uy * uy);
     if (len > bound) {
       ux *= bound / len;
@@ -237,7 +296,9 @@ Table table() {
 }
 
 #ifdef WCTGV_KERNEL_SUPPORTED
-bool supported() { return WCTGV_KERNEL_SUPPORTED; }
+bool supported() {
+  return WCTGV_KERNEL_SUPPORTED;
+}
 #endif
 
 }  // namespace wctgv::sph::kernels::WCTGV_KERNEL_ISA

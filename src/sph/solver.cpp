@@ -61,6 +61,8 @@ Solver::Solver(const Scene& scene, Engine engine)
 
   stage_ = p_;
   next_ = p_;
+  ids_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) ids_[k] = static_cast<std::int32_t>(k);
   pairsPerParticle_.assign(count, 0);
   volume_.assign(count, 0.0);
   pressure_.assign(count, 0.0);
@@ -258,6 +260,42 @@ void Solver::holdVolume(const Particles& s, Rate& r) const {
   }
 }
 
+const Particles& Solver::particles() const {
+  if (engine_ == Engine::Reference) return p_;
+  const std::size_t n = p_.size();
+  for (std::vector<double>* a : {&out_.x, &out_.y, &out_.u, &out_.v, &out_.rho, &out_.m})
+    a->resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(ids_[k]);
+    out_.x[i] = p_.x[k];
+    out_.y[i] = p_.y[k];
+    out_.u[i] = p_.u[k];
+    out_.v[i] = p_.v[k];
+    out_.rho[i] = p_.rho[k];
+    out_.m[i] = p_.m[k];
+  }
+  return out_;
+}
+
+void Solver::reorder(const std::vector<std::int32_t>& order) {
+  const auto n = static_cast<long>(order.size());
+  scratch_.resize(order.size());
+  auto permute = [&](std::vector<double>& a) {
+    if (a.empty()) return;
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < n; ++k)
+      scratch_[static_cast<std::size_t>(k)] = a[static_cast<std::size_t>(order[k])];
+    a.swap(scratch_);
+  };
+  for (Particles* q : {&p_, &stage_})
+    for (std::vector<double>* a : {&q->x, &q->y, &q->u, &q->v, &q->rho, &q->m}) permute(*a);
+  for (std::vector<double>* a : {&acc_.x, &acc_.y, &acc_.u, &acc_.v, &acc_.rho, &shiftU_, &shiftV_})
+    permute(*a);
+  std::vector<std::int32_t> ids(ids_.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = ids_[static_cast<std::size_t>(order[k])];
+  ids_.swap(ids);
+}
+
 std::size_t Solver::bytes() const {
   std::size_t doubles = 0;
   for (const Particles* q : {&p_, &stage_, &next_})
@@ -268,8 +306,9 @@ std::size_t Solver::bytes() const {
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_})
     doubles += a->capacity();
+  doubles += scratch_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +
-         list_.bytes();
+         ids_.capacity() * sizeof(std::int32_t) + list_.bytes();
 }
 
 const char* Solver::instructionSet() const {
@@ -278,10 +317,13 @@ const char* Solver::instructionSet() const {
 
 void Solver::rates(const Particles& s, Rate& r) {
   const bool vector = engine_ == Engine::Vector;
-  if (vector)
-    list_.update(s.x, s.y);
-  else
+  if (vector && list_.due(s.x, s.y)) {
+    // s is p_ or stage_: reorder() moves it with the rest.
+    reorder(list_.sort(s.x, s.y));
+    list_.build(s.x, s.y);
+  } else if (!vector) {
     cells_.build(s.x, s.y);
+  }
   const double c2 = c0_ * c0_, h = kernel_.h();
   const auto n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static)
@@ -293,7 +335,8 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Table& k = kernels::best();
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
-  const kernels::Neighbours nb{list_.start().data(), list_.index().data()};
+  const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
+                               static_cast<std::size_t>(list_.stride())};
   const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
@@ -370,9 +413,16 @@ void Solver::dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate
 void Solver::derivatives(std::vector<double>& drho, std::vector<double>& du,
                          std::vector<double>& dv) {
   rates(p_, k_);
-  drho = k_.rho;
-  du = k_.u;
-  dv = k_.v;
+  const std::size_t n = p_.size();
+  drho.resize(n);
+  du.resize(n);
+  dv.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(ids_[k]);
+    drho[i] = k_.rho[k];
+    du[i] = k_.u[k];
+    dv[i] = k_.v[k];
+  }
 }
 
 void Solver::check(const Particles& s, double t) const {
@@ -393,7 +443,7 @@ void Solver::check(const Particles& s, double t) const {
                         std::isfinite(s.v[i]) && std::isfinite(s.rho[i]);
     // Only a failing particle pays for its message.
     const std::string at = "sph: t = " + shortestText(t) + ", step " + std::to_string(steps_ + 1) +
-                           ", particle " + std::to_string(i);
+                           ", particle " + std::to_string(ids_[i]);
     if (!finite)
       throw NumericalError(at + ": NaN or Inf (x " + shortestText(s.x[i]) + ", y " +
                                shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +

@@ -60,7 +60,8 @@ class Solver {
   // analytic solution (the scene's initial state), masses m = rho(0) dx^2.
   explicit Solver(const Scene& scene, Engine engine = Engine::Vector);
 
-  const Particles& particles() const { return p_; }
+  // In the lattice's order (the vector engine keeps its own, cell-sorted one inside).
+  const Particles& particles() const;
   double time() const { return t_; }
   long steps() const { return steps_; }
   double timeStep() const { return dt_; }
@@ -92,6 +93,8 @@ class Solver {
   void densityGradients(const Particles& s);
   void shiftingVelocity(const Particles& s);
   void check(const Particles& s, double t) const;
+  // Puts every per-particle array that outlives a stage into the list's new order.
+  void reorder(const std::vector<std::int32_t>& order);
 
   Scene scene_;
   WendlandC2 kernel_;
@@ -114,6 +117,11 @@ class Solver {
   std::vector<std::uint64_t> pairsPerParticle_;  // counted per particle: no reduction races
   std::vector<double> volume_, pressure_;        // m/rho and c0^2 (rho - 1) of the stage
   std::vector<double> shiftU_, shiftV_;          // the shifting velocity, fixed over a step
+  // The vector engine's particle in slot k is the lattice's particle ids_[k]; particles() puts
+  // them back in that order (out_), so files and metrics see one order whatever the engine.
+  std::vector<std::int32_t> ids_;
+  std::vector<double> scratch_;
+  mutable Particles out_;
 };
 
 }  // namespace wctgv::sph

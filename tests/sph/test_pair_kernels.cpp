@@ -77,9 +77,16 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   }
   const double h = 0.05;
   NeighbourList list(2 * h, 0.3 * h);
-  list.update(x, y);
+  const std::vector<std::int32_t> order = list.sort(x, y);
+  for (std::vector<double>* a : {&x, &y, &rho}) {
+    std::vector<double> sorted(n);
+    for (std::size_t k = 0; k < n; ++k) sorted[k] = (*a)[static_cast<std::size_t>(order[k])];
+    a->swap(sorted);
+  }
+  list.build(x, y);
   const kernels::Fields f{x.data(), y.data(), u.data(), v.data(), rho.data(), V.data(), P.data()};
-  const kernels::Neighbours nb{list.start().data(), list.index().data()};
+  const kernels::Neighbours nb{list.count().data(), list.ranges().data(),
+                               static_cast<std::size_t>(list.stride())};
   const kernels::Kernel w{4 * h * h, 1 / h, -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)),
                           7.0 / (4.0 * M_PI * h * h)};
   std::vector<kernels::Table> tables{kernels::generic::table()};
@@ -100,7 +107,16 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   EXPECT_STREQ(kernels::best().isa, tables.back().isa);
 }
 
-TEST(NeighbourList, HoldsEveryPairWithinTheRadiusUntilAParticleMovesHalfTheSkin) {
+// Particle i's neighbours as the list holds them: every index of its ranges, once each.
+std::multiset<std::int32_t> held(const NeighbourList& list, std::size_t i) {
+  std::multiset<std::int32_t> out;
+  const auto* r = &list.ranges()[2 * static_cast<std::size_t>(list.stride()) * i];
+  for (std::int32_t k = 0; k < list.count()[i]; ++k)
+    for (std::int32_t j = r[2 * k]; j < r[2 * k + 1]; ++j) out.insert(j);
+  return out;
+}
+
+TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheSkin) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const std::size_t n = 500;
@@ -109,30 +125,49 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusUntilAParticleMovesHalfTheSkin)
     x[i] = uni(rng);
     y[i] = uni(rng);
   }
-  const double radius = 0.1, skin = 0.02;
-  NeighbourList list(radius, skin);
-  EXPECT_TRUE(list.update(x, y));
-  EXPECT_FALSE(list.update(x, y));
-  // Every particle moves 0.45 skin: the list still holds every pair within the radius.
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = 2.0 * M_PI * uni(rng);
-    x[i] = std::fmod(x[i] + 0.45 * skin * std::cos(a) + 1.0, 1.0);
-    y[i] = std::fmod(y[i] + 0.45 * skin * std::sin(a) + 1.0, 1.0);
-  }
-  EXPECT_FALSE(list.update(x, y));
-  for (std::size_t i = 0; i < n; ++i) {
-    std::set<std::int32_t> held(list.index().begin() + list.start()[i],
-                                list.index().begin() + list.start()[i + 1]);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double dx = periodicDelta(x[i] - x[j]), dy = periodicDelta(y[i] - y[j]);
-      if (j != i && dx * dx + dy * dy < radius * radius) {
-        EXPECT_TRUE(held.count(static_cast<std::int32_t>(j))) << i << " " << j;
+  // 0.3 reaches across more than half the square: each particle still once (the nearest image).
+  for (const double radius : {0.1, 0.3}) {
+    const double skin = 0.02;
+    NeighbourList list(radius, skin);
+    EXPECT_TRUE(list.due(x, y));
+    const std::vector<std::int32_t> order = list.sort(x, y);
+    std::vector<double> xs(n), ys(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      xs[k] = x[static_cast<std::size_t>(order[k])];
+      ys[k] = y[static_cast<std::size_t>(order[k])];
+    }
+    EXPECT_EQ(std::set<std::int32_t>(order.begin(), order.end()).size(), n) << "a permutation";
+    list.build(xs, ys);
+    EXPECT_FALSE(list.due(xs, ys));
+    // Every particle moves 0.45 skin: the list still holds every pair within the radius.
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = 2.0 * M_PI * uni(rng);
+      xs[i] = std::fmod(xs[i] + 0.45 * skin * std::cos(a) + 1.0, 1.0);
+      ys[i] = std::fmod(ys[i] + 0.45 * skin * std::sin(a) + 1.0, 1.0);
+    }
+    EXPECT_FALSE(list.due(xs, ys));
+    std::size_t within = 0, listed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::multiset<std::int32_t> h = held(list, i);
+      listed += h.size();
+      for (std::int32_t j : h) ASSERT_EQ(h.count(j), 1u) << "particle " << i << " holds " << j;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double dx = periodicDelta(xs[i] - xs[j]), dy = periodicDelta(ys[i] - ys[j]);
+        if (j != i && dx * dx + dy * dy < radius * radius) {
+          ++within;
+          EXPECT_TRUE(h.count(static_cast<std::int32_t>(j))) << i << " " << j;
+        }
       }
     }
+    if (radius == 0.1) {
+      // The ranges hold more than the disk of radius + skin (0.0452 of the square), not the
+      // whole square.
+      EXPECT_GT(static_cast<double>(listed), 1.0 * static_cast<double>(within));
+      EXPECT_LT(static_cast<double>(listed), 0.2 * static_cast<double>(n * n));
+    }
+    xs[7] = std::fmod(xs[7] + 1.0 * skin, 1.0);  // 0.55 to 1.45 skin from where it was built
+    EXPECT_TRUE(list.due(xs, ys)) << "one particle past half the skin rebuilds";
   }
-  x[7] = std::fmod(x[7] + 0.6 * skin, 1.0);
-  EXPECT_TRUE(list.update(x, y)) << "one particle past half the skin rebuilds";
-  EXPECT_EQ(list.builds(), 2);
 }
 
 }  // namespace
