@@ -36,7 +36,10 @@ struct RateTerms {
   double diffusionCoefficient;           // delta h c0
   double ownPressure;                    // p_i + p_j (1) or p_j - p_i (-1)
   const double *gradRhoX, *gradRhoY;     // Antuono's (or null)
-  const double *shiftU, *shiftV;         // the shifting velocity (or null)
+  // B per particle (xx, xy, yy) from densityDerivatives over the same state, or null: then the
+  // rates pass sums it itself. The same sums in the same order, so the same bits either way.
+  const double* b;
+  const double *shiftU, *shiftV;  // the shifting velocity (or null)
 };
 
 struct Rates {
@@ -48,9 +51,10 @@ struct Table {
   const char* isa;
   void (*rates)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, const RateTerms&,
                 const Rates&);
-  // <grad rho>^L (renormalised) and Brookshaw's lap rho; a null output is skipped.
+  // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
+  // rates pass); a null output is skipped.
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
-                             double* gradX, double* gradY, double* lap);
+                             double* gradX, double* gradY, double* lap, double* b);
   // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
   void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
                            double R, double e, double w0, double bound, double* su, double* sv);

@@ -77,7 +77,9 @@ inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, F&
   }
 }
 
-template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
+// GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
+// density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
+template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
               const RateTerms& t, const Rates& out) {
   const double* __restrict x = s.x;
@@ -100,9 +102,9 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
     const vd gXi = splat(Diffusion == DensityDiffusion::Antuono ? gX[i] : 0.0);
     const vd gYi = splat(Diffusion == DensityDiffusion::Antuono ? gY[i] : 0.0);
     vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
-    vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{}, pairs{};
-    const auto self = static_cast<long long>(i);
-    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl index) {
+    vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
+    vl pairs{};
+    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
       const vd Vj = valid ? load(V + j) : vd{};
       const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
       const vd r2 = dx * dx + dy * dy;
@@ -115,11 +117,13 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       guy += du * gy;
       gvx += dv * gx;
       gvy += dv * gy;
-      // B is symmetric: sum gx dy = sum gy dx.
-      bxx -= gx * dx;
-      bxy -= gx * dy;
-      byy -= gy * dy;
-      if constexpr (Shifting) {
+      if constexpr (!GivenB) {
+        // B is symmetric: sum gx dy = sum gy dx.
+        bxx -= gx * dx;
+        bxy -= gx * dy;
+        byy -= gy * dy;
+      }
+      if constexpr (Shifting && Diffusion != DensityDiffusion::Antuono) {
         grx += drho * gx;
         gry += drho * gy;
       }
@@ -137,17 +141,22 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
         diff -= 2.0 * drho * f + (gXi + load(gX + j)) * gx + (gYi + load(gY + j)) * gy;
       }
-      const vl counted = valid & (r2 < splat(R2)) & (index != self);
-      pairs += counted ? splat(1.0) : vd{};
+      pairs -= valid & (r2 < splat(R2));  // true is -1
     });
-    out.pairs[i] = static_cast<std::uint64_t>(sum(pairs));
+    long long within = 0;
+    for (int l = 0; l < W; ++l) within += pairs[l];
+    out.pairs[i] = static_cast<std::uint64_t>(within - 1);  // less the particle itself
     VelocityGradient g;
     g.gux = sum(gux);
     g.guy = sum(guy);
     g.gvx = sum(gvx);
     g.gvy = sum(gvy);
-    const double bXY = sum(bxy);
-    g.b = RenormalisationMatrix{sum(bxx), bXY, bXY, sum(byy)};
+    if constexpr (GivenB) {
+      g.b = RenormalisationMatrix{t.b[3 * i], t.b[3 * i + 1], t.b[3 * i + 1], t.b[3 * i + 2]};
+    } else {
+      const double bXY = sum(bxy);
+      g.b = RenormalisationMatrix{sum(bxx), bXY, bXY, sum(byy)};
+    }
     const double div = t.renormalised ? g.divergence() : g.gux + g.gvy;
     double drhodt = -rhoi * div + t.diffusionCoefficient * sum(diff);
     double fx = sum(ax), fy = sum(ay);
@@ -161,7 +170,12 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       dudt += su * hx + sv * hy;
       g.b.solve(g.gvx, g.gvy, hx, hy);
       dvdt += su * hx + sv * hy;
-      g.b.solve(sum(grx), sum(gry), hx, hy);
+      if constexpr (Diffusion == DensityDiffusion::Antuono) {
+        hx = gX[i];
+        hy = gY[i];
+      } else {
+        g.b.solve(sum(grx), sum(gry), hx, hy);
+      }
       drhodt += su * hx + sv * hy;
       xdot += su;
       ydot += sv;
@@ -177,10 +191,14 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
 template <bool Viscous, DensityDiffusion Diffusion>
 void ratesShifting(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                    const RateTerms& t, const Rates& out) {
-  if (t.shifting)
-    ratesFor<Viscous, Diffusion, true>(n, s, nb, w, t, out);
+  if (t.shifting && t.b)
+    ratesFor<Viscous, Diffusion, true, true>(n, s, nb, w, t, out);
+  else if (t.shifting)
+    ratesFor<Viscous, Diffusion, true, false>(n, s, nb, w, t, out);
+  else if (t.b)
+    ratesFor<Viscous, Diffusion, false, true>(n, s, nb, w, t, out);
   else
-    ratesFor<Viscous, Diffusion, false>(n, s, nb, w, t, out);
+    ratesFor<Viscous, Diffusion, false, false>(n, s, nb, w, t, out);
 }
 
 template <bool Viscous>
@@ -205,7 +223,7 @@ void rates(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w
 }
 
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                        double* gradX, double* gradY, double* lap) {
+                        double* gradX, double* gradY, double* lap, double* b) {
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict rho = s.rho;
@@ -232,11 +250,15 @@ void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, co
       gy += d * wy;
       l -= 2.0 * d * f;
     });
-    const double bXY = sum(bxy);
+    const double bXX = sum(bxx), bXY = sum(bxy), bYY = sum(byy);
     if (gradX)
-      RenormalisationMatrix{sum(bxx), bXY, bXY, sum(byy)}.solve(sum(gx), sum(gy), gradX[i],
-                                                                gradY[i]);
+      RenormalisationMatrix{bXX, bXY, bXY, bYY}.solve(sum(gx), sum(gy), gradX[i], gradY[i]);
     if (lap) lap[i] = sum(l);
+    if (b) {
+      b[3 * i] = bXX;
+      b[3 * i + 1] = bXY;
+      b[3 * i + 2] = bYY;
+    }
   }
 }
 

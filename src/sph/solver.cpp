@@ -306,7 +306,7 @@ std::size_t Solver::bytes() const {
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_})
     doubles += a->capacity();
-  doubles += scratch_.capacity();
+  doubles += scratch_.capacity() + renormalisation_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +
          ids_.capacity() * sizeof(std::int32_t) + list_.bytes();
 }
@@ -343,9 +343,10 @@ void Solver::rates(const Particles& s, Rate& r) {
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
     if (vector) {
       const bool grad = d == DensityDiffusion::Antuono;
+      renormalisation_.resize(3 * count);
       k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
                            grad ? gradRhoY_.data() : nullptr,
-                           deconvolution_ > 0 ? lapRho_.data() : nullptr);
+                           deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data());
     } else {
       densityGradients(s);
     }
@@ -381,6 +382,7 @@ void Solver::rates(const Particles& s, Rate& r) {
                                    consistent ? -1.0 : 1.0,
                                    gradRhoX_.data(),
                                    gradRhoY_.data(),
+                                   renormalisation_.empty() ? nullptr : renormalisation_.data(),
                                    shiftU_.data(),
                                    shiftV_.data()};
     k.rates(count, f, nb, w, terms,

@@ -121,6 +121,7 @@ class Solver {
   // them back in that order (out_), so files and metrics see one order whatever the engine.
   std::vector<std::int32_t> ids_;
   std::vector<double> scratch_;
+  std::vector<double> renormalisation_;  // B per particle from the density-derivative pass
   mutable Particles out_;
 };
 
