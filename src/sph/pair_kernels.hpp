@@ -47,14 +47,23 @@ struct Rates {
   std::uint64_t* pairs;  // per particle, pairs within the radius
 };
 
+// The shifting velocity du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound`
+// long, into (su, sv).
+struct Shifting {
+  double C, R, e, w0, bound;
+  double *su, *sv;
+};
+
 struct Table {
   const char* isa;
   void (*rates)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, const RateTerms&,
                 const Rates&);
   // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
-  // rates pass); a null output is skipped.
+  // rates pass), and the shifting velocity in the same pass (shift non-null: it shares the
+  // kernel's evaluation); a null output is skipped.
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
-                             double* gradX, double* gradY, double* lap, double* b);
+                             double* gradX, double* gradY, double* lap, double* b,
+                             const Shifting* shift);
   // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
   void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
                            double R, double e, double w0, double bound, double* su, double* sv);

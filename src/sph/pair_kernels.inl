@@ -222,19 +222,35 @@ void rates(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w
     ratesDiffusion<false>(n, s, nb, w, t, out);
 }
 
-void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                        double* gradX, double* gradY, double* lap, double* b) {
+// du = -C (sx, sy), at most `bound` long.
+inline void shiftingVelocityOf(double sx, double sy, const Shifting& shift, std::size_t i) {
+  double ux = -shift.C * sx, uy = -shift.C * sy;
+  const double len = std::sqrt(ux * ux + uy * uy);
+  if (len > shift.bound) {
+    ux *= shift.bound / len;
+    uy *= shift.bound / len;
+  }
+  shift.su[i] = ux;
+  shift.sv[i] = uy;
+}
+
+// Shift: 0 none, 1 with e = 4 multiplied out, 2 with pow() (pow() per pair cost 16% of a run).
+template <int Shift>
+void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
+                double* gradX, double* gradY, double* lap, double* b, const Shifting* shift) {
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict rho = s.rho;
   const double* __restrict V = s.V;
   const double invH = w.invH, G = w.G;
+  const double A = Shift ? w.A / shift->w0 : 0.0, R = Shift ? shift->R : 0.0;
+  const double e = Shift ? shift->e : 0.0;
   const auto count = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < count; ++li) {
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]);
-    vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{};
+    vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
     forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
       const vd Vj = valid ? load(V + j) : vd{};
       const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
@@ -249,7 +265,17 @@ void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, co
       gx += d * wx;
       gy += d * wy;
       l -= 2.0 * d * f;
+      if constexpr (Shift > 0) {
+        const vd t2 = tw * tw, ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
+        vd tensile = r2 * r2;
+        if constexpr (Shift == 2)
+          for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
+        const vd fs = (1.0 + R * tensile) * f;
+        sx += dx * fs;
+        sy += dy * fs;
+      }
     });
+    if constexpr (Shift > 0) shiftingVelocityOf(sum(sx), sum(sy), *shift, i);
     const double bXX = sum(bxx), bXY = sum(bxy), bYY = sum(byy);
     if (gradX)
       RenormalisationMatrix{bXX, bXY, bXY, bYY}.solve(sum(gx), sum(gy), gradX[i], gradY[i]);
@@ -260,6 +286,17 @@ void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, co
       b[3 * i + 2] = bYY;
     }
   }
+}
+
+void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
+                        double* gradX, double* gradY, double* lap, double* b,
+                        const Shifting* shift) {
+  if (!shift)
+    densityFor<0>(n, s, nb, w, gradX, gradY, lap, b, shift);
+  else if (shift->e == 4.0)
+    densityFor<1>(n, s, nb, w, gradX, gradY, lap, b, shift);
+  else
+    densityFor<2>(n, s, nb, w, gradX, gradY, lap, b, shift);
 }
 
 template <bool Fourth>

@@ -340,13 +340,26 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
+  // The shifting velocity is taken at the start of each step and held over its stages.
+  const bool shifting = scene_.sph.shifting;
+  const bool shiftNow = shifting && &s == &p_;
+  const kernels::Shifting shift{scene_.sph.shiftStrength * h,
+                                scene_.sph.shiftR,
+                                scene_.sph.shiftN,
+                                kernel_.value(1.0 / scene_.cells),
+                                shiftBound,
+                                shiftU_.data(),
+                                shiftV_.data()};
+  bool shifted = false;
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
     if (vector) {
       const bool grad = d == DensityDiffusion::Antuono;
       renormalisation_.resize(3 * count);
       k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
                            grad ? gradRhoY_.data() : nullptr,
-                           deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data());
+                           deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
+                           shiftNow ? &shift : nullptr);
+      shifted = shiftNow;
     } else {
       densityGradients(s);
     }
@@ -358,13 +371,10 @@ void Solver::rates(const Particles& s, Rate& r) {
       pressure_[i] -= deconvolution_ * lapRho_[i];
     }
   }
-  // The shifting velocity is taken at the start of each step and held over its stages.
-  const bool shifting = scene_.sph.shifting;
-  if (shifting && &s == &p_) {
+  if (shiftNow && !shifted) {
     if (vector)
-      k.shiftingVelocity(count, f, nb, w, scene_.sph.shiftStrength * h, scene_.sph.shiftR,
-                         scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), shiftBound,
-                         shiftU_.data(), shiftV_.data());
+      k.shiftingVelocity(count, f, nb, w, shift.C, shift.R, shift.e, shift.w0, shift.bound,
+                         shift.su, shift.sv);
     else
       shiftingVelocity(s);
   }

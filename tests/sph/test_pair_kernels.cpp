@@ -93,12 +93,12 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
   if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
-  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr);
+  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr);
   double scale = 0;
   for (double g : gx0) scale = std::max(scale, std::abs(g));
   ASSERT_GT(scale, 0.01);
   for (const auto& t : tables) {
-    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data(), nullptr);
+    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data(), nullptr, nullptr);
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(gx[i], gx0[i], 1e-12 * scale) << t.isa << " particle " << i;
       EXPECT_NEAR(lap[i], lap0[i], 1e-12 * std::abs(lap0[i]) + 1e-12) << t.isa;
