@@ -12,9 +12,9 @@ namespace {
 // pairs beyond the radius) but cut them into more, shorter pieces; 4 measured fastest.
 constexpr double cellsPerReach = 4.0;
 
-int wrapIndex(int c, int n) {
-  c %= n;
-  return c < 0 ? c + n : c;
+// The period that cell c (unwrapped, any integer) lies in: floor(c / n).
+int periodOf(int c, int n) {
+  return c >= 0 ? c / n : -((n - 1 - c) / n);
 }
 
 }  // namespace
@@ -35,11 +35,8 @@ std::size_t NeighbourList::bytes() const {
 }
 
 int NeighbourList::cellOf(double x, double y) const {
-  // Stage positions may lie just outside [0, 1): the cell is the wrapped position's.
-  x -= std::floor(x);
-  y -= std::floor(y);
-  const int cx = std::min(nc_ - 1, static_cast<int>(x * nc_));
-  const int cy = std::min(nc_ - 1, static_cast<int>(y * nc_));
+  const int cx = std::max(0, std::min(nc_ - 1, static_cast<int>(x * nc_)));
+  const int cy = std::max(0, std::min(nc_ - 1, static_cast<int>(y * nc_)));
   return cy * nc_ + cx;
 }
 
@@ -79,14 +76,15 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
   const std::size_t n = x.size();
   const auto stride = static_cast<std::size_t>(stride_);
   count_.assign(n, 0);
-  ranges_.assign(2 * stride * n, 0);
+  ranges_.assign(3 * stride * n, 0);
   const double w = 1.0 / nc_, r2 = reach_ * reach_;
   const auto cells = static_cast<std::size_t>(nc_);
   const auto count = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
+  long nearest = 0;
+#pragma omp parallel for schedule(static) reduction(+ : nearest)
   for (long li = 0; li < count; ++li) {
     const auto i = static_cast<std::size_t>(li);
-    const double xi = x[i] - std::floor(x[i]), yi = y[i] - std::floor(y[i]);
+    const double xi = x[i], yi = y[i];
     int cy0 = static_cast<int>(std::floor((yi - reach_) * nc_));
     int cy1 = static_cast<int>(std::floor((yi + reach_) * nc_));
     const bool allRows = cy1 - cy0 + 1 >= nc_;
@@ -94,38 +92,45 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
       cy0 = 0;
       cy1 = nc_ - 1;
     }
-    std::int32_t* out = &ranges_[2 * stride * i];
+    std::int32_t* out = &ranges_[3 * stride * i];
     int k = 0;
-    auto add = [&](std::size_t row, int a, int b) {  // cells a..b of the row
+    bool images = !allRows;
+    // Cells a..b of the row, whose particles are seen at x_j + (ox, oy).
+    auto add = [&](std::size_t row, int a, int b, int ox, int oy) {
       const std::int32_t begin = cellStart_[row * cells + static_cast<std::size_t>(a)];
       const std::int32_t end = cellStart_[row * cells + static_cast<std::size_t>(b) + 1];
       if (begin == end) return;
-      out[2 * k] = begin;
-      out[2 * k + 1] = end;
+      out[3 * k] = begin;
+      out[3 * k + 1] = end;
+      out[3 * k + 2] = 3 * (oy + 1) + ox + 1;
       ++k;
     };
     for (int c = cy0; c <= cy1; ++c) {
-      const auto row = static_cast<std::size_t>(wrapIndex(c, nc_));
-      // The disk's half-width over this row: its nearest y to the particle (an image when the
-      // row wrapped).
+      const int py = periodOf(c, nc_);
+      const auto row = static_cast<std::size_t>(c - py * nc_);
+      // The disk's half-width over this row: its nearest y to the particle.
       const double dy = allRows ? 0.0 : std::max({0.0, c * w - yi, yi - (c + 1) * w});
       const double ex = std::sqrt(std::max(0.0, r2 - dy * dy));
       const int cx0 = static_cast<int>(std::floor((xi - ex) * nc_));
       const int cx1 = static_cast<int>(std::floor((xi + ex) * nc_));
       if (cx1 - cx0 + 1 >= nc_) {
-        add(row, 0, nc_ - 1);
+        // The disk spans the square (a handful of particles a side): no one image per range.
+        images = false;
+        add(row, 0, nc_ - 1, 0, 0);
         continue;
       }
-      const int a = wrapIndex(cx0, nc_), b = wrapIndex(cx1, nc_);
-      if (a <= b) {
-        add(row, a, b);
+      const int p0 = periodOf(cx0, nc_), p1 = periodOf(cx1, nc_);
+      if (p0 == p1) {
+        add(row, cx0 - p0 * nc_, cx1 - p0 * nc_, p0, py);
       } else {
-        add(row, 0, b);
-        add(row, a, nc_ - 1);
+        add(row, cx0 - p0 * nc_, nc_ - 1, p0, py);
+        add(row, 0, cx1 - p1 * nc_, p1, py);
       }
     }
     count_[i] = k;
+    nearest += images ? 0 : 1;
   }
+  images_ = nearest == 0;
   x0_ = x;
   y0_ = y;
   ++builds_;

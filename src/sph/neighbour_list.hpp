@@ -20,17 +20,22 @@ class NeighbourList {
 
   // True on the first call or when a particle has moved skin/2 since the last build.
   bool due(const std::vector<double>& x, const std::vector<double>& y) const;
-  // The cell-sorted order of particles at (x, y): slot k of the sorted arrays takes particle
-  // order()[k]. Stable and serial, so the same bits whatever the thread count.
+  // The cell-sorted order of particles at (x, y) in [0, 1]: slot k of the sorted arrays takes
+  // particle order()[k]. Stable and serial, so the same bits whatever the thread count.
   const std::vector<std::int32_t>& sort(const std::vector<double>& x, const std::vector<double>& y);
-  // Builds the ranges from positions already in sort()'s order.
+  // Builds the ranges from positions in [0, 1], already in sort()'s order.
   void build(const std::vector<double>& x, const std::vector<double>& y);
 
-  // Particle i's neighbours are the index ranges [ranges()[2 r], ranges()[2 r + 1]) for r in
-  // [i stride(), i stride() + count()[i]); the particle itself is among them.
+  // Particle i's neighbours are the index ranges [ranges()[3 r], ranges()[3 r + 1]) for r in
+  // [i stride(), i stride() + count()[i]); the particle itself is among them. Each range's
+  // particles are seen at their periodic image x_j + (ox, oy), ranges()[3 r + 2] =
+  // 3 (oy + 1) + ox + 1, from the positions at the build on, as long as the positions are not
+  // wrapped into the square until the next build; unless images() is false (the kernel's disk
+  // spans the square): then x_i - x_j is to the nearest image.
   const std::vector<std::int32_t>& count() const { return count_; }
   const std::vector<std::int32_t>& ranges() const { return ranges_; }
   int stride() const { return stride_; }
+  bool images() const { return images_; }
   long builds() const { return builds_; }
   std::size_t bytes() const;  // what the list holds, for the benchmark's bytes per particle
 
@@ -43,6 +48,7 @@ class NeighbourList {
   std::vector<std::int32_t> cellStart_, order_, cell_, count_, ranges_;
   std::vector<double> x0_, y0_;  // the positions at the last build
   long builds_ = 0;
+  bool images_ = true;
 };
 
 }  // namespace wctgv::sph

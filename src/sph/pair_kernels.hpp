@@ -17,11 +17,14 @@ struct Fields {
   const double *x, *y, *u, *v, *rho, *V, *P;  // V = m/rho, P = the pressure the momentum sums
 };
 
-// Particle i's neighbours: the index ranges [range[2 r], range[2 r + 1]) for r in
-// [i stride, i stride + count[i]) (NeighbourList), the particle itself among them.
+// Particle i's neighbours: the index ranges [range[3 r], range[3 r + 1]) for r in
+// [i stride, i stride + count[i]) (NeighbourList), the particle itself among them, each with its
+// periodic image range[3 r + 2] = 3 (oy + 1) + ox + 1: x_i - x_j is x_i - (x_j + (ox, oy)) when
+// `images` (positions are not wrapped between builds), else the nearest image.
 struct Neighbours {
   const std::int32_t *count, *range;
   std::size_t stride;
+  bool images;
 };
 
 // Wendland C2 with smoothing length h: (1/r) dW/dr = G t^3, W = A t^4 (2 q + 1), t = 1 - q/2.

@@ -56,30 +56,42 @@ inline vd wrap(vd d) {
   return d < splat(-0.5) ? d + 1.0 : d;
 }
 
-// Calls f(k, valid, index) for the W-lane windows over particle i's neighbour ranges: lanes k ..
-// k + W - 1, of which `valid` are in the range and not yet seen. The window at a range's end
-// is moved back to stay inside the arrays (n >= W; a scene has at least 16 particles), its lanes
-// before the range's rest masked, so no array needs padding.
+// Calls f(k, valid, xs, ys) for the W-lane windows over particle i's neighbour ranges: lanes k
+// .. k + W - 1, of which `valid` are in the range and not yet seen, and (xs, ys) particle i's
+// position less the range's periodic image offset. The window at a range's end is moved back to
+// stay inside the arrays (n >= W; a scene has at least 16 particles), its lanes before the range's
+// rest masked, so no array needs padding.
 template <class F>
-inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, F&& f) {
+inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, vd xi, vd yi, F&& f) {
   vl lane;
   for (int l = 0; l < W; ++l) lane[l] = l;
-  const std::int32_t* range = nb.range + 2 * nb.stride * i;
+  const std::int32_t* range = nb.range + 3 * nb.stride * i;
   const auto last = static_cast<std::int32_t>(n) - W;
   for (std::int32_t r = 0; r < nb.count[i]; ++r) {
-    const std::int32_t a = range[2 * r], b = range[2 * r + 1];
+    const std::int32_t a = range[3 * r], b = range[3 * r + 1], image = range[3 * r + 2];
+    const vd xs = xi - static_cast<double>(image % 3 - 1);
+    const vd ys = yi - static_cast<double>(image / 3 - 1);
     for (std::int32_t k = a; k < b; k += W) {
       const std::int32_t window = std::min(k, last);
       const vl index = lane + static_cast<long long>(window);
       const vl valid = (index >= static_cast<long long>(k)) & (index < static_cast<long long>(b));
-      f(static_cast<std::size_t>(window), valid, index);
+      f(static_cast<std::size_t>(window), valid, xs, ys);
     }
   }
 }
 
+// x_i - x_j: to the image that the list's range names (Images), else the nearest one.
+template <bool Images>
+inline vd delta(vd d) {
+  if constexpr (Images)
+    return d;
+  else
+    return wrap(d);
+}
+
 // GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
 // density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
-template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB>
+template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
               const RateTerms& t, const Rates& out) {
   const double* __restrict x = s.x;
@@ -104,9 +116,9 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
     vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
     vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
     vl pairs{};
-    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
+    forNeighbours(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
       const vd Vj = valid ? load(V + j) : vd{};
-      const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
+      const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
       const vd r2 = dx * dx + dy * dy;
       const vd q = vsqrt(r2) * invH;
       const vd tw = positive(1.0 - 0.5 * q);
@@ -188,17 +200,26 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   }
 }
 
+template <bool Viscous, DensityDiffusion Diffusion, bool Images>
+void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
+                 const RateTerms& t, const Rates& out) {
+  if (t.shifting && t.b)
+    ratesFor<Viscous, Diffusion, true, true, Images>(n, s, nb, w, t, out);
+  else if (t.shifting)
+    ratesFor<Viscous, Diffusion, true, false, Images>(n, s, nb, w, t, out);
+  else if (t.b)
+    ratesFor<Viscous, Diffusion, false, true, Images>(n, s, nb, w, t, out);
+  else
+    ratesFor<Viscous, Diffusion, false, false, Images>(n, s, nb, w, t, out);
+}
+
 template <bool Viscous, DensityDiffusion Diffusion>
 void ratesShifting(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                    const RateTerms& t, const Rates& out) {
-  if (t.shifting && t.b)
-    ratesFor<Viscous, Diffusion, true, true>(n, s, nb, w, t, out);
-  else if (t.shifting)
-    ratesFor<Viscous, Diffusion, true, false>(n, s, nb, w, t, out);
-  else if (t.b)
-    ratesFor<Viscous, Diffusion, false, true>(n, s, nb, w, t, out);
+  if (nb.images)
+    ratesImages<Viscous, Diffusion, true>(n, s, nb, w, t, out);
   else
-    ratesFor<Viscous, Diffusion, false, false>(n, s, nb, w, t, out);
+    ratesImages<Viscous, Diffusion, false>(n, s, nb, w, t, out);
 }
 
 template <bool Viscous>
@@ -235,7 +256,7 @@ inline void shiftingVelocityOf(double sx, double sy, const Shifting& shift, std:
 }
 
 // Shift: 0 none, 1 with e = 4 multiplied out, 2 with pow() (pow() per pair cost 16% of a run).
-template <int Shift>
+template <int Shift, bool Images>
 void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                 double* gradX, double* gradY, double* lap, double* b, const Shifting* shift) {
   const double* __restrict x = s.x;
@@ -251,9 +272,9 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]);
     vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
-    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
+    forNeighbours(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
       const vd Vj = valid ? load(V + j) : vd{};
-      const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
+      const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
       const vd q = vsqrt(dx * dx + dy * dy) * invH;
       const vd tw = positive(1.0 - 0.5 * q);
       const vd f = G * tw * tw * tw * Vj;
@@ -291,15 +312,19 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                         double* gradX, double* gradY, double* lap, double* b,
                         const Shifting* shift) {
-  if (!shift)
-    densityFor<0>(n, s, nb, w, gradX, gradY, lap, b, shift);
-  else if (shift->e == 4.0)
-    densityFor<1>(n, s, nb, w, gradX, gradY, lap, b, shift);
-  else
-    densityFor<2>(n, s, nb, w, gradX, gradY, lap, b, shift);
+  const int kind = !shift ? 0 : shift->e == 4.0 ? 1 : 2;
+  if (nb.images) {
+    if (kind == 0) densityFor<0, true>(n, s, nb, w, gradX, gradY, lap, b, shift);
+    if (kind == 1) densityFor<1, true>(n, s, nb, w, gradX, gradY, lap, b, shift);
+    if (kind == 2) densityFor<2, true>(n, s, nb, w, gradX, gradY, lap, b, shift);
+  } else {
+    if (kind == 0) densityFor<0, false>(n, s, nb, w, gradX, gradY, lap, b, shift);
+    if (kind == 1) densityFor<1, false>(n, s, nb, w, gradX, gradY, lap, b, shift);
+    if (kind == 2) densityFor<2, false>(n, s, nb, w, gradX, gradY, lap, b, shift);
+  }
 }
 
-template <bool Fourth>
+template <bool Fourth, bool Images>
 void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w, double C,
                  double R, double e, double w0, double bound, double* su, double* sv) {
   const double* __restrict x = s.x;
@@ -312,9 +337,9 @@ void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]);
     vd sx{}, sy{};
-    forNeighbours(i, n, nb, [&](std::size_t j, vl valid, vl) {
+    forNeighbours(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
       const vd Vj = valid ? load(V + j) : vd{};
-      const vd dx = wrap(xi - load(x + j)), dy = wrap(yi - load(y + j));
+      const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
       const vd q = vsqrt(dx * dx + dy * dy) * invH;
       const vd tw = positive(1.0 - 0.5 * q), t2 = tw * tw;
       const vd ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
@@ -340,10 +365,14 @@ void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
 void shiftingVelocity(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                       double C, double R, double e, double w0, double bound, double* su,
                       double* sv) {
-  if (e == 4.0)
-    shiftingFor<true>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+  if (e == 4.0 && nb.images)
+    shiftingFor<true, true>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+  else if (e == 4.0)
+    shiftingFor<true, false>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+  else if (nb.images)
+    shiftingFor<false, true>(n, s, nb, w, C, R, e, w0, bound, su, sv);
   else
-    shiftingFor<false>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+    shiftingFor<false, false>(n, s, nb, w, C, R, e, w0, bound, su, sv);
 }
 
 }  // namespace

@@ -267,8 +267,8 @@ const Particles& Solver::particles() const {
     a->resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(ids_[k]);
-    out_.x[i] = p_.x[k];
-    out_.y[i] = p_.y[k];
+    out_.x[i] = p_.x[k] - std::floor(p_.x[k]);  // wrapped into the square at a build only
+    out_.y[i] = p_.y[k] - std::floor(p_.y[k]);
     out_.u[i] = p_.u[k];
     out_.v[i] = p_.v[k];
     out_.rho[i] = p_.rho[k];
@@ -318,7 +318,24 @@ const char* Solver::instructionSet() const {
 void Solver::rates(const Particles& s, Rate& r) {
   const bool vector = engine_ == Engine::Vector;
   if (vector && list_.due(s.x, s.y)) {
-    // s is p_ or stage_: reorder() moves it with the rest.
+    // The vector engine's positions are wrapped into the square only here (the list's ranges
+    // name each neighbour's periodic image until the next build): s's and, by the same whole
+    // periods, the step's base p_'s, so that the later stages stay continuous with s.
+    Particles& stage = &s == &p_ ? p_ : stage_;
+    const auto count = static_cast<long>(s.size());
+    const bool base = &s != &p_;
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < count; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      const double mx = std::floor(stage.x[i]), my = std::floor(stage.y[i]);
+      stage.x[i] = std::min(1.0, stage.x[i] - mx);
+      stage.y[i] = std::min(1.0, stage.y[i] - my);
+      if (base) {
+        p_.x[i] -= mx;
+        p_.y[i] -= my;
+      }
+    }
+    // reorder() moves s with the rest.
     reorder(list_.sort(s.x, s.y));
     list_.build(s.x, s.y);
   } else if (!vector) {
@@ -336,7 +353,7 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
   const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
-                               static_cast<std::size_t>(list_.stride())};
+                               static_cast<std::size_t>(list_.stride()), list_.images()};
   const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
@@ -511,11 +528,13 @@ void Solver::advance(double tEnd, const std::function<void()>& onStep) {
     rates(stage_, k_);
     accumulate(acc_, k_, 1.0, false);
     axpy(next_, p_, dt / 6.0, acc_);
+    if (engine_ == Engine::Reference) {
 #pragma omp parallel for schedule(static)
-    for (long li = 0; li < static_cast<long>(n); ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      next_.x[i] -= std::floor(next_.x[i]);
-      next_.y[i] -= std::floor(next_.y[i]);
+      for (long li = 0; li < static_cast<long>(n); ++li) {
+        const auto i = static_cast<std::size_t>(li);
+        next_.x[i] -= std::floor(next_.x[i]);
+        next_.y[i] -= std::floor(next_.y[i]);
+      }
     }
     check(next_, t_ + dt);  // on failure p_ still holds the last good state
     std::swap(p_.x, next_.x);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 
@@ -40,11 +41,17 @@ double difference(const Particles& a, const Particles& b) {
   return d;
 }
 
+Scene tiny() {
+  Scene s = sceneWith(100, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
+  s.cells = 8;  // the kernel's disk spans the square: the list's nearest-image mode
+  return s;
+}
+
 TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
   const double inf = std::numeric_limits<double>::infinity();
   using D = DensityDiffusion;
   for (const Scene& s :
-       {sceneWith(100, D::Antuono, true, PressureGradient::Consistent),
+       {sceneWith(100, D::Antuono, true, PressureGradient::Consistent), tiny(),
         sceneWith(inf, D::MolteniColagrossi, false, PressureGradient::Symmetric),
         sceneWith(inf, D::None, true, PressureGradient::Symmetric),
         sceneWith(100, D::MolteniColagrossi, false, PressureGradient::Consistent)}) {
@@ -86,7 +93,7 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   list.build(x, y);
   const kernels::Fields f{x.data(), y.data(), u.data(), v.data(), rho.data(), V.data(), P.data()};
   const kernels::Neighbours nb{list.count().data(), list.ranges().data(),
-                               static_cast<std::size_t>(list.stride())};
+                               static_cast<std::size_t>(list.stride()), list.images()};
   const kernels::Kernel w{4 * h * h, 1 / h, -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)),
                           7.0 / (4.0 * M_PI * h * h)};
   std::vector<kernels::Table> tables{kernels::generic::table()};
@@ -107,12 +114,13 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   EXPECT_STREQ(kernels::best().isa, tables.back().isa);
 }
 
-// Particle i's neighbours as the list holds them: every index of its ranges, once each.
-std::multiset<std::int32_t> held(const NeighbourList& list, std::size_t i) {
-  std::multiset<std::int32_t> out;
-  const auto* r = &list.ranges()[2 * static_cast<std::size_t>(list.stride()) * i];
+// Particle i's neighbours as the list holds them: every index of its ranges with its range's
+// periodic image.
+std::multimap<std::int32_t, std::int32_t> held(const NeighbourList& list, std::size_t i) {
+  std::multimap<std::int32_t, std::int32_t> out;
+  const auto* r = &list.ranges()[3 * static_cast<std::size_t>(list.stride()) * i];
   for (std::int32_t k = 0; k < list.count()[i]; ++k)
-    for (std::int32_t j = r[2 * k]; j < r[2 * k + 1]; ++j) out.insert(j);
+    for (std::int32_t j = r[3 * k]; j < r[3 * k + 1]; ++j) out.emplace(j, r[3 * k + 2]);
   return out;
 }
 
@@ -125,8 +133,8 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheS
     x[i] = uni(rng);
     y[i] = uni(rng);
   }
-  // 0.3 reaches across more than half the square: each particle still once (the nearest image).
-  for (const double radius : {0.1, 0.3}) {
+  // 0.5 reaches across the square: each particle still once (the nearest image).
+  for (const double radius : {0.1, 0.5}) {
     const double skin = 0.02;
     NeighbourList list(radius, skin);
     EXPECT_TRUE(list.due(x, y));
@@ -139,6 +147,7 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheS
     EXPECT_EQ(std::set<std::int32_t>(order.begin(), order.end()).size(), n) << "a permutation";
     list.build(xs, ys);
     EXPECT_FALSE(list.due(xs, ys));
+    const std::vector<double> xs0 = xs, ys0 = ys;
     // Every particle moves 0.45 skin: the list still holds every pair within the radius.
     for (std::size_t i = 0; i < n; ++i) {
       const double a = 2.0 * M_PI * uni(rng);
@@ -146,16 +155,30 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheS
       ys[i] = std::fmod(ys[i] + 0.45 * skin * std::sin(a) + 1.0, 1.0);
     }
     EXPECT_FALSE(list.due(xs, ys));
+    // The moved positions as a solver keeps them between builds: not wrapped into the square.
+    for (std::size_t i = 0; i < n; ++i) {
+      xs[i] = xs0[i] + periodicDelta(xs[i] - xs0[i]);
+      ys[i] = ys0[i] + periodicDelta(ys[i] - ys0[i]);
+    }
+    EXPECT_EQ(list.images(), radius < 0.3)
+        << "one image per range unless the disk spans the square";
     std::size_t within = 0, listed = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const std::multiset<std::int32_t> h = held(list, i);
+      const std::multimap<std::int32_t, std::int32_t> h = held(list, i);
       listed += h.size();
-      for (std::int32_t j : h) ASSERT_EQ(h.count(j), 1u) << "particle " << i << " holds " << j;
+      for (const auto& [j, image] : h)
+        ASSERT_EQ(h.count(j), 1u) << "particle " << i << " holds " << j;
       for (std::size_t j = 0; j < n; ++j) {
         const double dx = periodicDelta(xs[i] - xs[j]), dy = periodicDelta(ys[i] - ys[j]);
         if (j != i && dx * dx + dy * dy < radius * radius) {
           ++within;
-          EXPECT_TRUE(h.count(static_cast<std::int32_t>(j))) << i << " " << j;
+          const auto found = h.find(static_cast<std::int32_t>(j));
+          ASSERT_NE(found, h.end()) << i << " " << j;
+          if (list.images()) {
+            const int ox = found->second % 3 - 1, oy = found->second / 3 - 1;
+            EXPECT_NEAR(xs[i] - (xs[j] + ox), dx, 1e-12) << i << " " << j;
+            EXPECT_NEAR(ys[i] - (ys[j] + oy), dy, 1e-12) << i << " " << j;
+          }
         }
       }
     }
