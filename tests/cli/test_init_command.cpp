@@ -49,7 +49,7 @@ TEST(InitCommand, PrintsThePlannedStepsAndTheNextCommand) {
   std::ostringstream out, err;
   runInit(options(tmp / "c"), out, err);
   // dt = 0.2 h / (1/Ma + 1) = 0.025 / 11, shortened to fill 0.05 whole: 22 steps per write.
-  EXPECT_NE(out.str().find("dt 0.00227272727272727 (dimensionless), 44 steps,"), std::string::npos)
+  EXPECT_NE(out.str().find("dt 0.002273 (dimensionless), 44 steps,"), std::string::npos)
       << out.str();
   EXPECT_NE(
       out.str().find("\nnext: wctgv run-case " + tmp / "c" +
