@@ -1,8 +1,9 @@
-// The SPH passes over the neighbour list, written so that the compiler vectorises their inner
-// loop over a particle's neighbours (`omp simd` with gathers, no branches: pairs beyond the
-// radius contribute zeros). The same source is compiled for AVX-512, AVX2 and baseline x86-64
-// (pair_kernels_*.cpp) and the best one the running CPU supports is chosen once, at run time, so
-// one binary is fast on this machine and still runs on one without AVX-512.
+// The SPH passes over the neighbour list, in explicit vectors of W lanes (GCC's vector
+// extensions) over each contiguous range of neighbours: unit-stride loads, no gathers, no
+// branches (pairs beyond the radius, and lanes outside the range, contribute zeros). The same
+// source is compiled for AVX-512, AVX2 and baseline x86-64 (pair_kernels_*.cpp) and the best one
+// the running CPU supports is chosen once, at run time, so one binary is fast on this machine and
+// still runs on one without AVX-512.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +17,14 @@ struct Fields {
   const double *x, *y, *u, *v, *rho, *V, *P;  // V = m/rho, P = the pressure the momentum sums
 };
 
+// Particle i's neighbours: the index ranges [range[3 r], range[3 r + 1]) for r in
+// [i stride, i stride + count[i]) (NeighbourList), the particle itself among them, each with its
+// periodic image range[3 r + 2] = 3 (oy + 1) + ox + 1: x_i - x_j is x_i - (x_j + (ox, oy)) when
+// `images` (positions are not wrapped between builds), else the nearest image.
 struct Neighbours {
-  const std::int32_t *start, *index;
+  const std::int32_t *count, *range;
+  std::size_t stride;
+  bool images;
 };
 
 // Wendland C2 with smoothing length h: (1/r) dW/dr = G t^3, W = A t^4 (2 q + 1), t = 1 - q/2.
@@ -32,7 +39,10 @@ struct RateTerms {
   double diffusionCoefficient;           // delta h c0
   double ownPressure;                    // p_i + p_j (1) or p_j - p_i (-1)
   const double *gradRhoX, *gradRhoY;     // Antuono's (or null)
-  const double *shiftU, *shiftV;         // the shifting velocity (or null)
+  // B per particle (xx, xy, yy) from densityDerivatives over the same state, or null: then the
+  // rates pass sums it itself. The same sums in the same order, so the same bits either way.
+  const double* b;
+  const double *shiftU, *shiftV;  // the shifting velocity (or null)
 };
 
 struct Rates {
@@ -40,13 +50,23 @@ struct Rates {
   std::uint64_t* pairs;  // per particle, pairs within the radius
 };
 
+// The shifting velocity du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound`
+// long, into (su, sv).
+struct Shifting {
+  double C, R, e, w0, bound;
+  double *su, *sv;
+};
+
 struct Table {
   const char* isa;
   void (*rates)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, const RateTerms&,
                 const Rates&);
-  // <grad rho>^L (renormalised) and Brookshaw's lap rho; a null output is skipped.
+  // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
+  // rates pass), and the shifting velocity in the same pass (shift non-null: it shares the
+  // kernel's evaluation); a null output is skipped.
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
-                             double* gradX, double* gradY, double* lap);
+                             double* gradX, double* gradY, double* lap, double* b,
+                             const Shifting* shift);
   // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
   void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
                            double R, double e, double w0, double bound, double* su, double* sv);

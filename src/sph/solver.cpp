@@ -61,6 +61,8 @@ Solver::Solver(const Scene& scene, Engine engine)
 
   stage_ = p_;
   next_ = p_;
+  ids_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) ids_[k] = static_cast<std::int32_t>(k);
   pairsPerParticle_.assign(count, 0);
   volume_.assign(count, 0.0);
   pressure_.assign(count, 0.0);
@@ -258,6 +260,42 @@ void Solver::holdVolume(const Particles& s, Rate& r) const {
   }
 }
 
+const Particles& Solver::particles() const {
+  if (engine_ == Engine::Reference) return p_;
+  const std::size_t n = p_.size();
+  for (std::vector<double>* a : {&out_.x, &out_.y, &out_.u, &out_.v, &out_.rho, &out_.m})
+    a->resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(ids_[k]);
+    out_.x[i] = p_.x[k] - std::floor(p_.x[k]);  // wrapped into the square at a build only
+    out_.y[i] = p_.y[k] - std::floor(p_.y[k]);
+    out_.u[i] = p_.u[k];
+    out_.v[i] = p_.v[k];
+    out_.rho[i] = p_.rho[k];
+    out_.m[i] = p_.m[k];
+  }
+  return out_;
+}
+
+void Solver::reorder(const std::vector<std::int32_t>& order) {
+  const auto n = static_cast<long>(order.size());
+  scratch_.resize(order.size());
+  auto permute = [&](std::vector<double>& a) {
+    if (a.empty()) return;
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < n; ++k)
+      scratch_[static_cast<std::size_t>(k)] = a[static_cast<std::size_t>(order[k])];
+    a.swap(scratch_);
+  };
+  for (Particles* q : {&p_, &stage_})
+    for (std::vector<double>* a : {&q->x, &q->y, &q->u, &q->v, &q->rho, &q->m}) permute(*a);
+  for (std::vector<double>* a : {&acc_.x, &acc_.y, &acc_.u, &acc_.v, &acc_.rho, &shiftU_, &shiftV_})
+    permute(*a);
+  std::vector<std::int32_t> ids(ids_.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = ids_[static_cast<std::size_t>(order[k])];
+  ids_.swap(ids);
+}
+
 std::size_t Solver::bytes() const {
   std::size_t doubles = 0;
   for (const Particles* q : {&p_, &stage_, &next_})
@@ -268,8 +306,9 @@ std::size_t Solver::bytes() const {
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_})
     doubles += a->capacity();
+  doubles += scratch_.capacity() + renormalisation_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +
-         list_.bytes();
+         ids_.capacity() * sizeof(std::int32_t) + list_.bytes();
 }
 
 const char* Solver::instructionSet() const {
@@ -278,10 +317,30 @@ const char* Solver::instructionSet() const {
 
 void Solver::rates(const Particles& s, Rate& r) {
   const bool vector = engine_ == Engine::Vector;
-  if (vector)
-    list_.update(s.x, s.y);
-  else
+  if (vector && list_.due(s.x, s.y)) {
+    // The vector engine's positions are wrapped into the square only here (the list's ranges
+    // name each neighbour's periodic image until the next build): s's and, by the same whole
+    // periods, the step's base p_'s, so that the later stages stay continuous with s.
+    Particles& stage = &s == &p_ ? p_ : stage_;
+    const auto count = static_cast<long>(s.size());
+    const bool base = &s != &p_;
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < count; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      const double mx = std::floor(stage.x[i]), my = std::floor(stage.y[i]);
+      stage.x[i] = std::min(1.0, stage.x[i] - mx);
+      stage.y[i] = std::min(1.0, stage.y[i] - my);
+      if (base) {
+        p_.x[i] -= mx;
+        p_.y[i] -= my;
+      }
+    }
+    // reorder() moves s with the rest.
+    reorder(list_.sort(s.x, s.y));
+    list_.build(s.x, s.y);
+  } else if (!vector) {
     cells_.build(s.x, s.y);
+  }
   const double c2 = c0_ * c0_, h = kernel_.h();
   const auto n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(static)
@@ -293,16 +352,31 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Table& k = kernels::best();
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
-  const kernels::Neighbours nb{list_.start().data(), list_.index().data()};
+  const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
+                               static_cast<std::size_t>(list_.stride()), list_.images()};
   const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
+  // The shifting velocity is taken at the start of each step and held over its stages.
+  const bool shifting = scene_.sph.shifting;
+  const bool shiftNow = shifting && &s == &p_;
+  const kernels::Shifting shift{scene_.sph.shiftStrength * h,
+                                scene_.sph.shiftR,
+                                scene_.sph.shiftN,
+                                kernel_.value(1.0 / scene_.cells),
+                                shiftBound,
+                                shiftU_.data(),
+                                shiftV_.data()};
+  bool shifted = false;
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
     if (vector) {
       const bool grad = d == DensityDiffusion::Antuono;
+      renormalisation_.resize(3 * count);
       k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
                            grad ? gradRhoY_.data() : nullptr,
-                           deconvolution_ > 0 ? lapRho_.data() : nullptr);
+                           deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
+                           shiftNow ? &shift : nullptr);
+      shifted = shiftNow;
     } else {
       densityGradients(s);
     }
@@ -314,13 +388,10 @@ void Solver::rates(const Particles& s, Rate& r) {
       pressure_[i] -= deconvolution_ * lapRho_[i];
     }
   }
-  // The shifting velocity is taken at the start of each step and held over its stages.
-  const bool shifting = scene_.sph.shifting;
-  if (shifting && &s == &p_) {
+  if (shiftNow && !shifted) {
     if (vector)
-      k.shiftingVelocity(count, f, nb, w, scene_.sph.shiftStrength * h, scene_.sph.shiftR,
-                         scene_.sph.shiftN, kernel_.value(1.0 / scene_.cells), shiftBound,
-                         shiftU_.data(), shiftV_.data());
+      k.shiftingVelocity(count, f, nb, w, shift.C, shift.R, shift.e, shift.w0, shift.bound,
+                         shift.su, shift.sv);
     else
       shiftingVelocity(s);
   }
@@ -338,6 +409,7 @@ void Solver::rates(const Particles& s, Rate& r) {
                                    consistent ? -1.0 : 1.0,
                                    gradRhoX_.data(),
                                    gradRhoY_.data(),
+                                   renormalisation_.empty() ? nullptr : renormalisation_.data(),
                                    shiftU_.data(),
                                    shiftV_.data()};
     k.rates(count, f, nb, w, terms,
@@ -370,9 +442,16 @@ void Solver::dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate
 void Solver::derivatives(std::vector<double>& drho, std::vector<double>& du,
                          std::vector<double>& dv) {
   rates(p_, k_);
-  drho = k_.rho;
-  du = k_.u;
-  dv = k_.v;
+  const std::size_t n = p_.size();
+  drho.resize(n);
+  du.resize(n);
+  dv.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(ids_[k]);
+    drho[i] = k_.rho[k];
+    du[i] = k_.u[k];
+    dv[i] = k_.v[k];
+  }
 }
 
 void Solver::check(const Particles& s, double t) const {
@@ -393,7 +472,7 @@ void Solver::check(const Particles& s, double t) const {
                         std::isfinite(s.v[i]) && std::isfinite(s.rho[i]);
     // Only a failing particle pays for its message.
     const std::string at = "sph: t = " + shortestText(t) + ", step " + std::to_string(steps_ + 1) +
-                           ", particle " + std::to_string(i);
+                           ", particle " + std::to_string(ids_[i]);
     if (!finite)
       throw NumericalError(at + ": NaN or Inf (x " + shortestText(s.x[i]) + ", y " +
                                shortestText(s.y[i]) + ", u " + shortestText(s.u[i]) + ", v " +
@@ -449,11 +528,13 @@ void Solver::advance(double tEnd, const std::function<void()>& onStep) {
     rates(stage_, k_);
     accumulate(acc_, k_, 1.0, false);
     axpy(next_, p_, dt / 6.0, acc_);
+    if (engine_ == Engine::Reference) {
 #pragma omp parallel for schedule(static)
-    for (long li = 0; li < static_cast<long>(n); ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      next_.x[i] -= std::floor(next_.x[i]);
-      next_.y[i] -= std::floor(next_.y[i]);
+      for (long li = 0; li < static_cast<long>(n); ++li) {
+        const auto i = static_cast<std::size_t>(li);
+        next_.x[i] -= std::floor(next_.x[i]);
+        next_.y[i] -= std::floor(next_.y[i]);
+      }
     }
     check(next_, t_ + dt);  // on failure p_ still holds the last good state
     std::swap(p_.x, next_.x);

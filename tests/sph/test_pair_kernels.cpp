@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 
@@ -40,11 +41,17 @@ double difference(const Particles& a, const Particles& b) {
   return d;
 }
 
+Scene tiny() {
+  Scene s = sceneWith(100, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
+  s.cells = 8;  // the kernel's disk spans the square: the list's nearest-image mode
+  return s;
+}
+
 TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
   const double inf = std::numeric_limits<double>::infinity();
   using D = DensityDiffusion;
   for (const Scene& s :
-       {sceneWith(100, D::Antuono, true, PressureGradient::Consistent),
+       {sceneWith(100, D::Antuono, true, PressureGradient::Consistent), tiny(),
         sceneWith(inf, D::MolteniColagrossi, false, PressureGradient::Symmetric),
         sceneWith(inf, D::None, true, PressureGradient::Symmetric),
         sceneWith(100, D::MolteniColagrossi, false, PressureGradient::Consistent)}) {
@@ -77,21 +84,28 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   }
   const double h = 0.05;
   NeighbourList list(2 * h, 0.3 * h);
-  list.update(x, y);
+  const std::vector<std::int32_t> order = list.sort(x, y);
+  for (std::vector<double>* a : {&x, &y, &rho}) {
+    std::vector<double> sorted(n);
+    for (std::size_t k = 0; k < n; ++k) sorted[k] = (*a)[static_cast<std::size_t>(order[k])];
+    a->swap(sorted);
+  }
+  list.build(x, y);
   const kernels::Fields f{x.data(), y.data(), u.data(), v.data(), rho.data(), V.data(), P.data()};
-  const kernels::Neighbours nb{list.start().data(), list.index().data()};
+  const kernels::Neighbours nb{list.count().data(), list.ranges().data(),
+                               static_cast<std::size_t>(list.stride()), list.images()};
   const kernels::Kernel w{4 * h * h, 1 / h, -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)),
                           7.0 / (4.0 * M_PI * h * h)};
   std::vector<kernels::Table> tables{kernels::generic::table()};
   if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
   if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
-  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data());
+  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr);
   double scale = 0;
   for (double g : gx0) scale = std::max(scale, std::abs(g));
   ASSERT_GT(scale, 0.01);
   for (const auto& t : tables) {
-    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data());
+    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data(), nullptr, nullptr);
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(gx[i], gx0[i], 1e-12 * scale) << t.isa << " particle " << i;
       EXPECT_NEAR(lap[i], lap0[i], 1e-12 * std::abs(lap0[i]) + 1e-12) << t.isa;
@@ -100,7 +114,17 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   EXPECT_STREQ(kernels::best().isa, tables.back().isa);
 }
 
-TEST(NeighbourList, HoldsEveryPairWithinTheRadiusUntilAParticleMovesHalfTheSkin) {
+// Particle i's neighbours as the list holds them: every index of its ranges with its range's
+// periodic image.
+std::multimap<std::int32_t, std::int32_t> held(const NeighbourList& list, std::size_t i) {
+  std::multimap<std::int32_t, std::int32_t> out;
+  const auto* r = &list.ranges()[3 * static_cast<std::size_t>(list.stride()) * i];
+  for (std::int32_t k = 0; k < list.count()[i]; ++k)
+    for (std::int32_t j = r[3 * k]; j < r[3 * k + 1]; ++j) out.emplace(j, r[3 * k + 2]);
+  return out;
+}
+
+TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheSkin) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const std::size_t n = 500;
@@ -109,30 +133,64 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusUntilAParticleMovesHalfTheSkin)
     x[i] = uni(rng);
     y[i] = uni(rng);
   }
-  const double radius = 0.1, skin = 0.02;
-  NeighbourList list(radius, skin);
-  EXPECT_TRUE(list.update(x, y));
-  EXPECT_FALSE(list.update(x, y));
-  // Every particle moves 0.45 skin: the list still holds every pair within the radius.
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = 2.0 * M_PI * uni(rng);
-    x[i] = std::fmod(x[i] + 0.45 * skin * std::cos(a) + 1.0, 1.0);
-    y[i] = std::fmod(y[i] + 0.45 * skin * std::sin(a) + 1.0, 1.0);
-  }
-  EXPECT_FALSE(list.update(x, y));
-  for (std::size_t i = 0; i < n; ++i) {
-    std::set<std::int32_t> held(list.index().begin() + list.start()[i],
-                                list.index().begin() + list.start()[i + 1]);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double dx = periodicDelta(x[i] - x[j]), dy = periodicDelta(y[i] - y[j]);
-      if (j != i && dx * dx + dy * dy < radius * radius) {
-        EXPECT_TRUE(held.count(static_cast<std::int32_t>(j))) << i << " " << j;
+  // 0.5 reaches across the square: each particle still once (the nearest image).
+  for (const double radius : {0.1, 0.5}) {
+    const double skin = 0.02;
+    NeighbourList list(radius, skin);
+    EXPECT_TRUE(list.due(x, y));
+    const std::vector<std::int32_t> order = list.sort(x, y);
+    std::vector<double> xs(n), ys(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      xs[k] = x[static_cast<std::size_t>(order[k])];
+      ys[k] = y[static_cast<std::size_t>(order[k])];
+    }
+    EXPECT_EQ(std::set<std::int32_t>(order.begin(), order.end()).size(), n) << "a permutation";
+    list.build(xs, ys);
+    EXPECT_FALSE(list.due(xs, ys));
+    const std::vector<double> xs0 = xs, ys0 = ys;
+    // Every particle moves 0.45 skin: the list still holds every pair within the radius.
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = 2.0 * M_PI * uni(rng);
+      xs[i] = std::fmod(xs[i] + 0.45 * skin * std::cos(a) + 1.0, 1.0);
+      ys[i] = std::fmod(ys[i] + 0.45 * skin * std::sin(a) + 1.0, 1.0);
+    }
+    EXPECT_FALSE(list.due(xs, ys));
+    // The moved positions as a solver keeps them between builds: not wrapped into the square.
+    for (std::size_t i = 0; i < n; ++i) {
+      xs[i] = xs0[i] + periodicDelta(xs[i] - xs0[i]);
+      ys[i] = ys0[i] + periodicDelta(ys[i] - ys0[i]);
+    }
+    EXPECT_EQ(list.images(), radius < 0.3)
+        << "one image per range unless the disk spans the square";
+    std::size_t within = 0, listed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::multimap<std::int32_t, std::int32_t> h = held(list, i);
+      listed += h.size();
+      for (const auto& [j, image] : h)
+        ASSERT_EQ(h.count(j), 1u) << "particle " << i << " holds " << j;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double dx = periodicDelta(xs[i] - xs[j]), dy = periodicDelta(ys[i] - ys[j]);
+        if (j != i && dx * dx + dy * dy < radius * radius) {
+          ++within;
+          const auto found = h.find(static_cast<std::int32_t>(j));
+          ASSERT_NE(found, h.end()) << i << " " << j;
+          if (list.images()) {
+            const int ox = found->second % 3 - 1, oy = found->second / 3 - 1;
+            EXPECT_NEAR(xs[i] - (xs[j] + ox), dx, 1e-12) << i << " " << j;
+            EXPECT_NEAR(ys[i] - (ys[j] + oy), dy, 1e-12) << i << " " << j;
+          }
+        }
       }
     }
+    if (radius == 0.1) {
+      // The ranges hold more than the disk of radius + skin (0.0452 of the square), not the
+      // whole square.
+      EXPECT_GT(static_cast<double>(listed), 1.0 * static_cast<double>(within));
+      EXPECT_LT(static_cast<double>(listed), 0.2 * static_cast<double>(n * n));
+    }
+    xs[7] = std::fmod(xs[7] + 1.0 * skin, 1.0);  // 0.55 to 1.45 skin from where it was built
+    EXPECT_TRUE(list.due(xs, ys)) << "one particle past half the skin rebuilds";
   }
-  x[7] = std::fmod(x[7] + 0.6 * skin, 1.0);
-  EXPECT_TRUE(list.update(x, y)) << "one particle past half the skin rebuilds";
-  EXPECT_EQ(list.builds(), 2);
 }
 
 }  // namespace
