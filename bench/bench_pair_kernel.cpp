@@ -3,6 +3,7 @@
 // reference, and a probe of the core's double-precision FMA throughput to put the pair rate in
 // proportion. Run: build/bench/wctgv_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
+#include <immintrin.h>
 
 #include <vector>
 
@@ -44,35 +45,59 @@ void BM_RatesReference(benchmark::State& state) {
 BENCHMARK(BM_RatesVector)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RatesReference)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// 16 independent chains of a = a * b + c over 8 doubles each: enough in flight to fill the FMA
-// pipes, so flops/s is the core's peak for code the compiler vectorises like the kernels.
-__attribute__((target("avx512f,fma"), noinline)) double fmaChains(long iterations, double b,
-                                                                  double c) {
-  double a[128];
-  for (int k = 0; k < 128; ++k) a[k] = 1.0 + k * 1e-3;
-  for (long it = 0; it < iterations; ++it) {
-#pragma omp simd
-    for (int k = 0; k < 128; ++k) a[k] = a[k] * b + c;
-    benchmark::ClobberMemory();
-  }
+// Twelve independent chains a = a * b + c, each a vector register: more in flight than the two
+// FMA pipes' latency times their throughput, and no memory traffic, so flop/s is the core's peak
+// at the widest vectors the kernels use on this CPU (AVX-512, else AVX2).
+__attribute__((target("avx512f"), noipa)) double fmaChains512(long iterations, double b, double c) {
+  __m512d a[12];
+  for (int k = 0; k < 12; ++k) a[k] = _mm512_set1_pd(1.0 + k * 1e-3);
+  const __m512d vb = _mm512_set1_pd(b), vc = _mm512_set1_pd(c);
+  for (long it = 0; it < iterations; ++it)
+    for (auto& x : a) x = _mm512_fmadd_pd(x, vb, vc);
+  alignas(64) double lanes[8];
   double s = 0;
-  for (double x : a) s += x;
+  for (const auto& x : a) {
+    _mm512_store_pd(lanes, x);
+    for (double l : lanes) s += l;
+  }
+  return s;
+}
+
+__attribute__((target("avx2,fma"), noipa)) double fmaChains256(long iterations, double b,
+                                                               double c) {
+  __m256d a[12];
+  for (int k = 0; k < 12; ++k) a[k] = _mm256_set1_pd(1.0 + k * 1e-3);
+  const __m256d vb = _mm256_set1_pd(b), vc = _mm256_set1_pd(c);
+  for (long it = 0; it < iterations; ++it)
+    for (auto& x : a) x = _mm256_fmadd_pd(x, vb, vc);
+  alignas(32) double lanes[4];
+  double s = 0;
+  for (const auto& x : a) {
+    _mm256_store_pd(lanes, x);
+    s += lanes[0] + lanes[1] + lanes[2] + lanes[3];
+  }
   return s;
 }
 
 void BM_FmaPeak(benchmark::State& state) {
-  if (!__builtin_cpu_supports("avx512f")) {
-    state.SkipWithError("no AVX-512 on this CPU");
+  const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (!avx512 && !(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))) {
+    state.SkipWithError("neither AVX-512 nor AVX2 with FMA on this CPU");
     return;
   }
   const long iterations = 1 << 16;
   double b = 0.999999, c = 1e-7;
   benchmark::DoNotOptimize(b);
   benchmark::DoNotOptimize(c);
-  for (auto _ : state) benchmark::DoNotOptimize(fmaChains(iterations, b, c));
-  state.counters["flop/s"] = benchmark::Counter(
-      2.0 * 128.0 * static_cast<double>(iterations) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(avx512 ? fmaChains512(iterations, b, c)
+                                    : fmaChains256(iterations, b, c));
+  const double lanes = avx512 ? 8 : 4;
+  state.counters["flop/s"] =
+      benchmark::Counter(2.0 * lanes * 12.0 * static_cast<double>(iterations) *
+                             static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.SetLabel(avx512 ? "avx512" : "avx2");
 }
 BENCHMARK(BM_FmaPeak)->UseRealTime();
 
