@@ -109,6 +109,15 @@ Scene scene(int n, double reynolds) {
   return s;
 }
 
+// Scales far from 1, so that a value written in the wrong units fails.
+Scene dimensionalScene() {
+  Scene s = scene(8, 100);
+  s.scales.length = 2.0;
+  s.scales.velocity = 3.0;
+  s.scales.density = 1000.0;
+  return s;
+}
+
 // RMS error of du/dt at t = 0 against the inviscid Lagrangian acceleration -grad p / rho.
 double accelerationError(int n, PressureGradient gradient = PressureGradient::Consistent) {
   Scene s = scene(n, std::numeric_limits<double>::infinity());
@@ -232,10 +241,7 @@ TEST(Solver, ADensityOutsideTheBandStopsWithTimeStepAndParticle) {
 
 TEST(Output, ParticlesRoundTripAndVtpIsWellFormed) {
   TempDir tmp;
-  Scene s = scene(8, 100);
-  s.scales.length = 2.0;
-  s.scales.velocity = 3.0;
-  s.scales.density = 1000.0;
+  const Scene s = dimensionalScene();
   const Solver solver(s);
   writeParticles(tmp / "0", solver.particles(), s.scales, 0.0);
   double t = -1;
@@ -276,10 +282,7 @@ std::vector<double> vtpArray(const std::string& vtp, const std::string& name) {
 
 TEST(Output, WithErrorsTheVtpCarriesTheExactSolutionAndTheErrors) {
   TempDir tmp;
-  Scene s = scene(8, 100);
-  s.scales.length = 2.0;
-  s.scales.velocity = 3.0;
-  s.scales.density = 1000.0;
+  const Scene s = dimensionalScene();
   const Solver solver(s);
   Particles p = solver.particles();
   p.rho[5] += 1e-3;  // an error the arrays must show, at one particle only
