@@ -57,16 +57,26 @@ struct Shifting {
   double *su, *sv;
 };
 
+// The half-pair passes' sums of each particle's later neighbours' shares: `threads` blocks (one
+// per thread of the pass) of scratchSlots arrays of n doubles, all zero between passes (each pass
+// leaves them so).
+constexpr int scratchSlots = 14;
+struct Scratch {
+  double* sums;
+  int threads;
+};
+
 struct Table {
   const char* isa;
   void (*rates)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, const RateTerms&,
-                const Rates&);
+                const Rates&, const Scratch&);
+  // Both passes evaluate each pair once (pair_kernels.inl).
   // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
   // rates pass), and the shifting velocity in the same pass (shift non-null: it shares the
   // kernel's evaluation); a null output is skipped.
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
                              double* gradX, double* gradY, double* lap, double* b,
-                             const Shifting* shift);
+                             const Shifting* shift, const Scratch&);
   // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
   void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
                            double R, double e, double w0, double bound, double* su, double* sv);

@@ -4,6 +4,9 @@
 // and the lanes are added in a fixed order at the end, so a result does not depend on the thread
 // count; it does on W (the order of the partial sums), by round-off.
 #include <immintrin.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -56,19 +59,22 @@ inline vd wrap(vd d) {
   return d < splat(-0.5) ? d + 1.0 : d;
 }
 
-// Calls f(k, valid, xs, ys) for the W-lane windows over particle i's neighbour ranges: lanes k
-// .. k + W - 1, of which `valid` are in the range and not yet seen, and (xs, ys) particle i's
-// position less the range's periodic image offset. The window at a range's end is moved back to
-// stay inside the arrays (n >= W; a scene has at least 16 particles), its lanes before the range's
-// rest masked, so no array needs padding.
+// Calls f(k, valid, xs, ys) for the W-lane windows over particle i's neighbour ranges from index
+// `from` on: lanes k .. k + W - 1, of which `valid` are in the range, at or after `from` and not
+// yet seen, and (xs, ys) particle i's position less the range's periodic image offset. The window
+// at a range's end is moved back to stay inside the arrays (n >= W; a scene has at least 16
+// particles), its lanes before the range's rest masked, so no array needs padding.
 template <class F>
-inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, vd xi, vd yi, F&& f) {
+inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, vd xi, vd yi,
+                          std::int32_t from, F&& f) {
   vl lane;
   for (int l = 0; l < W; ++l) lane[l] = l;
   const std::int32_t* range = nb.range + 3 * nb.stride * i;
   const auto last = static_cast<std::int32_t>(n) - W;
   for (std::int32_t r = 0; r < nb.count[i]; ++r) {
-    const std::int32_t a = range[3 * r], b = range[3 * r + 1], image = range[3 * r + 2];
+    const std::int32_t a = std::max(range[3 * r], from), b = range[3 * r + 1];
+    if (a >= b) continue;
+    const std::int32_t image = range[3 * r + 2];
     const vd xs = xi - static_cast<double>(image % 3 - 1);
     const vd ys = yi - static_cast<double>(image / 3 - 1);
     for (std::int32_t k = a; k < b; k += W) {
@@ -89,11 +95,56 @@ inline vd delta(vd d) {
     return wrap(d);
 }
 
+inline int thread() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+// The half-pair passes: pair (i, j), i < j, is evaluated once, from i. Particle i's share is summed
+// in registers; j's, the same terms with V_i for V_j and the sign of the antisymmetric ones
+// flipped, goes into the evaluating thread's own slots of the scratch (no races), and each
+// particle's total is its slots summed in thread order after the loop (so deterministic for a
+// thread count). `Sums` names a pass's slots.
+class Sums {
+ public:
+  Sums(const Scratch& sc, std::size_t n) : base_(sc.sums), n_(n), threads_(sc.threads) {}
+  double* mine() const { return base_ + scratchSlots * n_ * static_cast<std::size_t>(thread()); }
+  // Particle j's slot k in this thread's scratch, W lanes from j on: += c.
+  static void add(double* mine, std::size_t n, int k, std::size_t j, vd c) {
+    double* p = mine + static_cast<std::size_t>(k) * n + j;
+    const vd sum = load(p) + c;
+    std::memcpy(p, &sum, sizeof sum);
+  }
+  // Particle i's total of slot k over the threads, leaving the slots zero for the next pass.
+  double take(int k, std::size_t i) const {
+    double s = 0;
+    for (int t = 0; t < threads_; ++t) {
+      double& v = base_[(static_cast<std::size_t>(t) * scratchSlots + k) * n_ + i];
+      s += v;
+      v = 0;
+    }
+    return s;
+  }
+
+ private:
+  double* base_;
+  std::size_t n_;
+  int threads_;
+};
+
+// The rates pass's slots.
+enum RateSlot { AX, AY, GUX, GUY, GVX, GVY, VX, VY, DIFF, GRX, GRY, RBXX, RBXY, RBYY };
+
 // GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
 // density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
 template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-              const RateTerms& t, const Rates& out) {
+              const RateTerms& t, const Rates& out, const Scratch& sc) {
+  constexpr bool antuono = Diffusion == DensityDiffusion::Antuono;
+  constexpr bool ownGradient = Shifting && !antuono;  // the ALE term's density gradient
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict u = s.u;
@@ -104,143 +155,201 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double* __restrict gX = t.gradRhoX;
   const double* __restrict gY = t.gradRhoY;
   const double R2 = w.R2, invH = w.invH, G = w.G, wide = t.viscousWide, narrow = t.viscousNarrow;
+  const double own = t.ownPressure;
   const auto count = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
-  for (long li = 0; li < count; ++li) {
-    const auto i = static_cast<std::size_t>(li);
-    const double ui = u[i], vi = v[i], rhoi = rho[i];
-    const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(ui), vI = splat(vi);
-    const vd rhoI = splat(rhoi), pI = splat(t.ownPressure * P[i]);
-    const vd gXi = splat(Diffusion == DensityDiffusion::Antuono ? gX[i] : 0.0);
-    const vd gYi = splat(Diffusion == DensityDiffusion::Antuono ? gY[i] : 0.0);
-    vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
-    vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
-    vl pairs{};
-    forNeighbours(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
-      const vd Vj = valid ? load(V + j) : vd{};
-      const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
-      const vd r2 = dx * dx + dy * dy;
-      const vd q = vsqrt(r2) * invH;
-      const vd tw = positive(1.0 - 0.5 * q);
-      const vd f = G * tw * tw * tw * Vj;
-      const vd gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
-      const vd du = load(u + j) - uI, dv = load(v + j) - vI, drho = load(rho + j) - rhoI;
-      gux += du * gx;
-      guy += du * gy;
-      gvx += dv * gx;
-      gvy += dv * gy;
-      if constexpr (!GivenB) {
-        // B is symmetric: sum gx dy = sum gy dx.
-        bxx -= gx * dx;
-        bxy -= gx * dy;
-        byy -= gy * dy;
-      }
-      if constexpr (Shifting && Diffusion != DensityDiffusion::Antuono) {
-        grx += drho * gx;
-        gry += drho * gy;
-      }
-      const vd pij = pI + load(P + j);
-      ax -= pij * gx;
-      ay -= pij * gy;
+  const Sums sums(sc, n);
+#pragma omp parallel num_threads(sc.threads)
+  {
+    double* const mine = sums.mine();
+    auto add = [mine, n](int k, std::size_t j, vd c) { Sums::add(mine, n, k, j, c); };
+#pragma omp for schedule(static)
+    for (long li = 0; li < count; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(u[i]), vI = splat(v[i]);
+      const vd rhoI = splat(rho[i]), pI = splat(own * P[i]), Vi = splat(V[i]);
+      const vd gXi = splat(antuono ? gX[i] : 0.0), gYi = splat(antuono ? gY[i] : 0.0);
+      vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
+      vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
+      vl pairs{};
+      forNeighbours(
+          i, n, nb, xi, yi, static_cast<std::int32_t>(i) + 1,
+          [&](std::size_t j, vl valid, vd xs, vd ys) {
+            const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
+            const vd r2 = dx * dx + dy * dy;
+            const vd q = valid ? vsqrt(r2) * invH : splat(4.0);  // beyond the radius: no weight
+            const vd tw = positive(1.0 - 0.5 * q), t3 = tw * tw * tw;
+            const vd F = G * t3;
+            const vd gx = dx * F, gy = dy * F;  // grad_i W_ij
+            const vd Vj = load(V + j);
+            const vd gxj = gx * Vj, gyj = gy * Vj, gxi = gx * Vi, gyi = gy * Vi;
+            const vd du = load(u + j) - uI, dv = load(v + j) - vI;
+            gux += du * gxj;
+            guy += du * gyj;
+            gvx += dv * gxj;
+            gvy += dv * gyj;
+            add(GUX, j, du * gxi);  // (u_i - u_j) grad_j W_ji: the same sign
+            add(GUY, j, du * gyi);
+            add(GVX, j, dv * gxi);
+            add(GVY, j, dv * gyi);
+            if constexpr (!GivenB) {
+              // B is symmetric: sum gx dy = sum gy dx; and the same for j (r_ij grad_j W_ji).
+              bxx -= gxj * dx;
+              bxy -= gxj * dy;
+              byy -= gyj * dy;
+              add(RBXX, j, -(gxi * dx));
+              add(RBXY, j, -(gxi * dy));
+              add(RBYY, j, -(gyi * dy));
+            }
+            if constexpr (ownGradient || Diffusion != DensityDiffusion::None) {
+              const vd drho = load(rho + j) - rhoI;
+              if constexpr (ownGradient) {
+                grx += drho * gxj;
+                gry += drho * gyj;
+                add(GRX, j, drho * gxi);
+                add(GRY, j, drho * gyi);
+              }
+              if constexpr (Diffusion != DensityDiffusion::None) {
+                vd d = 2.0 * drho * F;
+                if constexpr (antuono) d += (gXi + load(gX + j)) * gx + (gYi + load(gY + j)) * gy;
+                diff -= d * Vj;
+                add(DIFF, j, d * Vi);  // antisymmetric
+              }
+            }
+            // p_ij = own p_i + p_j; j's is own p_ij, with grad_j W_ji = -grad_i W_ij.
+            const vd pij = pI + load(P + j), pji = own * pij;
+            ax -= pij * gxj;
+            ay -= pij * gyj;
+            add(AX, j, pji * gxi);
+            add(AY, j, pji * gyi);
+            if constexpr (Viscous) {
+              const vd t1 = positive(1.0 - M_SQRT1_2 * q);
+              const vd kv = wide * t3 + narrow * t1 * t1 * t1;
+              const vd kvj = kv * Vj, kvi = kv * Vi;
+              vx += du * kvj;
+              vy += dv * kvj;
+              add(VX, j, -(du * kvi));  // antisymmetric
+              add(VY, j, -(dv * kvi));
+            }
+            pairs -= valid & (r2 < splat(R2));  // true is -1
+          });
+      long long within = 0;
+      for (int l = 0; l < W; ++l) within += pairs[l];
+      out.pairs[i] = static_cast<std::uint64_t>(2 * within);  // each pair from both sides
+      auto keep = [mine, n, i](int k, vd a) {
+        mine[static_cast<std::size_t>(k) * n + i] += sum(a);
+      };
+      keep(AX, ax);
+      keep(AY, ay);
+      keep(GUX, gux);
+      keep(GUY, guy);
+      keep(GVX, gvx);
+      keep(GVY, gvy);
       if constexpr (Viscous) {
-        const vd t1 = positive(1.0 - M_SQRT1_2 * q);
-        const vd kv = (wide * tw * tw * tw + narrow * t1 * t1 * t1) * Vj;
-        vx += du * kv;
-        vy += dv * kv;
+        keep(VX, vx);
+        keep(VY, vy);
       }
-      if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
-        diff -= 2.0 * drho * f;
-      } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
-        diff -= 2.0 * drho * f + (gXi + load(gX + j)) * gx + (gYi + load(gY + j)) * gy;
+      if constexpr (Diffusion != DensityDiffusion::None) keep(DIFF, diff);
+      if constexpr (ownGradient) {
+        keep(GRX, grx);
+        keep(GRY, gry);
       }
-      pairs -= valid & (r2 < splat(R2));  // true is -1
-    });
-    long long within = 0;
-    for (int l = 0; l < W; ++l) within += pairs[l];
-    out.pairs[i] = static_cast<std::uint64_t>(within - 1);  // less the particle itself
-    VelocityGradient g;
-    g.gux = sum(gux);
-    g.guy = sum(guy);
-    g.gvx = sum(gvx);
-    g.gvy = sum(gvy);
-    if constexpr (GivenB) {
-      g.b = RenormalisationMatrix{t.b[3 * i], t.b[3 * i + 1], t.b[3 * i + 1], t.b[3 * i + 2]};
-    } else {
-      const double bXY = sum(bxy);
-      g.b = RenormalisationMatrix{sum(bxx), bXY, bXY, sum(byy)};
+      if constexpr (!GivenB) {
+        keep(RBXX, bxx);
+        keep(RBXY, bxy);
+        keep(RBYY, byy);
+      }
     }
-    const double div = t.renormalised ? g.divergence() : g.gux + g.gvy;
-    double drhodt = -rhoi * div + t.diffusionCoefficient * sum(diff);
-    double fx = sum(ax), fy = sum(ay);
-    if (t.consistent) g.b.solve(fx, fy, fx, fy);
-    double dudt = (fx + t.K * sum(vx)) / rhoi, dvdt = (fy + t.K * sum(vy)) / rhoi;
-    double xdot = ui, ydot = vi;
-    if constexpr (Shifting) {
-      const double su = t.shiftU[i], sv = t.shiftV[i];
-      double hx, hy;
-      g.b.solve(g.gux, g.guy, hx, hy);
-      dudt += su * hx + sv * hy;
-      g.b.solve(g.gvx, g.gvy, hx, hy);
-      dvdt += su * hx + sv * hy;
-      if constexpr (Diffusion == DensityDiffusion::Antuono) {
-        hx = gX[i];
-        hy = gY[i];
+#pragma omp for schedule(static)
+    for (long li = 0; li < count; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      const double ui = u[i], vi = v[i], rhoi = rho[i];
+      VelocityGradient g;
+      g.gux = sums.take(GUX, i);
+      g.guy = sums.take(GUY, i);
+      g.gvx = sums.take(GVX, i);
+      g.gvy = sums.take(GVY, i);
+      if constexpr (GivenB) {
+        g.b = RenormalisationMatrix{t.b[3 * i], t.b[3 * i + 1], t.b[3 * i + 1], t.b[3 * i + 2]};
       } else {
-        g.b.solve(sum(grx), sum(gry), hx, hy);
+        const double bXX = sums.take(RBXX, i), bXY = sums.take(RBXY, i);
+        g.b = RenormalisationMatrix{bXX, bXY, bXY, sums.take(RBYY, i)};
       }
-      drhodt += su * hx + sv * hy;
-      xdot += su;
-      ydot += sv;
+      const double div = t.renormalised ? g.divergence() : g.gux + g.gvy;
+      const double dif = Diffusion != DensityDiffusion::None ? sums.take(DIFF, i) : 0.0;
+      double drhodt = -rhoi * div + t.diffusionCoefficient * dif;
+      double fx = sums.take(AX, i), fy = sums.take(AY, i);
+      if (t.consistent) g.b.solve(fx, fy, fx, fy);
+      const double vx = Viscous ? sums.take(VX, i) : 0.0, vy = Viscous ? sums.take(VY, i) : 0.0;
+      double dudt = (fx + t.K * vx) / rhoi, dvdt = (fy + t.K * vy) / rhoi;
+      double xdot = ui, ydot = vi;
+      if constexpr (Shifting) {
+        const double su = t.shiftU[i], sv = t.shiftV[i];
+        double hx, hy;
+        g.b.solve(g.gux, g.guy, hx, hy);
+        dudt += su * hx + sv * hy;
+        g.b.solve(g.gvx, g.gvy, hx, hy);
+        dvdt += su * hx + sv * hy;
+        if constexpr (antuono) {
+          hx = gX[i];
+          hy = gY[i];
+        } else {
+          const double grX = sums.take(GRX, i);
+          g.b.solve(grX, sums.take(GRY, i), hx, hy);
+        }
+        drhodt += su * hx + sv * hy;
+        xdot += su;
+        ydot += sv;
+      }
+      out.rho[i] = drhodt;
+      out.u[i] = dudt;
+      out.v[i] = dvdt;
+      out.x[i] = xdot;
+      out.y[i] = ydot;
     }
-    out.rho[i] = drhodt;
-    out.u[i] = dudt;
-    out.v[i] = dvdt;
-    out.x[i] = xdot;
-    out.y[i] = ydot;
   }
 }
 
 template <bool Viscous, DensityDiffusion Diffusion, bool Images>
 void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                 const RateTerms& t, const Rates& out) {
+                 const RateTerms& t, const Rates& out, const Scratch& sc) {
   if (t.shifting && t.b)
-    ratesFor<Viscous, Diffusion, true, true, Images>(n, s, nb, w, t, out);
+    ratesFor<Viscous, Diffusion, true, true, Images>(n, s, nb, w, t, out, sc);
   else if (t.shifting)
-    ratesFor<Viscous, Diffusion, true, false, Images>(n, s, nb, w, t, out);
+    ratesFor<Viscous, Diffusion, true, false, Images>(n, s, nb, w, t, out, sc);
   else if (t.b)
-    ratesFor<Viscous, Diffusion, false, true, Images>(n, s, nb, w, t, out);
+    ratesFor<Viscous, Diffusion, false, true, Images>(n, s, nb, w, t, out, sc);
   else
-    ratesFor<Viscous, Diffusion, false, false, Images>(n, s, nb, w, t, out);
+    ratesFor<Viscous, Diffusion, false, false, Images>(n, s, nb, w, t, out, sc);
 }
 
 template <bool Viscous, DensityDiffusion Diffusion>
 void ratesShifting(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                   const RateTerms& t, const Rates& out) {
+                   const RateTerms& t, const Rates& out, const Scratch& sc) {
   if (nb.images)
-    ratesImages<Viscous, Diffusion, true>(n, s, nb, w, t, out);
+    ratesImages<Viscous, Diffusion, true>(n, s, nb, w, t, out, sc);
   else
-    ratesImages<Viscous, Diffusion, false>(n, s, nb, w, t, out);
+    ratesImages<Viscous, Diffusion, false>(n, s, nb, w, t, out, sc);
 }
 
 template <bool Viscous>
 void ratesDiffusion(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                    const RateTerms& t, const Rates& out) {
+                    const RateTerms& t, const Rates& out, const Scratch& sc) {
   switch (t.diffusion) {
     case DensityDiffusion::None:
-      return ratesShifting<Viscous, DensityDiffusion::None>(n, s, nb, w, t, out);
+      return ratesShifting<Viscous, DensityDiffusion::None>(n, s, nb, w, t, out, sc);
     case DensityDiffusion::MolteniColagrossi:
-      return ratesShifting<Viscous, DensityDiffusion::MolteniColagrossi>(n, s, nb, w, t, out);
+      return ratesShifting<Viscous, DensityDiffusion::MolteniColagrossi>(n, s, nb, w, t, out, sc);
     case DensityDiffusion::Antuono:
-      return ratesShifting<Viscous, DensityDiffusion::Antuono>(n, s, nb, w, t, out);
+      return ratesShifting<Viscous, DensityDiffusion::Antuono>(n, s, nb, w, t, out, sc);
   }
 }
 
 void rates(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-           const RateTerms& t, const Rates& out) {
+           const RateTerms& t, const Rates& out, const Scratch& sc) {
   if (t.viscous)
-    ratesDiffusion<true>(n, s, nb, w, t, out);
+    ratesDiffusion<true>(n, s, nb, w, t, out, sc);
   else
-    ratesDiffusion<false>(n, s, nb, w, t, out);
+    ratesDiffusion<false>(n, s, nb, w, t, out, sc);
 }
 
 // du = -C (sx, sy), at most `bound` long.
@@ -255,10 +364,13 @@ inline void shiftingVelocityOf(double sx, double sy, const Shifting& shift, std:
   shift.sv[i] = uy;
 }
 
+enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY };
+
 // Shift: 0 none, 1 with e = 4 multiplied out, 2 with pow() (pow() per pair cost 16% of a run).
 template <int Shift, bool Images>
 void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                double* gradX, double* gradY, double* lap, double* b, const Shifting* shift) {
+                double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
+                const Scratch& sc) {
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict rho = s.rho;
@@ -267,60 +379,99 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   const double A = Shift ? w.A / shift->w0 : 0.0, R = Shift ? shift->R : 0.0;
   const double e = Shift ? shift->e : 0.0;
   const auto count = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
-  for (long li = 0; li < count; ++li) {
-    const auto i = static_cast<std::size_t>(li);
-    const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]);
-    vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
-    forNeighbours(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
-      const vd Vj = valid ? load(V + j) : vd{};
-      const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
-      const vd q = vsqrt(dx * dx + dy * dy) * invH;
-      const vd tw = positive(1.0 - 0.5 * q);
-      const vd f = G * tw * tw * tw * Vj;
-      const vd wx = dx * f, wy = dy * f;
-      const vd d = load(rho + j) - rhoi;
-      bxx -= wx * dx;
-      bxy -= wx * dy;
-      byy -= wy * dy;
-      gx += d * wx;
-      gy += d * wy;
-      l -= 2.0 * d * f;
+  const Sums sums(sc, n);
+#pragma omp parallel num_threads(sc.threads)
+  {
+    double* const mine = sums.mine();
+    auto add = [mine, n](int k, std::size_t j, vd c) { Sums::add(mine, n, k, j, c); };
+#pragma omp for schedule(static)
+    for (long li = 0; li < count; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
+      vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
+      forNeighbours(
+          i, n, nb, xi, yi, static_cast<std::int32_t>(i) + 1,
+          [&](std::size_t j, vl valid, vd xs, vd ys) {
+            const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
+            const vd q = valid ? vsqrt(dx * dx + dy * dy) * invH : splat(4.0);
+            const vd tw = positive(1.0 - 0.5 * q);
+            const vd F = G * tw * tw * tw;
+            const vd Vj = load(V + j);
+            const vd fj = F * Vj, fi = F * Vi;
+            const vd wxj = dx * fj, wyj = dy * fj, wxi = dx * fi, wyi = dy * fi;
+            const vd d = load(rho + j) - rhoi;
+            // B and the gradient have j's terms of the same sign, the Laplacian the opposite.
+            bxx -= wxj * dx;
+            bxy -= wxj * dy;
+            byy -= wyj * dy;
+            add(BXX, j, -(wxi * dx));
+            add(BXY, j, -(wxi * dy));
+            add(BYY, j, -(wyi * dy));
+            gx += d * wxj;
+            gy += d * wyj;
+            add(GX, j, d * wxi);
+            add(GY, j, d * wyi);
+            const vd d2 = 2.0 * d;
+            l -= d2 * fj;
+            add(LAP, j, d2 * fi);
+            if constexpr (Shift > 0) {
+              const vd t2 = tw * tw, ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
+              vd tensile = r2 * r2;
+              if constexpr (Shift == 2)
+                for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
+              const vd c = 1.0 + R * tensile;
+              sx += c * wxj;
+              sy += c * wyj;
+              add(SX, j, -(c * wxi));  // antisymmetric
+              add(SY, j, -(c * wyi));
+            }
+          });
+      auto keep = [mine, n, i](int k, vd a) {
+        mine[static_cast<std::size_t>(k) * n + i] += sum(a);
+      };
+      keep(BXX, bxx);
+      keep(BXY, bxy);
+      keep(BYY, byy);
+      keep(GX, gx);
+      keep(GY, gy);
+      keep(LAP, l);
       if constexpr (Shift > 0) {
-        const vd t2 = tw * tw, ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
-        vd tensile = r2 * r2;
-        if constexpr (Shift == 2)
-          for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
-        const vd fs = (1.0 + R * tensile) * f;
-        sx += dx * fs;
-        sy += dy * fs;
+        keep(SX, sx);
+        keep(SY, sy);
       }
-    });
-    if constexpr (Shift > 0) shiftingVelocityOf(sum(sx), sum(sy), *shift, i);
-    const double bXX = sum(bxx), bXY = sum(bxy), bYY = sum(byy);
-    if (gradX)
-      RenormalisationMatrix{bXX, bXY, bXY, bYY}.solve(sum(gx), sum(gy), gradX[i], gradY[i]);
-    if (lap) lap[i] = sum(l);
-    if (b) {
-      b[3 * i] = bXX;
-      b[3 * i + 1] = bXY;
-      b[3 * i + 2] = bYY;
+    }
+#pragma omp for schedule(static)
+    for (long li = 0; li < count; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      if constexpr (Shift > 0) {
+        const double sX = sums.take(SX, i);
+        shiftingVelocityOf(sX, sums.take(SY, i), *shift, i);
+      }
+      const double bXX = sums.take(BXX, i), bXY = sums.take(BXY, i), bYY = sums.take(BYY, i);
+      const double gX = sums.take(GX, i), gY = sums.take(GY, i), lp = sums.take(LAP, i);
+      if (gradX) RenormalisationMatrix{bXX, bXY, bXY, bYY}.solve(gX, gY, gradX[i], gradY[i]);
+      if (lap) lap[i] = lp;
+      if (b) {
+        b[3 * i] = bXX;
+        b[3 * i + 1] = bXY;
+        b[3 * i + 2] = bYY;
+      }
     }
   }
 }
 
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                        double* gradX, double* gradY, double* lap, double* b,
-                        const Shifting* shift) {
+                        double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
+                        const Scratch& sc) {
   const int kind = !shift ? 0 : shift->e == 4.0 ? 1 : 2;
   if (nb.images) {
-    if (kind == 0) densityFor<0, true>(n, s, nb, w, gradX, gradY, lap, b, shift);
-    if (kind == 1) densityFor<1, true>(n, s, nb, w, gradX, gradY, lap, b, shift);
-    if (kind == 2) densityFor<2, true>(n, s, nb, w, gradX, gradY, lap, b, shift);
+    if (kind == 0) densityFor<0, true>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
+    if (kind == 1) densityFor<1, true>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
+    if (kind == 2) densityFor<2, true>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
   } else {
-    if (kind == 0) densityFor<0, false>(n, s, nb, w, gradX, gradY, lap, b, shift);
-    if (kind == 1) densityFor<1, false>(n, s, nb, w, gradX, gradY, lap, b, shift);
-    if (kind == 2) densityFor<2, false>(n, s, nb, w, gradX, gradY, lap, b, shift);
+    if (kind == 0) densityFor<0, false>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
+    if (kind == 1) densityFor<1, false>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
+    if (kind == 2) densityFor<2, false>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
   }
 }
 
@@ -337,7 +488,7 @@ void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]);
     vd sx{}, sy{};
-    forNeighbours(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
+    forNeighbours(i, n, nb, xi, yi, 0, [&](std::size_t j, vl valid, vd xs, vd ys) {
       const vd Vj = valid ? load(V + j) : vd{};
       const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
       const vd q = vsqrt(dx * dx + dy * dy) * invH;

@@ -1,5 +1,7 @@
 #include "sph/solver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -306,7 +308,7 @@ std::size_t Solver::bytes() const {
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_})
     doubles += a->capacity();
-  doubles += scratch_.capacity() + renormalisation_.capacity();
+  doubles += scratch_.capacity() + renormalisation_.capacity() + sums_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +
          ids_.capacity() * sizeof(std::int32_t) + list_.bytes();
 }
@@ -350,6 +352,10 @@ void Solver::rates(const Particles& s, Rate& r) {
     pressure_[i] = c2 * (s.rho[i] - 1.0);
   }
   const kernels::Table& k = kernels::best();
+  const int threads = omp_get_max_threads();
+  const std::size_t scratch = static_cast<std::size_t>(threads) * kernels::scratchSlots * s.size();
+  if (vector && sums_.size() != scratch) sums_.assign(scratch, 0.0);
+  const kernels::Scratch sc{sums_.data(), threads};
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
   const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
@@ -375,7 +381,7 @@ void Solver::rates(const Particles& s, Rate& r) {
       k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
                            grad ? gradRhoY_.data() : nullptr,
                            deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
-                           shiftNow ? &shift : nullptr);
+                           shiftNow ? &shift : nullptr, sc);
       shifted = shiftNow;
     } else {
       densityGradients(s);
@@ -414,7 +420,8 @@ void Solver::rates(const Particles& s, Rate& r) {
                                    shiftV_.data()};
     k.rates(count, f, nb, w, terms,
             kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
-                           pairsPerParticle_.data()});
+                           pairsPerParticle_.data()},
+            sc);
     for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
   } else if (shifting) {
     // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.

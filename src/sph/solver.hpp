@@ -122,6 +122,7 @@ class Solver {
   std::vector<std::int32_t> ids_;
   std::vector<double> scratch_;
   std::vector<double> renormalisation_;  // B per particle from the density-derivative pass
+  std::vector<double> sums_;             // the half-pair passes' scratch (kernels::Scratch)
   mutable Particles out_;
 };
 

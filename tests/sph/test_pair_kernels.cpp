@@ -1,6 +1,7 @@
 // The vector engine (neighbour list + vectorised kernels, every instruction set this CPU runs)
 // against the scalar reference engine that walks the cell list pair by pair.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -59,11 +60,13 @@ TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
     vector.advance(0.05);
     reference.advance(0.05);
     ASSERT_EQ(vector.steps(), reference.steps());
-    // Lattice pairs at exactly the radius have zero weight and fall either side of it by
-    // round-off (24 of 1.95e6 at 24^2, h/dx 2.5).
+    // Lattice pairs at exactly the radius (5 dx at h/dx 2.5: 12 a particle, (5, 0) and (3, 4)
+    // and their turns) have zero weight and fall either side of it by round-off, the vector
+    // engine deciding each pair once from its lower index (208 of 1.95e6 at 24^2); only they
+    // may differ, at the first step, before the lattice moves.
     EXPECT_NEAR(static_cast<double>(vector.pairInteractions()),
                 static_cast<double>(reference.pairInteractions()),
-                1e-4 * static_cast<double>(reference.pairInteractions()));
+                12.0 * static_cast<double>(s.cells * s.cells));
     // Measured 2.2e-14 to 4.4e-14: the same sums in another order.
     EXPECT_LT(difference(vector.particles(), reference.particles()), 1e-10)
         << toString(s.sph.diffusion) << " " << toString(s.sph.pressureGradient);
@@ -100,17 +103,23 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
   if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
-  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr);
+  const int threads = omp_get_max_threads();
+  std::vector<double> sums(static_cast<std::size_t>(threads) * kernels::scratchSlots * n, 0.0);
+  const kernels::Scratch sc{sums.data(), threads};
+  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr,
+                               sc);
   double scale = 0;
   for (double g : gx0) scale = std::max(scale, std::abs(g));
   ASSERT_GT(scale, 0.01);
   for (const auto& t : tables) {
-    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data(), nullptr, nullptr);
+    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data(), nullptr, nullptr, sc);
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(gx[i], gx0[i], 1e-12 * scale) << t.isa << " particle " << i;
       EXPECT_NEAR(lap[i], lap0[i], 1e-12 * std::abs(lap0[i]) + 1e-12) << t.isa;
     }
   }
+  EXPECT_TRUE(std::all_of(sums.begin(), sums.end(), [](double a) { return a == 0.0; }))
+      << "the scratch is left zero for the next pass";
   EXPECT_STREQ(kernels::best().isa, tables.back().isa);
 }
 
