@@ -32,7 +32,10 @@ void rates(benchmark::State& state, wctgv::sph::Engine engine) {
   }
   const double pairs = static_cast<double>(solver.pairInteractions() - before);
   state.counters["pairs/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsRate);
-  state.counters["particles"] = static_cast<double>(solver.particles().size());
+  const auto n = static_cast<double>(solver.particles().size());
+  state.counters["particles"] = n;
+  // The state, the stage copies, the rates, the neighbour list and the scratch.
+  state.counters["bytes/particle"] = static_cast<double>(solver.bytes()) / n;
   state.SetLabel(engine == wctgv::sph::Engine::Vector ? solver.instructionSet() : "scalar");
 }
 
@@ -42,7 +45,7 @@ void BM_RatesVector(benchmark::State& state) {
 void BM_RatesReference(benchmark::State& state) {
   rates(state, wctgv::sph::Engine::Reference);
 }
-BENCHMARK(BM_RatesVector)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RatesVector)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RatesReference)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Twelve independent chains a = a * b + c, each a vector register: more in flight than the two

@@ -59,22 +59,37 @@ inline vd wrap(vd d) {
   return d < splat(-0.5) ? d + 1.0 : d;
 }
 
-// Calls f(k, valid, xs, ys) for the W-lane windows over particle i's neighbour ranges from index
-// `from` on: lanes k .. k + W - 1, of which `valid` are in the range, at or after `from` and not
-// yet seen, and (xs, ys) particle i's position less the range's periodic image offset. The window
-// at a range's end is moved back to stay inside the arrays (n >= W; a scene has at least 16
-// particles), its lanes before the range's rest masked, so no array needs padding.
-template <class F>
-inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, vd xi, vd yi,
-                          std::int32_t from, F&& f) {
+// Which of particle i's neighbours a pass visits: all of them, or (half-pair passes) each pair
+// from one side only. That side is the lower index, except across the periodic seam in y (a range
+// whose image is shifted in y, whose indices are about n apart), where it is the higher one: so
+// each particle evaluates about half its pairs wherever it lies, and the threads' static shares of
+// the particles get equal work (with the lower index alone, the first rows would do all theirs
+// and the last rows none). Both sides of a pair see the same kind of range (the images are each
+// other's negatives). Without images (nearest-image mode) the lower index always.
+enum class Visit { All, Half };
+
+// Calls f(k, valid, xs, ys) for the W-lane windows over particle i's neighbour ranges (those that
+// `V` visits): lanes k .. k + W - 1, of which `valid` are in the range and not yet seen, and
+// (xs, ys) particle i's position less the range's periodic image offset. The window at a range's
+// end is moved back to stay inside the arrays (n >= W; a scene has at least 16 particles), its
+// lanes before the range's rest masked, so no array needs padding.
+template <Visit Which, bool Images, class F>
+inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, vd xi, vd yi, F&& f) {
   vl lane;
   for (int l = 0; l < W; ++l) lane[l] = l;
   const std::int32_t* range = nb.range + 3 * nb.stride * i;
   const auto last = static_cast<std::int32_t>(n) - W;
+  const auto self = static_cast<std::int32_t>(i);
   for (std::int32_t r = 0; r < nb.count[i]; ++r) {
-    const std::int32_t a = std::max(range[3 * r], from), b = range[3 * r + 1];
-    if (a >= b) continue;
+    std::int32_t a = range[3 * r], b = range[3 * r + 1];
     const std::int32_t image = range[3 * r + 2];
+    if constexpr (Which == Visit::Half) {
+      if (Images && image / 3 != 1)
+        b = std::min(b, self);
+      else
+        a = std::max(a, self + 1);
+      if (a >= b) continue;
+    }
     const vd xs = xi - static_cast<double>(image % 3 - 1);
     const vd ys = yi - static_cast<double>(image / 3 - 1);
     for (std::int32_t k = a; k < b; k += W) {
@@ -103,8 +118,8 @@ inline int thread() {
 #endif
 }
 
-// The half-pair passes: pair (i, j), i < j, is evaluated once, from i. Particle i's share is summed
-// in registers; j's, the same terms with V_i for V_j and the sign of the antisymmetric ones
+// The half-pair passes: pair (i, j) is evaluated once, from i (Visit::Half). Particle i's share is
+// summed in registers; j's, the same terms with V_i for V_j and the sign of the antisymmetric ones
 // flipped, goes into the evaluating thread's own slots of the scratch (no races), and each
 // particle's total is its slots summed in thread order after the loop (so deterministic for a
 // thread count). `Sums` names a pass's slots.
@@ -171,9 +186,8 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
       vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
       vl pairs{};
-      forNeighbours(
-          i, n, nb, xi, yi, static_cast<std::int32_t>(i) + 1,
-          [&](std::size_t j, vl valid, vd xs, vd ys) {
+      forNeighbours<Visit::Half, Images>(
+          i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
             const vd r2 = dx * dx + dy * dy;
             const vd q = valid ? vsqrt(r2) * invH : splat(4.0);  // beyond the radius: no weight
@@ -389,9 +403,8 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
       const auto i = static_cast<std::size_t>(li);
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
       vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
-      forNeighbours(
-          i, n, nb, xi, yi, static_cast<std::int32_t>(i) + 1,
-          [&](std::size_t j, vl valid, vd xs, vd ys) {
+      forNeighbours<Visit::Half, Images>(
+          i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
             const vd q = valid ? vsqrt(dx * dx + dy * dy) * invH : splat(4.0);
             const vd tw = positive(1.0 - 0.5 * q);
@@ -488,7 +501,7 @@ void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]);
     vd sx{}, sy{};
-    forNeighbours(i, n, nb, xi, yi, 0, [&](std::size_t j, vl valid, vd xs, vd ys) {
+    forNeighbours<Visit::All, Images>(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
       const vd Vj = valid ? load(V + j) : vd{};
       const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
       const vd q = vsqrt(dx * dx + dy * dy) * invH;
