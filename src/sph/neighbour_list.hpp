@@ -1,12 +1,13 @@
-// A Verlet list on the periodic unit square in blocks: the particles are sorted by cell (fine
-// cells, row-major) when the list is built, so the particles of a row of adjacent cells are
-// contiguous in memory, and particle i's neighbours within the kernel radius plus a skin are a few
-// contiguous index ranges, one or two per cell row that the disk of that radius around it meets.
+// A Verlet list on the periodic unit square in blocks: the particles are sorted by row (thin
+// horizontal bands, about a third of the disk's radius high) and by x within a row when the list is
+// built, so particle i's neighbours within the kernel radius plus a skin are a few contiguous
+// index ranges, one or two per row that the disk of that radius around it meets, each holding
+// just the row's particles within the disk's half-width over the row (found by a search on x).
 // The pair kernels read each range with unit-stride vector loads instead of gathering every
 // neighbour through its index; they evaluate the range's particles beyond the radius too (zero
-// weight), about 1.5x the pairs of an index list, for no gathers. The list is reused over RK
-// stages and steps until some particle has moved half the skin since (so no pair within the
-// radius can be missing).
+// weight), and pad each range to whole vectors, for no gathers: the tighter the ranges, the fewer
+// wasted lanes. The list is reused over RK stages and steps until some particle has moved half
+// the skin since (so no pair within the radius can be missing).
 #pragma once
 
 #include <cstdint>
@@ -20,10 +21,12 @@ class NeighbourList {
 
   // True on the first call or when a particle has moved skin/2 since the last build.
   bool due(const std::vector<double>& x, const std::vector<double>& y) const;
-  // The cell-sorted order of particles at (x, y) in [0, 1]: slot k of the sorted arrays takes
-  // particle order()[k]. Stable and serial, so the same bits whatever the thread count.
+  // The order of particles at (x, y) in [0, 1] by row, then x, then index: slot k of the sorted
+  // arrays takes particle order()[k]. Serial, and a total order, so the same bits whatever the
+  // thread count.
   const std::vector<std::int32_t>& sort(const std::vector<double>& x, const std::vector<double>& y);
-  // Builds the ranges from positions in [0, 1], already in sort()'s order.
+  // Builds the ranges from the positions that sort() was given, in its order (the search
+  // needs each row's x sorted).
   void build(const std::vector<double>& x, const std::vector<double>& y);
 
   // Particle i's neighbours are the index ranges [ranges()[3 r], ranges()[3 r + 1]) for r in
@@ -40,12 +43,12 @@ class NeighbourList {
   std::size_t bytes() const;  // what the list holds, for the benchmark's bytes per particle
 
  private:
-  int cellOf(double x, double y) const;
+  int rowOf(double y) const;
 
   double reach_, skin_;  // radius + skin (with a margin for round-off), skin
-  int nc_;               // cells per side
-  int stride_;           // ranges per particle at most: two per cell row
-  std::vector<std::int32_t> cellStart_, order_, cell_, count_, ranges_;
+  int nr_;               // rows
+  int stride_;           // ranges per particle at most: two per row (the periodic wrap)
+  std::vector<std::int32_t> rowStart_, order_, row_, count_, ranges_;
   std::vector<double> x0_, y0_;  // the positions at the last build
   long builds_ = 0;
   bool images_ = true;

@@ -27,7 +27,7 @@ void resize(std::size_t n, std::vector<double>& a, std::vector<double>& b, std::
 constexpr double shiftBound = 0.5;
 
 // The neighbour list's skin: at most ~1.5 U0 dt = 0.07 h a step, so a rebuild every few steps.
-constexpr double skinOverH = 0.25;
+constexpr double skinOverH = 0.125;
 
 Solver::Solver(const Scene& scene, Engine engine)
     : scene_(scene),

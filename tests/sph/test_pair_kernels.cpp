@@ -148,6 +148,36 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheS
     list.build(xs, ys);
     EXPECT_FALSE(list.due(xs, ys));
     const std::vector<double> xs0 = xs, ys0 = ys;
+    if (list.images()) {
+      // Each range is one thin row's particles, in x order, within reach in x of the particle
+      // at the range's image; and the ranges hug the disk of radius + skin: they hold a fraction
+      // more than it (the rows' corners), where whole cells held a third more.
+      const double reach = radius + skin;
+      std::size_t listed = 0, inReach = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto* r = &list.ranges()[3 * static_cast<std::size_t>(list.stride()) * i];
+        for (std::int32_t k = 0; k < list.count()[i]; ++k) {
+          const int ox = r[3 * k + 2] % 3 - 1;
+          double yMin = 1, yMax = 0;
+          for (std::int32_t j = r[3 * k]; j < r[3 * k + 1]; ++j) {
+            const auto sj = static_cast<std::size_t>(j);
+            if (j > r[3 * k]) {
+              ASSERT_LE(xs0[sj - 1], xs0[sj]) << "particle " << i;
+            }
+            EXPECT_LE(std::abs(xs0[i] - (xs0[sj] + ox)), reach) << i << " " << j;
+            yMin = std::min(yMin, ys0[sj]);
+            yMax = std::max(yMax, ys0[sj]);
+          }
+          EXPECT_LT(yMax - yMin, reach / 2) << "particle " << i << " range " << k;
+          listed += static_cast<std::size_t>(r[3 * k + 1] - r[3 * k]);
+        }
+        for (std::size_t j = 0; j < n; ++j) {
+          const double dx = periodicDelta(xs0[i] - xs0[j]), dy = periodicDelta(ys0[i] - ys0[j]);
+          inReach += dx * dx + dy * dy <= reach * reach ? 1 : 0;
+        }
+      }
+      EXPECT_LT(static_cast<double>(listed), 1.25 * static_cast<double>(inReach));
+    }
     // Every particle moves 0.45 skin: the list still holds every pair within the radius.
     for (std::size_t i = 0; i < n; ++i) {
       const double a = 2.0 * M_PI * uni(rng);
