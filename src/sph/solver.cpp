@@ -28,7 +28,9 @@ void resize(std::size_t n, std::vector<double>& a, std::vector<double>& b, std::
 // The shifting velocity is at most U0 / 2 (Sun et al. 2019), in both engines.
 constexpr double shiftBound = 0.5;
 
-// The neighbour list's skin: at most ~1.5 U0 dt = 0.07 h a step, so a rebuild every few steps.
+// The neighbour list's skin: a particle moves at most ~1.5 U0 dt = 0.07 h a step, so the list is
+// rebuilt every one or two steps; a thinner skin leaves fewer particles beyond the radius in the
+// ranges, which saves more than the rebuilds cost (docs/performance.md).
 constexpr double skinOverH = 0.125;
 
 Solver::Solver(const Scene& scene, Engine engine)
