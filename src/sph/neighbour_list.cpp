@@ -51,7 +51,7 @@ NeighbourList::NeighbourList(double radius, double skin)
 
 std::size_t NeighbourList::bytes() const {
   return (rowStart_.capacity() + order_.capacity() + row_.capacity() + count_.capacity() +
-          ranges_.capacity()) *
+          ranges_.capacity() + blocks_.capacity()) *
              sizeof(std::int32_t) +
          (x0_.capacity() + y0_.capacity()) * sizeof(double);
 }
@@ -167,6 +167,15 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     }
   }
   images_ = nearest == 0;
+  // A particle's neighbours reach at most floor(reach nr) <= rowsPerReach rows above its own.
+  const int perBlock = static_cast<int>(std::ceil(rowsPerReach));
+  int blocks = 4 * (nr_ / (4 * perBlock));
+  if (blocks == 0 && nr_ >= 2 * perBlock) blocks = 2;
+  if (!images_ || blocks == 0) blocks = 1;
+  blocks_.resize(static_cast<std::size_t>(blocks) + 1);
+  for (int b = 0; b <= blocks; ++b)
+    blocks_[static_cast<std::size_t>(b)] =
+        rowStart_[static_cast<std::size_t>(static_cast<long>(b) * nr_ / blocks)];
   x0_ = x;
   y0_ = y;
   ++builds_;

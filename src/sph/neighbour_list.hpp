@@ -39,6 +39,12 @@ class NeighbourList {
   const std::vector<std::int32_t>& ranges() const { return ranges_; }
   int stride() const { return stride_; }
   bool images() const { return images_; }
+  // Blocks of whole rows, particles [blocks()[b], blocks()[b + 1]): each at least the radius high,
+  // so a particle's neighbours above it (to the radius, cyclically) lie in its block or the next,
+  // and a count divisible by 4, so that a half-pair pass can take the even blocks at once, then
+  // the odd ones, without two blocks adding into the same particle, in an order that does not
+  // depend on the thread count; one block when the square is too small for two (or no images).
+  const std::vector<std::int32_t>& blocks() const { return blocks_; }
   long builds() const { return builds_; }
   std::size_t bytes() const;  // what the list holds, for the benchmark's bytes per particle
 
@@ -48,7 +54,7 @@ class NeighbourList {
   double reach_, skin_;  // radius + skin (with a margin for round-off), skin
   int nr_;               // rows
   int stride_;           // ranges per particle at most: two per row (the periodic wrap)
-  std::vector<std::int32_t> rowStart_, order_, row_, count_, ranges_;
+  std::vector<std::int32_t> rowStart_, order_, row_, count_, ranges_, blocks_;
   std::vector<double> x0_, y0_;  // the positions at the last build
   long builds_ = 0;
   bool images_ = true;

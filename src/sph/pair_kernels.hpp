@@ -25,6 +25,8 @@ struct Neighbours {
   const std::int32_t *count, *range;
   std::size_t stride;
   bool images;
+  const std::int32_t* blocks;  // NeighbourList::blocks(): nblocks + 1 particle indices
+  int nblocks;
 };
 
 // Wendland C2 with smoothing length h: (1/r) dW/dr = G t^3, W = A t^4 (2 q + 1), t = 1 - q/2.
@@ -57,13 +59,11 @@ struct Shifting {
   double *su, *sv;
 };
 
-// The half-pair passes' sums of each particle's later neighbours' shares: `threads` blocks (one
-// per thread of the pass) of scratchSlots arrays of n doubles, all zero between passes (each pass
-// leaves them so).
+// The half-pair passes' sums of each particle's share from its partners: scratchSlots arrays of
+// n doubles, all zero between passes (each pass leaves them so).
 constexpr int scratchSlots = 14;
 struct Scratch {
   double* sums;
-  int threads;
 };
 
 struct Table {

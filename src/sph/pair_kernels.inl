@@ -4,9 +4,6 @@
 // and the lanes are added in a fixed order at the end, so a result does not depend on the thread
 // count; it does on W (the order of the partial sums), by round-off.
 #include <immintrin.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -110,45 +107,46 @@ inline vd delta(vd d) {
     return wrap(d);
 }
 
-inline int thread() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-
 // The half-pair passes: pair (i, j) is evaluated once, from i (Visit::Half). Particle i's share is
 // summed in registers; j's, the same terms with V_i for V_j and the sign of the antisymmetric ones
-// flipped, goes into the evaluating thread's own slots of the scratch (no races), and each
-// particle's total is its slots summed in thread order after the loop (so deterministic for a
-// thread count). `Sums` names a pass's slots.
+// flipped, goes into j's slots of the scratch. The particles are taken block by block
+// (NeighbourList::blocks()), the even blocks at once and then the odd ones: a block adds into
+// itself and the next only, so no two threads add into one particle, and each particle's sum is
+// taken in the same order whatever the thread count (the same bits from one thread or two).
+// `Sums` names a pass's slots.
 class Sums {
  public:
-  Sums(const Scratch& sc, std::size_t n) : base_(sc.sums), n_(n), threads_(sc.threads) {}
-  double* mine() const { return base_ + scratchSlots * n_ * static_cast<std::size_t>(thread()); }
-  // Particle j's slot k in this thread's scratch, W lanes from j on: += c.
-  static void add(double* mine, std::size_t n, int k, std::size_t j, vd c) {
-    double* p = mine + static_cast<std::size_t>(k) * n + j;
+  Sums(const Scratch& sc, std::size_t n) : base_(sc.sums), n_(n) {}
+  double* data() const { return base_; }
+  // Particle j's slot k, W lanes from j on: += c.
+  static void add(double* base, std::size_t n, int k, std::size_t j, vd c) {
+    double* p = base + static_cast<std::size_t>(k) * n + j;
     const vd sum = load(p) + c;
     std::memcpy(p, &sum, sizeof sum);
   }
-  // Particle i's total of slot k over the threads, leaving the slots zero for the next pass.
+  // Particle i's total of slot k, leaving the slot zero for the next pass.
   double take(int k, std::size_t i) const {
-    double s = 0;
-    for (int t = 0; t < threads_; ++t) {
-      double& v = base_[(static_cast<std::size_t>(t) * scratchSlots + k) * n_ + i];
-      s += v;
-      v = 0;
-    }
+    double& v = base_[static_cast<std::size_t>(k) * n_ + i];
+    const double s = v;
+    v = 0;
     return s;
   }
 
  private:
   double* base_;
   std::size_t n_;
-  int threads_;
 };
+
+// Calls f(i) for every particle: the even blocks, then (after the worksharing loop's barrier) the
+// odd ones, each block in index order by one thread. Inside a parallel region.
+template <class F>
+inline void inBlockPhases(const Neighbours& nb, F&& f) {
+  for (int phase = 0; phase < 2; ++phase) {
+#pragma omp for schedule(static)
+    for (int b = phase; b < nb.nblocks; b += 2)
+      for (std::int32_t i = nb.blocks[b]; i < nb.blocks[b + 1]; ++i) f(static_cast<std::size_t>(i));
+  }
+}
 
 // The rates pass's slots.
 enum RateSlot { AX, AY, GUX, GUY, GVX, GVY, VX, VY, DIFF, GRX, GRY, RBXX, RBXY, RBYY };
@@ -173,13 +171,11 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double own = t.ownPressure;
   const auto count = static_cast<long>(n);
   const Sums sums(sc, n);
-#pragma omp parallel num_threads(sc.threads)
+#pragma omp parallel
   {
-    double* const mine = sums.mine();
+    double* const mine = sums.data();
     auto add = [mine, n](int k, std::size_t j, vd c) { Sums::add(mine, n, k, j, c); };
-#pragma omp for schedule(static)
-    for (long li = 0; li < count; ++li) {
-      const auto i = static_cast<std::size_t>(li);
+    inBlockPhases(nb, [&](std::size_t i) {
       const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(u[i]), vI = splat(v[i]);
       const vd rhoI = splat(rho[i]), pI = splat(own * P[i]), Vi = splat(V[i]);
       const vd gXi = splat(antuono ? gX[i] : 0.0), gYi = splat(antuono ? gY[i] : 0.0);
@@ -272,7 +268,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
         keep(RBXY, bxy);
         keep(RBYY, byy);
       }
-    }
+    });
 #pragma omp for schedule(static)
     for (long li = 0; li < count; ++li) {
       const auto i = static_cast<std::size_t>(li);
@@ -394,13 +390,11 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   const double e = Shift ? shift->e : 0.0;
   const auto count = static_cast<long>(n);
   const Sums sums(sc, n);
-#pragma omp parallel num_threads(sc.threads)
+#pragma omp parallel
   {
-    double* const mine = sums.mine();
+    double* const mine = sums.data();
     auto add = [mine, n](int k, std::size_t j, vd c) { Sums::add(mine, n, k, j, c); };
-#pragma omp for schedule(static)
-    for (long li = 0; li < count; ++li) {
-      const auto i = static_cast<std::size_t>(li);
+    inBlockPhases(nb, [&](std::size_t i) {
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
       vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
       forNeighbours<Visit::Half, Images>(
@@ -452,7 +446,7 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
         keep(SX, sx);
         keep(SY, sy);
       }
-    }
+    });
 #pragma omp for schedule(static)
     for (long li = 0; li < count; ++li) {
       const auto i = static_cast<std::size_t>(li);

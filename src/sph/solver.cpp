@@ -1,7 +1,5 @@
 #include "sph/solver.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -354,14 +352,14 @@ void Solver::rates(const Particles& s, Rate& r) {
     pressure_[i] = c2 * (s.rho[i] - 1.0);
   }
   const kernels::Table& k = kernels::best();
-  const int threads = omp_get_max_threads();
-  const std::size_t scratch = static_cast<std::size_t>(threads) * kernels::scratchSlots * s.size();
+  const std::size_t scratch = kernels::scratchSlots * s.size();
   if (vector && sums_.size() != scratch) sums_.assign(scratch, 0.0);
-  const kernels::Scratch sc{sums_.data(), threads};
+  const kernels::Scratch sc{sums_.data()};
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
-  const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
-                               static_cast<std::size_t>(list_.stride()), list_.images()};
+  const kernels::Neighbours nb{
+      list_.count().data(), list_.ranges().data(), static_cast<std::size_t>(list_.stride()),
+      list_.images(),       list_.blocks().data(), static_cast<int>(list_.blocks().size()) - 1};
   const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();

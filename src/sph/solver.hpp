@@ -60,7 +60,7 @@ class Solver {
   // analytic solution (the scene's initial state), masses m = rho(0) dx^2.
   explicit Solver(const Scene& scene, Engine engine = Engine::Vector);
 
-  // In the lattice's order (the vector engine keeps its own, cell-sorted one inside).
+  // In the lattice's order (the vector engine keeps its own, the list's sorted one, inside).
   const Particles& particles() const;
   double time() const { return t_; }
   long steps() const { return steps_; }

@@ -1,7 +1,6 @@
 // The vector engine (neighbour list + vectorised kernels, every instruction set this CPU runs)
 // against the scalar reference engine that walks the cell list pair by pair.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -95,17 +94,17 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   }
   list.build(x, y);
   const kernels::Fields f{x.data(), y.data(), u.data(), v.data(), rho.data(), V.data(), P.data()};
-  const kernels::Neighbours nb{list.count().data(), list.ranges().data(),
-                               static_cast<std::size_t>(list.stride()), list.images()};
+  const kernels::Neighbours nb{
+      list.count().data(), list.ranges().data(), static_cast<std::size_t>(list.stride()),
+      list.images(),       list.blocks().data(), static_cast<int>(list.blocks().size()) - 1};
   const kernels::Kernel w{4 * h * h, 1 / h, -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)),
                           7.0 / (4.0 * M_PI * h * h)};
   std::vector<kernels::Table> tables{kernels::generic::table()};
   if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
   if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
-  const int threads = omp_get_max_threads();
-  std::vector<double> sums(static_cast<std::size_t>(threads) * kernels::scratchSlots * n, 0.0);
-  const kernels::Scratch sc{sums.data(), threads};
+  std::vector<double> sums(kernels::scratchSlots * n, 0.0);
+  const kernels::Scratch sc{sums.data()};
   tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr,
                                sc);
   double scale = 0;
@@ -186,6 +185,26 @@ TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheS
         }
       }
       EXPECT_LT(static_cast<double>(listed), 1.25 * static_cast<double>(inReach));
+      // The half-pair passes take the even blocks at once, then the odd ones: each pair they
+      // visit (to a later index; across the seam in y, an earlier one) must lie in the visiting
+      // particle's block or the next, so that no two blocks of a phase add into one particle.
+      const std::vector<std::int32_t>& blocks = list.blocks();
+      const int nb = static_cast<int>(blocks.size()) - 1;
+      ASSERT_EQ(nb, 8) << "rows a third of 0.12 high, blocks of three rows, a multiple of 4";
+      auto blockOf = [&blocks](std::int32_t j) {
+        return static_cast<int>(std::upper_bound(blocks.begin(), blocks.end(), j) -
+                                blocks.begin()) -
+               1;
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto self = static_cast<std::int32_t>(i);
+        const auto* r = &list.ranges()[3 * static_cast<std::size_t>(list.stride()) * i];
+        for (std::int32_t k = 0; k < list.count()[i]; ++k)
+          for (std::int32_t j = r[3 * k]; j < r[3 * k + 1]; ++j)
+            if (r[3 * k + 2] / 3 != 1 ? j < self : j > self) {
+              ASSERT_LE((blockOf(j) - blockOf(self) + nb) % nb, 1) << i << " " << j;
+            }
+      }
     }
     // Every particle moves 0.45 skin: the list still holds every pair within the radius.
     for (std::size_t i = 0; i < n; ++i) {

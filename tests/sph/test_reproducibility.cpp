@@ -69,16 +69,14 @@ TEST(Reproducibility, SameRunSameThreadsIsBitIdentical) {
   EXPECT_TRUE(bitIdentical(a.rho, b.rho));
 }
 
-TEST(Reproducibility, OneAndTwoThreadsAgreeToRoundOff) {
+TEST(Reproducibility, OneAndTwoThreadsAreBitIdentical) {
   const Particles one = run(1), two = run(2);
   ASSERT_EQ(one.size(), two.size());
   const double d = maxRelativeDifference(one, two);
   std::cout << "sph 1 vs 2 threads, 24^2 to t = 0.05: max relative difference " << d << "\n";
-  // Measured: exactly 0 (bit-identical; GCC 12, Release and ASan builds): a thread only decides
-  // which particles it computes, never the order of a sum. The bound is a margin for a future
-  // reduction over particles (a parallel sum would differ by ~1e-16 relative per term), and is
-  // still ten orders of magnitude below the solver's own errors (1e-4 and up).
-  EXPECT_LE(d, 1e-14);
+  // Bit-identical: a thread only decides which particles (or, in the half-pair passes, which
+  // blocks of rows) it computes, never the order of a sum (NeighbourList::blocks()).
+  EXPECT_EQ(d, 0.0);
 }
 
 }  // namespace
