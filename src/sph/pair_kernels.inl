@@ -59,14 +59,14 @@ inline vd wrap(vd d) {
 // Which of particle i's neighbours a pass visits: all of them, or (half-pair passes) each pair
 // from one side only. That side is the lower index, except across the periodic seam in y (a range
 // whose image is shifted in y, whose indices are about n apart), where it is the higher one: so
-// each particle evaluates about half its pairs wherever it lies, and the threads' static shares of
-// the particles get equal work (with the lower index alone, the first rows would do all theirs
+// each particle evaluates about half its pairs wherever it lies, and the blocks of rows that the
+// threads share get equal work (with the lower index alone, the first rows would do all theirs
 // and the last rows none). Both sides of a pair see the same kind of range (the images are each
 // other's negatives). Without images (nearest-image mode) the lower index always.
 enum class Visit { All, Half };
 
 // Calls f(k, valid, xs, ys) for the W-lane windows over particle i's neighbour ranges (those that
-// `V` visits): lanes k .. k + W - 1, of which `valid` are in the range and not yet seen, and
+// `Which` visits): lanes k .. k + W - 1, of which `valid` are in the range and not yet seen, and
 // (xs, ys) particle i's position less the range's periodic image offset. The window at a range's
 // end is moved back to stay inside the arrays (n >= W; a scene has at least 16 particles), its
 // lanes before the range's rest masked, so no array needs padding.
