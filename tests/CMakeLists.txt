@@ -6,6 +6,7 @@ add_executable(wctgv_tests
   analytic/test_identities.cpp
   scene/test_fields.cpp
   scene/test_scales.cpp
+  scene/test_sph_params.cpp
   core/test_process.cpp
   cli/test_errors_command.cpp
   cli/test_bad_input_matrix.cpp
@@ -35,7 +36,7 @@ add_executable(wctgv_tests
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
 target_compile_definitions(wctgv_tests PRIVATE WCTGV_EXECUTABLE="$<TARGET_FILE:wctgv>"
-  WCTGV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+  WCTGV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz" WCTGV_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(wctgv_tests wctgv)
 gtest_discover_tests(wctgv_tests DISCOVERY_TIMEOUT 60)
 
