@@ -45,7 +45,14 @@ void BM_RatesVector(benchmark::State& state) {
 void BM_RatesReference(benchmark::State& state) {
   rates(state, wctgv::sph::Engine::Reference);
 }
-BENCHMARK(BM_RatesVector)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RatesVector)
+    ->Arg(64)
+    ->Arg(100)
+    ->Arg(128)
+    ->Arg(200)
+    ->Arg(400)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_RatesReference)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Twelve independent chains a = a * b + c, each a vector register: more in flight than the two

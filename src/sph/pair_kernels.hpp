@@ -60,11 +60,19 @@ struct Shifting {
 };
 
 // The half-pair passes' sums of each particle's share from its partners: scratchSlots arrays of
-// n doubles, all zero between passes (each pass leaves them so).
+// n doubles, `stride` apart, all zero between passes (each pass leaves them so).
 constexpr int scratchSlots = 14;
 struct Scratch {
   double* sums;
+  std::size_t stride;
 };
+// A window's adds go to the same particles' slots one after another: with slots n doubles apart
+// and n a power of two (the studies' 64^2, 128^2, ...) their addresses agree in the low 12 bits,
+// so each load waits for the store before it (4K aliasing: half the pair rate at 128^2 and 256^2).
+// Slots a whole number of pages plus 320 bytes apart lie at 14 different offsets in a page.
+inline std::size_t scratchStride(std::size_t n) {
+  return (n + 511) / 512 * 512 + 40;
+}
 
 struct Table {
   const char* isa;

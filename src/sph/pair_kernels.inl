@@ -116,8 +116,9 @@ inline vd delta(vd d) {
 // `Sums` names a pass's slots.
 class Sums {
  public:
-  Sums(const Scratch& sc, std::size_t n) : base_(sc.sums), n_(n) {}
+  explicit Sums(const Scratch& sc) : base_(sc.sums), stride_(sc.stride) {}
   double* data() const { return base_; }
+  std::size_t stride() const { return stride_; }
   // Particle j's slot k, W lanes from j on: += c.
   static void add(double* base, std::size_t n, int k, std::size_t j, vd c) {
     double* p = base + static_cast<std::size_t>(k) * n + j;
@@ -126,7 +127,7 @@ class Sums {
   }
   // Particle i's total of slot k, leaving the slot zero for the next pass.
   double take(int k, std::size_t i) const {
-    double& v = base_[static_cast<std::size_t>(k) * n_ + i];
+    double& v = base_[static_cast<std::size_t>(k) * stride_ + i];
     const double s = v;
     v = 0;
     return s;
@@ -134,7 +135,7 @@ class Sums {
 
  private:
   double* base_;
-  std::size_t n_;
+  std::size_t stride_;
 };
 
 // Calls f(i) for every particle: the even blocks, then (after the worksharing loop's barrier) the
@@ -170,11 +171,15 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double R2 = w.R2, invH = w.invH, G = w.G, wide = t.viscousWide, narrow = t.viscousNarrow;
   const double own = t.ownPressure;
   const auto count = static_cast<long>(n);
-  const Sums sums(sc, n);
-#pragma omp parallel
+  const Sums sums(sc);
+  // firstprivate: shared, the outlined region reads these through pointers and, since a scratch
+  // store might alias any of them, reloads each after every store (164 instructions a window
+  // instead of 144).
+#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, R2, invH, G, wide, narrow, own)
   {
     double* const mine = sums.data();
-    auto add = [mine, n](int k, std::size_t j, vd c) { Sums::add(mine, n, k, j, c); };
+    const std::size_t stride = sums.stride();
+    auto add = [mine, stride](int k, std::size_t j, vd c) { Sums::add(mine, stride, k, j, c); };
     inBlockPhases(nb, [&](std::size_t i) {
       const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(u[i]), vI = splat(v[i]);
       const vd rhoI = splat(rho[i]), pI = splat(own * P[i]), Vi = splat(V[i]);
@@ -245,8 +250,8 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       long long within = 0;
       for (int l = 0; l < W; ++l) within += pairs[l];
       out.pairs[i] = static_cast<std::uint64_t>(2 * within);  // each pair from both sides
-      auto keep = [mine, n, i](int k, vd a) {
-        mine[static_cast<std::size_t>(k) * n + i] += sum(a);
+      auto keep = [mine, stride, i](int k, vd a) {
+        mine[static_cast<std::size_t>(k) * stride + i] += sum(a);
       };
       keep(AX, ax);
       keep(AY, ay);
@@ -389,11 +394,12 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   const double A = Shift ? w.A / shift->w0 : 0.0, R = Shift ? shift->R : 0.0;
   const double e = Shift ? shift->e : 0.0;
   const auto count = static_cast<long>(n);
-  const Sums sums(sc, n);
-#pragma omp parallel
+  const Sums sums(sc);
+#pragma omp parallel firstprivate(x, y, rho, V, invH, G, A, R, e)  // as in ratesFor
   {
     double* const mine = sums.data();
-    auto add = [mine, n](int k, std::size_t j, vd c) { Sums::add(mine, n, k, j, c); };
+    const std::size_t stride = sums.stride();
+    auto add = [mine, stride](int k, std::size_t j, vd c) { Sums::add(mine, stride, k, j, c); };
     inBlockPhases(nb, [&](std::size_t i) {
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
       vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
@@ -433,8 +439,8 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
               add(SY, j, -(c * wyi));
             }
           });
-      auto keep = [mine, n, i](int k, vd a) {
-        mine[static_cast<std::size_t>(k) * n + i] += sum(a);
+      auto keep = [mine, stride, i](int k, vd a) {
+        mine[static_cast<std::size_t>(k) * stride + i] += sum(a);
       };
       keep(BXX, bxx);
       keep(BXY, bxy);

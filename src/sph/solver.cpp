@@ -352,9 +352,10 @@ void Solver::rates(const Particles& s, Rate& r) {
     pressure_[i] = c2 * (s.rho[i] - 1.0);
   }
   const kernels::Table& k = kernels::best();
-  const std::size_t scratch = kernels::scratchSlots * s.size();
+  const std::size_t stride = kernels::scratchStride(s.size());
+  const std::size_t scratch = kernels::scratchSlots * stride;
   if (vector && sums_.size() != scratch) sums_.assign(scratch, 0.0);
-  const kernels::Scratch sc{sums_.data()};
+  const kernels::Scratch sc{sums_.data(), stride};
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
   const kernels::Neighbours nb{

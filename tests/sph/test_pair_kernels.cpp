@@ -103,8 +103,8 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
   if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
-  std::vector<double> sums(kernels::scratchSlots * n, 0.0);
-  const kernels::Scratch sc{sums.data()};
+  std::vector<double> sums(kernels::scratchSlots * kernels::scratchStride(n), 0.0);
+  const kernels::Scratch sc{sums.data(), kernels::scratchStride(n)};
   tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr,
                                sc);
   double scale = 0;
