@@ -132,6 +132,26 @@ std::multimap<std::int32_t, std::int32_t> held(const NeighbourList& list, std::s
   return out;
 }
 
+// A window adds into its particles' slots one after another; slots whose addresses agree in the
+// low 12 bits make each load wait for the store before it (half the speed at 64^2 and 128^2,
+// bench/). So: at least n apart, and at page offsets a cache line or more apart, for the studies'
+// power-of-two sizes and others.
+TEST(PairKernels, ScratchSlotsLieAtPageOffsetsACacheLineApart) {
+  for (std::size_t n : {16u, 576u, 4096u, 10000u, 16384u, 40000u, 65536u, 160000u}) {
+    const std::size_t stride = kernels::scratchStride(n);
+    EXPECT_GE(stride, n);
+    EXPECT_LT(stride, n + 512 + 40) << "a page and a bit at most, per slot";
+    std::vector<std::size_t> offsets;
+    for (int k = 0; k < kernels::scratchSlots; ++k) offsets.push_back(k * stride * 8 % 4096);
+    std::sort(offsets.begin(), offsets.end());
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      const std::size_t next = k + 1 < offsets.size() ? offsets[k + 1] : offsets[0] + 4096;
+      EXPECT_GE(next - offsets[k], 64u)
+          << "n = " << n << ", offsets " << offsets[k] << ", " << next;
+    }
+  }
+}
+
 TEST(NeighbourList, HoldsEveryPairWithinTheRadiusOnceUntilAParticleMovesHalfTheSkin) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
