@@ -119,9 +119,9 @@ class Sums {
   explicit Sums(const Scratch& sc) : base_(sc.sums), stride_(sc.stride) {}
   double* data() const { return base_; }
   std::size_t stride() const { return stride_; }
-  // Particle j's slot k, W lanes from j on: += c.
-  static void add(double* base, std::size_t n, int k, std::size_t j, vd c) {
-    double* p = base + static_cast<std::size_t>(k) * n + j;
+  // Particle j's slot k (slots `apart` doubles apart), W lanes from j on: += c.
+  static void add(double* base, std::size_t apart, int k, std::size_t j, vd c) {
+    double* p = base + static_cast<std::size_t>(k) * apart + j;
     const vd sum = load(p) + c;
     std::memcpy(p, &sum, sizeof sum);
   }
