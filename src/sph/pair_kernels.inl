@@ -117,23 +117,24 @@ inline vd delta(vd d) {
 class Sums {
  public:
   explicit Sums(const Scratch& sc) : base_(sc.sums), stride_(sc.stride) {}
-  double* data() const { return base_; }
-  std::size_t stride() const { return stride_; }
-  // Particle j's slot k (slots `apart` doubles apart), W lanes from j on: += c.
-  static void add(double* base, std::size_t apart, int k, std::size_t j, vd c) {
-    double* p = base + static_cast<std::size_t>(k) * apart + j;
+  // Particle j's slot k, W lanes from j on: += c.
+  void add(int k, std::size_t j, vd c) const {
+    double* p = slot(k) + j;
     const vd sum = load(p) + c;
     std::memcpy(p, &sum, sizeof sum);
   }
+  // Particle i's own share of slot k, its lanes summed: += a.
+  void keep(int k, std::size_t i, vd a) const { slot(k)[i] += sum(a); }
   // Particle i's total of slot k, leaving the slot zero for the next pass.
   double take(int k, std::size_t i) const {
-    double& v = base_[static_cast<std::size_t>(k) * stride_ + i];
+    double& v = slot(k)[i];
     const double s = v;
     v = 0;
     return s;
   }
 
  private:
+  double* slot(int k) const { return base_ + static_cast<std::size_t>(k) * stride_; }
   double* base_;
   std::size_t stride_;
 };
@@ -175,11 +176,10 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   // firstprivate: shared, the outlined region reads these through pointers and, since a scratch
   // store might alias any of them, reloads each after every store (164 instructions a window
   // instead of 144).
-#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, R2, invH, G, wide, narrow, own)
+#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, R2, invH, G, wide, narrow, own, \
+                                  sums)
   {
-    double* const mine = sums.data();
-    const std::size_t stride = sums.stride();
-    auto add = [mine, stride](int k, std::size_t j, vd c) { Sums::add(mine, stride, k, j, c); };
+    auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i) {
       const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(u[i]), vI = splat(v[i]);
       const vd rhoI = splat(rho[i]), pI = splat(own * P[i]), Vi = splat(V[i]);
@@ -250,9 +250,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       long long within = 0;
       for (int l = 0; l < W; ++l) within += pairs[l];
       out.pairs[i] = static_cast<std::uint64_t>(2 * within);  // each pair from both sides
-      auto keep = [mine, stride, i](int k, vd a) {
-        mine[static_cast<std::size_t>(k) * stride + i] += sum(a);
-      };
+      auto keep = [&sums, i](int k, vd a) { sums.keep(k, i, a); };
       keep(AX, ax);
       keep(AY, ay);
       keep(GUX, gux);
@@ -395,11 +393,9 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   const double e = Shift ? shift->e : 0.0;
   const auto count = static_cast<long>(n);
   const Sums sums(sc);
-#pragma omp parallel firstprivate(x, y, rho, V, invH, G, A, R, e)  // as in ratesFor
+#pragma omp parallel firstprivate(x, y, rho, V, invH, G, A, R, e, sums)  // as in ratesFor
   {
-    double* const mine = sums.data();
-    const std::size_t stride = sums.stride();
-    auto add = [mine, stride](int k, std::size_t j, vd c) { Sums::add(mine, stride, k, j, c); };
+    auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i) {
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
       vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
@@ -439,9 +435,7 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
               add(SY, j, -(c * wyi));
             }
           });
-      auto keep = [mine, stride, i](int k, vd a) {
-        mine[static_cast<std::size_t>(k) * stride + i] += sum(a);
-      };
+      auto keep = [&sums, i](int k, vd a) { sums.keep(k, i, a); };
       keep(BXX, bxx);
       keep(BXY, bxy);
       keep(BYY, byy);
