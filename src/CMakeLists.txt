@@ -63,8 +63,10 @@ find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# H5Part and PySPH's .hdf5 files (particles/): HDF5's own C API, serial.
+find_package(HDF5 REQUIRED COMPONENTS C)
 target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB
-                      nlohmann_json::nlohmann_json PkgConfig::FFTW3)
+                      nlohmann_json::nlohmann_json PkgConfig::FFTW3 HDF5::HDF5)
 target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
 
 # `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
