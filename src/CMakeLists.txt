@@ -30,8 +30,6 @@ add_library(wctgv_core
   particles/readers.cpp
   particles/series.cpp
   particles/vtk_reader.cpp
-  particles/initial_state.cpp
-  particles/writers.cpp
   reference/spectral.cpp
   run/openfoam_runner.cpp
   run/record.cpp
@@ -39,7 +37,6 @@ add_library(wctgv_core
   run/runners.cpp
   run/sph_runner.cpp
   run/spectral_runner.cpp
-  scene/external_params.cpp
   scene/openfoam.cpp
   scene/scales.cpp
   scene/scene.cpp
@@ -73,11 +70,10 @@ find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-# H5Part and PySPH's .hdf5 files (particles/): HDF5's own C API, serial, through pkg-config
-# (FindHDF5 would need the C language enabled only to probe it).
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+# H5Part and PySPH's .hdf5 files (particles/): HDF5's own C API, serial.
+find_package(HDF5 REQUIRED COMPONENTS C)
 target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB
-                      nlohmann_json::nlohmann_json PkgConfig::FFTW3 PkgConfig::HDF5)
+                      nlohmann_json::nlohmann_json PkgConfig::FFTW3 HDF5::HDF5)
 target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
 
 # `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
@@ -87,7 +83,6 @@ target_compile_definitions(wctgv_core PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURC
 add_library(wctgv_cli
   cli/common.cpp
   cli/errors.cpp
-  cli/export.cpp
   cli/init.cpp
   cli/reference.cpp
   cli/solution.cpp
