@@ -24,10 +24,12 @@ wctgv_pysph.info, wctgv_pysph.log, profile_info.csv. The particle array is "flui
 p, rho, m and h are always among the saved properties.
 
 Run it with Debian's Python (/usr/bin/python3, where python3-pysph lives). PySPH's own options
-(--openmp, --kernel, --pfreq, --tf, ...) pass through; the kernel defaults to WendlandQuintic
+(--openmp, --kernel, ...) pass through (--tf, --dt, --pfreq override the values above); the
+kernel defaults to WendlandQuintic
 (Wendland C2, support 2h), the kernel the exported h is meant for.
 """
 
+import argparse
 import math
 import sys
 
@@ -76,7 +78,18 @@ def parse_reynolds(text):
     return value
 
 
+class _HelpFormatter(argparse.RawDescriptionHelpFormatter,
+                     argparse.ArgumentDefaultsHelpFormatter):
+    pass
+
+
 class WctgvTaylorGreen(Application):
+
+    def _setup_argparse(self):
+        super()._setup_argparse()
+        # This file's own description (the flags' meaning, the output) ahead of PySPH's.
+        self.arg_parse.description = __doc__ + self.arg_parse.description
+        self.arg_parse.formatter_class = _HelpFormatter
 
     def add_user_options(self, group):
         group.add_argument(

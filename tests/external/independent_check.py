@@ -18,11 +18,12 @@ measures against the state the case was started from),
   pCentre    p_exact(0.5, 0.5) + the Shepard interpolation at (0.5, 0.5) of the particles' p
              errors, weights W(r, h) V with Wendland's C2 kernel, h = hOverDx/N
 and over the files the acoustic noise sqrt(mean((pCentre - pCentre_exact)^2 / (F^2/2)^2)),
-F = exp(-8 pi^2 t/Re).
+F = exp(-8 pi^2 t/Re), and the same with each file's volume-weighted mean of p and of p_exact
+removed from pCentre and pCentre_exact (acousticNoiseMeanFree).
 
 With --case it compares against CASE/postProcessing/<--measures>/errors.csv and summary.json
 (written by `wctgv errors CASE --particles ...`, or `wctgv sph` for --measures wctgv-sph) and
-exits 1 if noise or any time's U_L2 differs by more than 1% relative, or ke_relerr by more than
+exits 1 if either noise or any time's U_L2 differs by more than 1% relative, or ke_relerr by more than
 1% of its value or 1e-6 absolute, whichever is larger; both numbers are printed. Exit 2: bad
 arguments or files. Needs numpy and h5py (PySPH files) only.
 """
@@ -116,7 +117,8 @@ def measure(exact, t, x, y, u, v, p, rho, m, h):
         fail("no particle within 2h of the centre at t = %g" % t)
     pc_exact = float(exact.fields(np.array([0.5]), np.array([0.5]), t)[2][0])
     pc = pc_exact + np.sum(w * (p - pe)) / np.sum(w)
-    return {"time": t, "U_L2": u_l2, "ke": ke, "pCentre": pc, "pCentre_exact": pc_exact}
+    return {"time": t, "U_L2": u_l2, "ke": ke, "pCentre": pc, "pCentre_exact": pc_exact,
+            "pMean": np.sum(V * p) / np.sum(V), "pMean_exact": np.sum(V * pe) / np.sum(V)}
 
 
 def read_pysph(directory):
@@ -165,6 +167,10 @@ def within(ours, theirs, rel, floor):
     return abs(ours - theirs) <= max(rel * abs(theirs), floor)
 
 
+def relative(ours, theirs):
+    return "  (rel. diff %.1e)" % (abs(ours - theirs) / abs(theirs)) if theirs else ""
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -199,15 +205,19 @@ def main():
         ke_ex = exact.ke_closed(t) if a.ke_exact == "closed" else exact.ke_quadrature(t)
         r["ke_relerr"] = r["ke"] / ke_ex - 1.0
         rows.append(r)
-    noise = math.sqrt(sum(((r["pCentre"] - r["pCentre_exact"]) / (0.5 * exact.decay(r["time"]) ** 2)) ** 2
-                          for r in rows) / len(rows))
+    def rms(error):
+        return math.sqrt(sum((error(r) / (0.5 * exact.decay(r["time"]) ** 2)) ** 2
+                             for r in rows) / len(rows))
+    noise = rms(lambda r: r["pCentre"] - r["pCentre_exact"])
+    # The domain means removed: a drifting mean pressure is a volume error, not sound.
+    noise_free = rms(lambda r: r["pCentre"] - r["pMean"] - (r["pCentre_exact"] - r["pMean_exact"]))
 
     print("%-12s %-12s %-12s %-12s" % ("time", "U_L2", "ke_relerr", "pCentre_relerr"))
     for r in rows:
         print("%-12.6g %-12.4e %-12.4e %-12.4e" % (
             r["time"], r["U_L2"], r["ke_relerr"],
             (r["pCentre"] - r["pCentre_exact"]) / r["pCentre_exact"]))
-    print("acoustic noise %.6e over %d times" % (noise, len(rows)))
+    print("acoustic noise %.6e (mean-free %.6e) over %d times" % (noise, noise_free, len(rows)))
     if not a.case:
         return 0
 
@@ -233,12 +243,19 @@ def main():
         for key, floor in (("U_L2", U_ABS_TOL), ("ke_relerr", KE_ABS_TOL)):
             ok = within(r[key], float(w[key]), REL_TOL, floor)
             bad += not ok
-            print("%s t = %-8.6g %-9s independent %.6e wctgv %.6e" % (
-                "ok      " if ok else "MISMATCH", r["time"], key, r[key], float(w[key])))
-    ok = within(noise, float(summary["acousticNoise"]), REL_TOL, 0.0)
-    bad += not ok
-    print("%s acousticNoise independent %.6e wctgv %.6e" % (
-        "ok      " if ok else "MISMATCH", noise, float(summary["acousticNoise"])))
+            print("%s t = %-8.6g %-9s independent %.6e wctgv %.6e%s" % (
+                "ok      " if ok else "MISMATCH", r["time"], key, r[key], float(w[key]),
+                relative(r[key], float(w[key]))))
+    for key, ours in (("acousticNoise", noise), ("acousticNoiseMeanFree", noise_free)):
+        if key not in summary:
+            print("MISMATCH %s missing from summary.json" % key)
+            bad += 1
+            continue
+        ok = within(ours, float(summary[key]), REL_TOL, 0.0)
+        bad += not ok
+        print("%s %s independent %.6e wctgv %.6e%s" % (
+            "ok      " if ok else "MISMATCH", key, ours, float(summary[key]),
+            relative(ours, float(summary[key]))))
     print("%d mismatch(es)" % bad if bad else "all within tolerance")
     return 1 if bad else 0
 
