@@ -25,8 +25,8 @@ p, rho, m and h are always among the saved properties.
 
 Run it with Debian's Python (/usr/bin/python3, where python3-pysph lives). PySPH's own options
 (--openmp, --kernel, ...) pass through (--tf, --dt, --pfreq override the values above); the
-kernel defaults to WendlandQuintic
-(Wendland C2, support 2h), the kernel the exported h is meant for.
+kernel defaults to WendlandQuintic (Wendland C2, support 2h), the kernel the exported h is
+meant for.
 """
 
 import argparse
