@@ -1,0 +1,212 @@
+"""The study's files: summary.json (its runs, orders and norms), results.csv (each run's time
+series) and the contour data `wctgv report` writes into OUT_DIR/data/."""
+import csv
+import json
+import os
+
+import numpy as np
+
+from .formatting import KEY_SHORT, fmt, fmt_re
+from .values import to_float
+
+INPUT_ERROR = 3
+
+
+class InputError(Exception):
+    def __init__(self, path, what):
+        super().__init__(f"{path}: {what}")
+
+
+class Run:
+    def __init__(self, d, index, path):
+        where = f"runs[{index}]"
+        if not isinstance(d, dict):
+            raise InputError(path, f"{where}: expected an object")
+        for key in ("case", "solver", "status"):
+            if not isinstance(d.get(key), str) or not d[key]:
+                raise InputError(path, f"{where}: expected a string \"{key}\"")
+        if d["status"] not in ("ok", "failed", "missing"):
+            raise InputError(path, f"{where}: expected \"status\" ok, failed or missing, "
+                                   f"got {d['status']!r}")
+        self.case, self.solver, self.status = d["case"], d["solver"], d["status"]
+        self.message = d.get("message") or ""
+        self.failed_at = d.get("failedAt")
+        self.reached = d.get("reachedTime")
+        self.wall_s, self.cpu_s = d.get("wall_s"), d.get("cpu_s")
+        params = d.get("params") or {}
+        if not isinstance(params, dict):
+            raise InputError(path, f"{where}: expected \"params\" to be an object")
+        self.params = params
+        self.noise = d.get("acousticNoise")
+        self.noise_mf = d.get("acousticNoiseMeanFree")
+        latest = d.get("latest")
+        self.latest = latest if isinstance(latest, dict) else {}
+        self.series = {}  # column -> np.array over time, from results.csv
+
+    @property
+    def ok(self):
+        return self.status == "ok"
+
+    def p(self, key):
+        return self.params.get(key)
+
+    def last(self, col):
+        """The value at the latest time: summary.json's "latest", else results.csv's last row."""
+        if col in self.latest:
+            return self.latest[col]
+        s = self.series.get(col)
+        if s is not None and len(s):
+            return float(s[-1])
+        return None
+
+    def has_series(self, col):
+        s = self.series.get(col)
+        return s is not None and "time" in self.series and np.isfinite(s).any()
+
+
+class Study:
+    def __init__(self, study_dir, out_dir):
+        self.dir, self.out = study_dir, out_dir  # as given: the report quotes the command
+        path = os.path.join(study_dir, "summary.json")
+        try:
+            with open(path, encoding="utf-8") as f:
+                s = json.load(f)
+        except FileNotFoundError:
+            raise InputError(path, "expected the study's summary.json (run `wctgv study` first)")
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise InputError(path, f"expected valid JSON ({e})")
+        if not isinstance(s, dict):
+            raise InputError(path, "expected a JSON object")
+        for key in ("study", "command"):
+            if not isinstance(s.get(key), str):
+                raise InputError(path, f"expected a string \"{key}\"")
+        for key in ("figures", "runs"):
+            if not isinstance(s.get(key), list):
+                raise InputError(path, f"expected a list \"{key}\"")
+        if not all(isinstance(x, str) for x in s["figures"]):
+            raise InputError(path, "expected \"figures\" to be a list of names")
+        vary = s.get("vary") or []
+        if not isinstance(vary, list) or not all(isinstance(x, str) for x in vary):
+            raise InputError(path, "expected \"vary\" to be a list of parameter names")
+        orders = s.get("orders") or []
+        if not isinstance(orders, list) or not all(isinstance(o, dict) for o in orders):
+            raise InputError(path, "expected \"orders\" to be a list of objects")
+        self.name, self.command = s["study"], s["command"]
+        self.title = s.get("title") or f"wctgv study: {self.name}"
+        self.figures, self.vary, self.orders = s["figures"], vary, orders
+        norms = s.get("orderNorms") or []
+        if not isinstance(norms, list) or not all(isinstance(n, dict) and
+                                                  isinstance(n.get("name"), str) for n in norms):
+            raise InputError(path, "expected \"orderNorms\" to be a list of objects with a name")
+        self.order_norms = norms
+        self.runs = [Run(r, i, path) for i, r in enumerate(s["runs"])]
+        self._read_results()
+
+    def _read_results(self):
+        path = os.path.join(self.dir, "results.csv")
+        if not os.path.exists(path):
+            # A study that has not run anything yet may have no results at all; with a run
+            # that says ok, the time series are part of the contract.
+            if any(r.ok for r in self.runs):
+                raise InputError(path, "expected the per-time results of the study's ok runs")
+            return
+        try:
+            with open(path, newline="", encoding="utf-8") as f:
+                reader = csv.DictReader(f)
+                header = reader.fieldnames or []
+                for col in ("case", "solver", "time"):
+                    if col not in header:
+                        raise InputError(path, f"expected a column \"{col}\"")
+                rows = {}
+                for row in reader:
+                    rows.setdefault((row["case"], row["solver"]), []).append(row)
+        except (UnicodeDecodeError, csv.Error) as e:
+            raise InputError(path, f"expected CSV ({e})")
+        numeric = [c for c in header if c not in ("case", "solver", "status")]
+        for run in self.runs:
+            got = rows.get((run.case, run.solver))
+            if not got:
+                continue
+            table = {c: np.array([to_float(r.get(c)) for r in got]) for c in numeric}
+            order = np.argsort(table["time"], kind="stable")
+            run.series = {c: v[order] for c, v in table.items()}
+
+    # Labels that say what differs between runs, not everything about them.
+    def label(self, run, keys=None, solver=True, fallback=True):
+        keys = relevant(self.vary if keys is None else keys, run.solver)
+        parts = [run.solver] if solver else []
+        for k in keys:
+            v = run.p(k)
+            if k == "initialState":
+                parts.append(fmt(v))
+            elif k == "reynolds":
+                parts.append(f"Re={fmt_re(v)}")
+            else:
+                # In an SPH run's label sph.courant can only be SPH's: drop the prefix.
+                name = k[4:] if run.solver == "sph" and k.startswith("sph.") else k
+                parts.append(f"{KEY_SHORT.get(k, name)}={fmt(v)}")
+        # Nothing varied to tell runs apart: the case name does (unless the caller wants "").
+        return " ".join(parts) if parts or not fallback else run.case
+
+    def solvers(self, runs=None):
+        out = []
+        for r in (self.runs if runs is None else runs):
+            if r.solver not in out:
+                out.append(r.solver)
+        return out
+
+    def command_line(self):
+        return f"wctgv report {self.dir}"
+
+
+MESH_ONLY = {"courant", "cellValue", "solver", "format"}  # as the study runs them (spec.cpp)
+
+
+def relevant(keys, solver):
+    """The keys that mean something for this solver: sph.* only for SPH, MESH_ONLY not for it."""
+    if solver == "sph":
+        return [k for k in keys if k not in MESH_ONLY]
+    return [k for k in keys if not k.startswith("sph.")]
+
+
+def read_contours(study):
+    data = os.path.join(study.out, "data")
+    path = os.path.join(data, "contours.json")
+    if not os.path.exists(path):
+        return None
+    try:
+        with open(path, encoding="utf-8") as f:
+            meta = json.load(f)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(path, f"expected valid JSON ({e})")
+    if not isinstance(meta, dict):
+        raise InputError(path, "expected a JSON object")
+    if not isinstance(meta.get("solvers"), list) or not all(
+            isinstance(s, str) for s in meta["solvers"]):
+        raise InputError(path, "expected a list of names \"solvers\"")
+    if not isinstance(meta.get("cells"), int) or meta["cells"] < 2:
+        raise InputError(path, "expected an integer \"cells\" >= 2")
+    csv_path = os.path.join(data, meta.get("file") or "contours.csv")
+    try:
+        with open(csv_path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            header = next(reader, None)
+            rows = [r for r in reader if r]
+    except FileNotFoundError:
+        raise InputError(csv_path, "expected the contour data named in contours.json")
+    except (UnicodeDecodeError, csv.Error) as e:
+        raise InputError(csv_path, f"expected CSV ({e})")
+    need = ["x", "y", "p_exact", "omega_exact"] + [
+        f"{f}_{s}" for s in meta["solvers"] for f in ("p", "omega")]
+    missing = [c for c in need if not header or c not in header]
+    if missing:
+        raise InputError(csv_path, f"expected the columns {', '.join(missing)}")
+    n = meta["cells"]
+    if len(rows) != n * n:
+        raise InputError(csv_path, f"expected {n * n} rows (cells x cells), got {len(rows)}")
+    try:
+        cols = {c: np.array([to_float(r[header.index(c)]) for r in rows]).reshape(n, n)
+                for c in need}
+    except IndexError:
+        raise InputError(csv_path, "expected every row to have all the columns")
+    return meta, cols

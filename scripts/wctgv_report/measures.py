@@ -1,0 +1,105 @@
+"""The measures the figures and the findings share: kinetic-energy change, stability class,
+running noise, the classic/wc pairs, the work-precision comparison."""
+import numpy as np
+
+from .formatting import KEY_SHORT, fmt, fmt_re
+from .inputs import relevant
+from .values import distinct, finite, group_by, same_value
+
+# Thresholds of the stability classes (stated in the definitions and the map's legend).
+KE_DEGRADED = 0.10  # |ke change from t = 0 minus the exact change| past this: degraded
+U_DEGRADED = 0.10   # U_L2rel past this: degraded
+# The noise ratio wc/classic expected by the benchmark is about Ma; beyond TOO_COARSE the wc
+# start is barely quieter than the classic one: the discretisation error sets both.
+TOO_COARSE = 0.5
+# The order a second-order finite-volume scheme should show (Gauss linear, backward).
+EXPECTED_ORDER = {"sonicLiquidFoam": 2.0, "rhoPimpleFoam": 2.0}
+
+
+def noise_groups(study):
+    """Pairs of classic and wc runs that differ in nothing else: the benchmark's comparison."""
+    others = [k for k in study.vary if k != "initialState"]
+    for k in ("mach", "reynolds"):
+        if k not in others:
+            others.insert(0 if k == "mach" else 1, k)
+    def key(r):
+        mine = relevant(others, r.solver)
+        return (r.solver,) + tuple(r.p(k) if k in mine else None for k in others)
+    groups = group_by(study.runs, key)
+    order = study.solvers()
+    groups.sort(key=lambda g: order.index(g[0][0]))  # stable: each solver's rows together
+    return others, groups
+
+
+def fixed_matches(fixed, run):
+    return all(same_value(run.p(k), v) for k, v in fixed.items() if k in run.params)
+
+
+def order_label(o):
+    fixed = o.get("fixed") or {}
+    fixed = {k: fixed[k] for k in relevant(list(fixed), o.get("solver"))}
+    return ", ".join(f"{KEY_SHORT.get(k, k)}={fmt_re(v) if k == 'reynolds' else fmt(v)}"
+                     for k, v in fixed.items())
+
+
+def study_const(study, key):
+    """The value of a key every run shares (None when runs differ or none has it)."""
+    vals = distinct([r.p(key) for r in study.runs if key in r.params])
+    return vals[0] if len(vals) == 1 else None
+
+
+def ke_change(r):
+    """(ke(t_end) - ke(0)) / ke(0) and the exact change F(t_end)^2 - 1, from the series."""
+    if not r.has_series("ke"):
+        return None, None
+    ke, t = r.series["ke"], r.series["time"]
+    if not (len(ke) and finite(ke[0]) and ke[0] > 0 and finite(ke[-1])):
+        return None, None
+    exact = None
+    if r.has_series("ke_exact") and finite(r.series["ke_exact"][0]) and r.series["ke_exact"][0] > 0:
+        exact = float(r.series["ke_exact"][-1] / r.series["ke_exact"][0] - 1)
+    return float(ke[-1] / ke[0] - 1), exact
+
+
+def classify(r):
+    """'blown up', 'degraded' or 'accurate' (see the definitions), or 'not run'."""
+    if r.status == "failed":
+        return "blown up"
+    if not r.ok:
+        return "not run"
+    change, exact = ke_change(r)
+    u = r.last("U_L2rel")
+    if change is not None and abs(change - (exact or 0.0)) > KE_DEGRADED:
+        return "degraded"
+    if finite(u) and u > U_DEGRADED:
+        return "degraded"
+    return "accurate"
+
+
+def running_noise(r):
+    """The acoustic-noise measure accumulated up to each time: its last value is acousticNoise.
+
+    Same definition as the toolkit's: RMS over the written times of (p_c - p_c,exact) / (F^2/2),
+    with F^2/2 = 2 ke_exact.
+    """
+    s = r.series
+    e = (s["pCentre"] - s["pCentre_exact"]) / (2.0 * s["ke_exact"])
+    rms = np.sqrt(np.cumsum(e * e) / np.arange(1, len(e) + 1))
+    return np.where(rms > 0, rms, np.nan)  # t = 0 has no error yet: nothing to put on a log axis
+
+
+def work_precision_winner(study, pts):
+    """At the smallest error every solver reaches, the solver that gets there in least wall time."""
+    by = {s: [r for r in pts if r.solver == s] for s in study.solvers(pts)}
+    if len(by) < 2:
+        return f"only one solver ({next(iter(by))})"
+    lo = {s: min(r.last("U_L2") for r in rs) for s, rs in by.items()}
+    hi = {s: max(r.last("U_L2") for r in rs) for s, rs in by.items()}
+    level = max(lo.values())
+    if level > min(hi.values()):
+        ranges = ", ".join(f"{s} {fmt(lo[s])}..{fmt(hi[s])}" for s in by)
+        return f"no overlap (U_L2 ranges: {ranges})"
+    cost = {s: min(r.wall_s for r in rs if r.last("U_L2") <= level) for s, rs in by.items()}
+    best = min(cost, key=cost.get)
+    times = ", ".join(f"{s} {fmt(cost[s])} s" for s in by)
+    return f"{best} is faster at U_L2 <= {fmt(level)} ({times})"
