@@ -268,6 +268,11 @@ std::string summaryJson(const Spec& spec, const std::string& command, const std:
     json::Json params = json::Json::object();
     for (const auto& p : paramsOf(r.c->scene)) params[p.key] = p.json;
     j["params"] = params;
+    // The parameters its solver reads: the report leaves the others out of the run's labels.
+    json::Json reads = json::Json::array();
+    for (const auto& p : paramsOf(r.c->scene))
+      if (r.runner->reads(p.key)) reads.push_back(p.key);
+    j["reads"] = reads;
     j["errorsCsv"] = r.runner->resultsDir("cases/" + r.c->name, r.c->against) + "/errors.csv";
     if (r.errors.rows.empty()) {
       j["latest"] = nullptr;
