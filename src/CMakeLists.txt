@@ -30,6 +30,8 @@ add_library(wctgv_core
   particles/readers.cpp
   particles/series.cpp
   particles/vtk_reader.cpp
+  particles/initial_state.cpp
+  particles/writers.cpp
   reference/spectral.cpp
   run/openfoam_runner.cpp
   run/record.cpp
@@ -83,6 +85,7 @@ target_compile_definitions(wctgv_core PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURC
 add_library(wctgv_cli
   cli/common.cpp
   cli/errors.cpp
+  cli/export.cpp
   cli/init.cpp
   cli/reference.cpp
   cli/solution.cpp

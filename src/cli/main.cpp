@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/errors.hpp"
+#include "cli/export.hpp"
 #include "cli/init.hpp"
 #include "cli/reference.hpp"
 #include "cli/report.hpp"
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
   wctgv::cli::setupSolution(app);
   wctgv::cli::setupReference(app);
   wctgv::cli::setupInit(app);
+  wctgv::cli::setupExport(app);
   wctgv::cli::setupErrors(app);
   wctgv::cli::setupSph(app);
   wctgv::cli::setupStudy(app);
