@@ -23,6 +23,7 @@ add_library(wctgv_core
   metrics/fv_mesh.cpp
   metrics/norm_table.cpp
   metrics/norms.cpp
+  metrics/particle_errors.cpp
   particles/csv_reader.cpp
   particles/fields.cpp
   particles/format.cpp
@@ -33,12 +34,15 @@ add_library(wctgv_core
   particles/initial_state.cpp
   particles/writers.cpp
   reference/spectral.cpp
+  run/external_runner.cpp
   run/openfoam_runner.cpp
+  run/particle_files.cpp
   run/record.cpp
   run/reference.cpp
   run/runners.cpp
   run/sph_runner.cpp
   run/spectral_runner.cpp
+  scene/external_params.cpp
   scene/openfoam.cpp
   scene/scales.cpp
   scene/scene.cpp
@@ -72,14 +76,18 @@ find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-# H5Part and PySPH's .hdf5 files (particles/): HDF5's own C API, serial.
-find_package(HDF5 REQUIRED COMPONENTS C)
+# H5Part and PySPH's .hdf5 files (particles/): HDF5's own C API, serial, through pkg-config
+# (FindHDF5 would need the C language enabled only to probe it).
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_link_libraries(wctgv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ZLIB::ZLIB
-                      nlohmann_json::nlohmann_json PkgConfig::FFTW3 HDF5::HDF5)
+                      nlohmann_json::nlohmann_json PkgConfig::FFTW3 PkgConfig::HDF5)
 target_compile_definitions(wctgv_core PUBLIC WCTGV_FOAMCASE_DIR="${WCTGV_FOAMCASE_DIR}")
 
 # `wctgv report` runs scripts/report.py from the source tree unless WCTGV_SCRIPTS_DIR says where.
 target_compile_definitions(wctgv_core PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# The `external` runner's {examples} placeholder: examples/ of the source tree unless
+# WCTGV_EXAMPLES_DIR says where.
+target_compile_definitions(wctgv_core PRIVATE WCTGV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # The subcommands, as a library so that tests drive them without a process.
 add_library(wctgv_cli

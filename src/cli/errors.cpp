@@ -13,9 +13,13 @@
 #include "cli/common.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "core/time.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/convergence.hpp"
 #include "metrics/norm_table.hpp"
+#include "particles/fields.hpp"
+#include "particles/format.hpp"
+#include "run/particle_files.hpp"
 #include "run/runner.hpp"
 #include "scene/scene.hpp"
 
@@ -135,10 +139,61 @@ void setupErrors(CLI::App& app) {
   sub->add_option("--velocity", o->velocity, "... U0 [m/s]");
   sub->add_option("--density", o->density, "... rho0 [kg/m^3]");
   sub->add_option("--p-ref", o->pRef, "... p_ref [Pa]");
+  sub->add_option("--particles", o->particles,
+                  "another code's particle output, measured against the scene of CASE: a "
+                  "directory (PySPH's output among them), a .pvd, a glob or one file; writes "
+                  "CASE/postProcessing/wctgv-particles/");
+  sub->add_option("--format", o->format,
+                  "... its format: auto (from the extensions), csv, vtp, vtu, vtk, pvd, h5part, "
+                  "pysph")
+      ->capture_default_str();
+  sub->add_option("--fields", o->fields,
+                  "... its names of the toolkit's fields, e.g. u=Vel.x,v=Vel.y,p=Press,rho=Rhop");
+  sub->add_option("--times", o->times,
+                  "... one dimensionless time per file, for files that carry none")
+      ->delimiter(',');
+  sub->add_option("--array", o->particleArray, "... a PySPH file's particle array (default: fluid)");
+  sub->add_flag("--dimensional", o->dimensional,
+                "... positions, fields, masses and times in the scene's units (L, U0, rho0, p_ref)");
+  sub->add_flag("--allow-count", o->allowCount,
+                "... measure files whose particle count is not the scene's N^2");
   sub->callback([o]() { runErrors(*o, std::cout, std::cerr); });
 }
 
+namespace {
+
+// `--particles`: one case, its scene, another code's files.
+void runParticleErrors(const ErrorsOptions& o, std::ostream& out) {
+  if (o.cases.size() != 1)
+    throw UsageError("--particles measures one case, got " + std::to_string(o.cases.size()));
+  if (sceneFlagsGiven(o))
+    throw UsageError("--particles: the scene is CASE/system/wctgvDict's; scene flags (--mach, "
+                     "...) are for OpenFOAM cases without one");
+  if (o.time != "all" || !o.requireOrder.empty())
+    throw UsageError("--particles measures every file; --time and --require-order are for "
+                     "OpenFOAM cases");
+  const std::string& path = o.cases[0];
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) throw IoError(path + ": no such case directory");
+  run::ParticleFileOptions po;
+  po.format = particles::parseFormat(o.format, "--format");
+  po.fields = particles::parseFieldMap(o.fields, "--fields");
+  po.particleArray = o.particleArray;
+  po.times = o.times;
+  po.dimensional = o.dimensional;
+  po.allowCount = o.allowCount;
+  po.against = metrics::parseAgainst(o.against, "--against");
+  run::measureParticleFiles(path, o.particles, po, out);
+}
+
+}  // namespace
+
 void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/) {
+  if (!o.particles.empty()) return runParticleErrors(o, out);
+  if (o.format != "auto" || !o.fields.empty() || !o.times.empty() || o.dimensional ||
+      o.allowCount || !o.particleArray.empty())
+    throw UsageError("--format, --fields, --times, --array, --dimensional and --allow-count go "
+                     "with --particles");
   // What can be checked before anything is measured is checked first, so that a bad flag or a
   // missing case leaves no errors.csv written for the cases before it.
   if (!o.requireOrder.empty() && o.cases.size() < 2)
@@ -177,37 +232,31 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
 
   if (results.size() > 1) {
     // Convergence at each case's latest measured time, which must be the same time.
-    std::vector<double> h;
-    std::vector<const metrics::TimeErrors*> last;
+    const auto norms = metrics::convergenceColumns();
+    std::vector<metrics::MeshErrors> meshes;
     for (const auto& r : results) {
       if (r.times.empty()) throw InputError(r.path + ": no time could be measured");
-      last.push_back(&r.times.back());
-      h.push_back(1.0 / r.scene.cells);
-      if (std::abs(r.times.back().time - results[0].times.back().time) > 1e-9)
-        throw UsageError("convergence needs one time in every case: " + r.path + " ends at " +
-                         formatNumber(r.times.back().time) + ", " + results[0].path + " at " +
-                         formatNumber(results[0].times.back().time) + " (use --time)");
+      metrics::MeshErrors m{r.scene.cells, r.times.back().time, {}};
+      for (const auto* c : norms) m.errors.push_back(c->value(r.times.back()));
+      meshes.push_back(std::move(m));
+      if (const auto k = metrics::atAnotherTime(meshes))
+        throw UsageError("convergence needs one time in every case: " + results[*k].path +
+                         " ends at " + formatNumber(meshes[*k].time) + ", " + results[0].path +
+                         " at " + formatNumber(meshes[0].time) + " (use --time)");
     }
-    const auto norms = metrics::convergenceColumns();
-    auto value = [](const metrics::TimeErrors& t, const metrics::Column* c) {
-      return std::abs(c->value(t));
-    };
-    out << "\nconvergence at t = " << formatNumber(last[0]->time) << " (dimensionless)\n  N     ";
+    const auto orders = metrics::observedOrders(meshes, norms);
+    out << "\nconvergence at t = " << formatNumber(meshes[0].time) << " (dimensionless)\n  N     ";
     for (const auto* c : norms) out << std::left << std::setw(15) << c->name;
     out << '\n';
     for (std::size_t i = 0; i < results.size(); ++i) {
       out << "  " << std::left << std::setw(6) << results[i].scene.cells;
-      for (const auto* c : norms) out << std::setw(15) << scientificText(value(*last[i], c));
+      for (const auto& q : orders) out << std::setw(15) << scientificText(q.errors[i]);
       out << '\n';
     }
     out << "  order ";
-    std::vector<double> orders;
-    for (const auto* c : norms) {
-      std::vector<double> e;
-      for (const auto* t : last) e.push_back(value(*t, c));
-      orders.push_back(metrics::observedOrder(h, e));
+    for (const auto& q : orders) {
       std::ostringstream s;
-      s << std::fixed << std::setprecision(2) << orders.back();
+      s << std::fixed << std::setprecision(2) << q.order;
       out << std::setw(15) << s.str();
     }
     out << '\n';
@@ -215,7 +264,8 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
       const auto [column, min] = requiredOrder(req);
       const std::string& norm = column->name;
       const double q = orders[static_cast<std::size_t>(
-          std::find(norms.begin(), norms.end(), column) - norms.begin())];
+                                  std::find(norms.begin(), norms.end(), column) - norms.begin())]
+                           .order;
       if (!(q >= min))
         throw CheckFailed("observed order of " + norm + " is " + fourDigits(q) +
                           ", required >= " + formatNumber(min));

@@ -25,6 +25,11 @@ struct ErrorsOptions {
   std::string mach, reynolds, viscous, init, cellValue;
   double length = Scales{}.length, velocity = Scales{}.velocity, density = Scales{}.density,
          pRef = Scales{}.pRef;
+  // Another code's particle output (docs/external.md): a directory, a .pvd, a glob or a file,
+  // measured against the scene of the one CASE.
+  std::string particles, format = "auto", fields, particleArray;
+  std::vector<double> times;  // one per file, dimensionless, for files without a time
+  bool dimensional = false, allowCount = false;
 };
 
 void setupErrors(CLI::App& app);

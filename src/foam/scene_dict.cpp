@@ -11,6 +11,12 @@
 namespace wctgv::foam {
 namespace {
 
+// A Text value as a dictionary string; the tokenizer has no escapes, so a '"' cannot be written.
+std::string quoted(const std::string& text) {
+  WCTGV_ASSERT(text.find('"') == std::string::npos, "validated: no '\"' in a text field");
+  return '"' + text + '"';
+}
+
 // "key             value;                  // doc"
 template <class S>
 void writeFields(std::string& t, const std::vector<Field<S>>& table, const S& s,
@@ -18,7 +24,7 @@ void writeFields(std::string& t, const std::vector<Field<S>>& table, const S& s,
   for (const auto& f : table) {
     std::string k = f.key;
     k.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
-    std::string v = f.text(s) + ";";
+    std::string v = (f.kind == FieldKind::Text ? quoted(f.text(s)) : f.text(s)) + ";";
     v.resize(24, ' ');
     t += indent + k + v + "// " + f.doc + "\n";
   }
@@ -53,6 +59,7 @@ void readFields(const Dictionary& d, const std::vector<Field<S>>& table, S& s,
         break;
       }
       case FieldKind::Choice:
+      case FieldKind::Text:
         try {
           f.setWord(s, d.word(key), prefix + f.key);
         } catch (const UsageError& e) {
@@ -82,28 +89,30 @@ std::string sceneDictText(const Scene& s) {
        "// here. Times are dimensionless (units of length/velocity); the OpenFOAM files hold the\n"
        "// dimensional values derived from it.\n\n";
   writeFields(t, sceneFields(), s, "");
-  t += "\n// The delta-SPH solver (`wctgv sph`) on the same scene; see "
-       "src/sph/params.hpp.\nsph\n{\n";
-  writeFields(t, sphFields(), s.sph, "    ");
-  t += "}\n";
+  for (const auto& block : sceneBlocks()) {
+    t += "\n// " + block.comment + "\n" + block.name + "\n{\n";
+    writeFields(t, block.fields, s, "    ");
+    t += "}\n";
+  }
   return t;
 }
 
 Scene sceneFromDict(const Dictionary& d) {
   std::vector<std::string> keys = keysOf(sceneFields());
   keys.insert(keys.begin(), "FoamFile");
-  keys.push_back("sph");
+  for (const auto& block : sceneBlocks()) keys.push_back(block.name);
   d.rejectUnknown(keys);
   Scene s;
   readFields(d, sceneFields(), s, "");
-  if (d.find("sph")) {  // absent: the defaults
-    const Dictionary& sph = d.subDict("sph");
-    sph.rejectUnknown(keysOf(sphFields()));
-    readFields(sph, sphFields(), s.sph, "sph.");
+  for (const auto& block : sceneBlocks()) {
+    if (!d.find(block.name)) continue;  // absent: the defaults
+    const Dictionary& sub = d.subDict(block.name);
+    sub.rejectUnknown(keysOf(block.fields));
+    readFields(sub, block.fields, s, block.name + ".");
     try {
-      s.sph.validate();
+      block.validate(s);
     } catch (const InvalidParameter& e) {
-      throw InputError(where(sph, sph.require(e.key())) + e.what());
+      throw InputError(where(sub, sub.require(e.key())) + e.what());
     }
   }
   try {

@@ -6,8 +6,6 @@
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
-#include "sph/kernel.hpp"
-#include "sph/operators.hpp"
 
 namespace wctgv::metrics {
 namespace {
@@ -94,16 +92,14 @@ TimeErrors compare(const Samples& num, const Samples& ex, const std::vector<doub
   return t;
 }
 
-TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& fv, const FieldSet& f,
-                      double time, const std::string& timeName, const std::string& where) {
+CellSamples cellSamples(const Scene& scene, const Exact& exact, const FvMesh& fv, const FieldSet& f,
+                        double time) {
   const auto& s = scene.scales;
   const std::size_t n = fv.cells();
-  requireFinite(f.U, 3, where, "U", time);
-  requireFinite(f.p, 1, where, "p", time);
-  requireFinite(f.rho, 1, where, "rho", time);
-
-  Samples num{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
-              std::vector<double>(n)};
+  CellSamples r;
+  r.numeric = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+               std::vector<double>(n)};
+  Samples& num = r.numeric;
   for (std::size_t c = 0; c < n; ++c) {
     num.u[c] = s.fromVelocity(f.U[3 * c]);
     num.v[c] = s.fromVelocity(f.U[3 * c + 1]);
@@ -111,27 +107,21 @@ TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& fv, 
     num.rho[c] = f.rho.empty() ? 1.0 + s.eps() * num.p[c] : s.fromDensity(f.rho[c]);
   }
 
-  // Exact values at the cell centres, averaged over the cells when the case was initialised so
-  // and the mesh is the scene's N x N lattice.
   const auto& g = fv.geometry();
-  std::vector<double> x(n), y(n), volumes(g.cellVolumes), eomega(n);
+  std::vector<double> x(n), y(n);
   for (std::size_t c = 0; c < n; ++c) {
     x[c] = s.fromLength(g.cellCentres[3 * c]);
     y[c] = s.fromLength(g.cellCentres[3 * c + 1]);
   }
-  const bool average =
-      scene.cellValue == CellValue::Average &&
-      n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
-  const double width = average ? scene.cellSize() : 0.0;
-  Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+  r.averages = scene.cellValue == CellValue::Average &&
+               n == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
+  const double width = r.averages ? scene.cellSize() : 0.0;
+  r.exact = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
              std::vector<double>(n)};
+  r.exactOmega.resize(n);
   exact.evaluate(time, x.data(), y.data(), n, width, width,
-                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
-
-  TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));
-  t.timeName = timeName;
-  t.time = time;
-  t.hasRho = !f.rho.empty();
+                 {r.exact.u.data(), r.exact.v.data(), r.exact.p.data(), r.exact.rho.data(),
+                  r.exactOmega.data()});
 
   // Vorticity from the solver's own Gauss gradient of the velocity, in 1/m: scaled by L.
   std::vector<double> uv(2 * n);
@@ -139,49 +129,29 @@ TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& fv, 
     uv[2 * c] = num.u[c];
     uv[2 * c + 1] = num.v[c];
   }
-  std::vector<double> omega = fv.vorticity(uv);
-  for (double& w : omega) w *= s.length;
-  t.omega = errorNorms(omega, eomega, volumes, 1);
-  t.hasOmega = true;
-
-  t.pCentre = centreValue(fv, num.p, s.length, average ? scene.cellSize() : 0.0);
-  t.pCentreExact = exact.centrePressure(time);
-  t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
-  return t;
+  r.omega = fv.vorticity(uv);
+  for (double& w : r.omega) w *= s.length;
+  return r;
 }
 
-TimeErrors particleErrors(const Scene& scene, const Exact& exact, const std::vector<double>& x,
-                          const std::vector<double>& y, const Samples& num,
-                          const std::vector<double>& mass, double time,
-                          const std::string& timeName) {
-  const std::size_t n = x.size();
-  Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
-             std::vector<double>(n)};
-  std::vector<double> eomega(n);
-  exact.evaluate(time, x.data(), y.data(), n, 0.0, 0.0,
-                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
-  std::vector<double> volumes(n);
-  for (std::size_t i = 0; i < n; ++i) volumes[i] = mass[i] / num.rho[i];
-  TimeErrors t = compare(num, ex, volumes, exact.kineticEnergy(time));
+TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& fv, const FieldSet& f,
+                      double time, const std::string& timeName, const std::string& where) {
+  requireFinite(f.U, 3, where, "U", time);
+  requireFinite(f.p, 1, where, "p", time);
+  requireFinite(f.rho, 1, where, "rho", time);
+  const CellSamples c = cellSamples(scene, exact, fv, f, time);
+  const std::vector<double>& volumes = fv.geometry().cellVolumes;
+
+  TimeErrors t = compare(c.numeric, c.exact, volumes, exact.kineticEnergy(time));
   t.timeName = timeName;
   t.time = time;
-  t.hasRho = true;
-  const double h = scene.sph.hOverDx / scene.cells;
-  t.omega = errorNorms(sph::vorticity(x, y, num.u, num.v, volumes, h), eomega, volumes, 1);
+  t.hasRho = !f.rho.empty();
+  t.omega = errorNorms(c.omega, c.exactOmega, volumes, 1);
   t.hasOmega = true;
-  // p at the centre: the exact value plus the Shepard interpolation of the particles' errors
-  // over the kernel support. Interpolating p itself would smooth the pressure peak there by
-  // O((kh)^2) (-3.5% at 50^2, already at t = 0) and read as noise; the error field has no peak.
-  const sph::WendlandC2 kernel(h);
-  double sumW = 0, sumEW = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = std::hypot(x[i] - 0.5, y[i] - 0.5);
-    const double w = kernel.value(r) * volumes[i];
-    sumW += w;
-    sumEW += w * (num.p[i] - ex.p[i]);
-  }
+
+  t.pCentre =
+      centreValue(fv, c.numeric.p, scene.scales.length, c.averages ? scene.cellSize() : 0.0);
   t.pCentreExact = exact.centrePressure(time);
-  t.pCentre = t.pCentreExact + sumEW / sumW;
   t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
   return t;
 }

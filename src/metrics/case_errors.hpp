@@ -43,7 +43,8 @@ struct Samples {
   std::vector<double> u, v, p, rho;
 };
 
-// The metrics common to both solvers; pCentre and omega are the caller's.
+// The metrics common to cells and particles (particle_errors.hpp); pCentre and omega are the
+// caller's.
 TimeErrors compare(const Samples& numeric, const Samples& exact, const std::vector<double>& volumes,
                    double keExact);
 
@@ -52,18 +53,23 @@ struct FieldSet {
   std::vector<double> U, p, rho;
 };
 
+// A mesh solver's time on its cells, dimensionless: its fields (rho from the state equation where
+// it wrote none), the vorticity of its own Gauss gradient, and the exact solution at the cell
+// centres, averaged over the cells where the case was initialised so and the mesh is the scene's
+// N x N lattice. What timeErrors measures, and what a report's contours draw.
+struct CellSamples {
+  Samples numeric, exact;
+  std::vector<double> omega, exactOmega;
+  bool averages = false;  // the exact values are cell averages
+};
+CellSamples cellSamples(const Scene& scene, const Exact& exact, const FvMesh& mesh,
+                        const FieldSet& fields, double time);
+
 // The mesh solver's time. NumericalError naming `where`, the field, cell and component when a
 // field holds NaN or Inf.
 TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& mesh,
                       const FieldSet& fields, double time, const std::string& timeName,
                       const std::string& where);
-
-// The particle solver's time: positions x, y and u, v, rho, m per particle (dimensionless).
-// `exact` solves viscous form D (Scene::sphSolutionParameters), whatever the mesh solver does.
-TimeErrors particleErrors(const Scene& scene, const Exact& exact, const std::vector<double>& x,
-                          const std::vector<double>& y, const Samples& numeric,
-                          const std::vector<double>& mass, double time,
-                          const std::string& timeName);
 
 // RMS over the times of the centre-pressure error relative to F^2/2: the acoustic-noise measure;
 // with `meanFree`, of the error with each field's domain mean removed.

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "core/interrupt.hpp"
 #include "core/process.hpp"
 #include "core/text.hpp"
+#include "core/time.hpp"
 #include "foam/case_check.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/format.hpp"
@@ -26,16 +26,6 @@
 
 namespace wctgv::run {
 namespace {
-
-// A log's last "Time = X" (OpenFOAM's line at each step): when a solver that died died.
-double lastLoggedTime(const std::string& logPath) {
-  std::ifstream in(logPath);
-  std::string line;
-  double t = std::nan("");
-  while (std::getline(in, line))
-    if (line.rfind("Time = ", 0) == 0) t = std::strtod(line.c_str() + 7, nullptr);
-  return t;
-}
 
 void writeDecomposeParDict(const std::string& casePath, int processes) {
   // The mesh is one cell deep: split along x only.
@@ -51,7 +41,8 @@ class OpenfoamRunner : public Runner {
   std::string name() const override { return "openfoam"; }
   std::string solverName(const Scene& scene) const override { return toString(scene.solver); }
   std::string resultsName() const override { return "wctgv"; }
-  bool reads(const std::string& key) const override { return key.rfind("sph.", 0) != 0; }
+  // The top-level keys alone: the blocks (sph, external) are other solvers'.
+  bool reads(const std::string& key) const override { return findField(sceneFields(), key); }
   int slots(const RunOptions& o) const override { return o.processes; }
   std::vector<std::string> flags(const RunOptions& o) const override {
     return {"--processes", std::to_string(o.processes)};
@@ -106,7 +97,8 @@ class OpenfoamRunner : public Runner {
     if (!process::succeeded(status)) {
       r.ok = false;
       r.message = solver + " " + process::describe(status) + " (log: " + logPath + ")";
-      r.failedAt = scene.scales.fromTime(lastLoggedTime(logPath));
+      const auto died = foam::lastLoggedTime(logPath);
+      r.failedAt = died ? scene.scales.fromTime(*died) : std::nan("");
     }
 
     MeasureOptions checked;
@@ -170,7 +162,7 @@ class OpenfoamRunner : public Runner {
         const double tw = r.scene.scales.fromTime(w.value);
         const bool chosen = std::any_of(selected.begin(), selected.end(),
                                         [&w](const foam::TimeDir& s) { return s.name == w.name; });
-        if (!chosen && std::abs(tw - t) <= 1e-9 * std::max(1.0, std::abs(t)) &&
+        if (!chosen && sameTime(tw, t) &&
             std::none_of(earlier.begin(), earlier.end(),
                          [&w](const foam::TimeDir& e) { return e.name == w.name; }))
           earlier.push_back(w);

@@ -101,6 +101,8 @@ class Runner {
   // False for a wctgvDict key ("sph.delta", "format") the solver ignores: a study varying it
   // runs this solver once.
   virtual bool reads(const std::string& key) const = 0;
+  // Whether a spec without `solvers` runs it: false for a solver the scene must configure first.
+  virtual bool byDefault() const { return true; }
   // The cores a run takes and its `wctgv run-case` flags.
   virtual int slots(const RunOptions& options) const = 0;
   virtual std::vector<std::string> flags(const RunOptions& options) const = 0;

@@ -12,10 +12,11 @@ namespace wctgv::run {
 const Runner& openfoamRunner();
 const Runner& sphRunner();
 const Runner& spectralRunner();
+const Runner& externalRunner();
 
 const std::vector<const Runner*>& runners() {
   static const std::vector<const Runner*> table = {&openfoamRunner(), &sphRunner(),
-                                                   &spectralRunner()};
+                                                   &spectralRunner(), &externalRunner()};
   return table;
 }
 

@@ -42,7 +42,7 @@ class SpectralRunner : public Runner {
   // The physics and the sampling on the cells; not the numerics of the other solvers.
   bool reads(const std::string& key) const override {
     const Field<Scene>* f = findField(sceneFields(), key);
-    return key == "cellValue" || (key.rfind("sph.", 0) != 0 && !(f && f->foamOnly));
+    return key == "cellValue" || (f && !f->foamOnly);
   }
   int slots(const RunOptions&) const override { return 1; }
   std::vector<std::string> flags(const RunOptions&) const override { return {}; }
@@ -53,7 +53,7 @@ class SpectralRunner : public Runner {
     fs::remove_all(resultsDir(casePath));
     fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
     const Scene scene = foam::readScene(casePath);
-    fs::remove(referenceCachePath(casePath, scene.solutionParameters(), modes(scene)));
+    fs::remove(referenceCachePath(casePath, scene.solutionParameters(), modes(scene), false));
   }
 
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,

@@ -15,6 +15,7 @@
 #include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/error_table.hpp"
+#include "metrics/particle_errors.hpp"
 #include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "run/stopwatch.hpp"
@@ -29,9 +30,13 @@ const char* const summaryName = "wctgv sph";
 
 metrics::TimeErrors measureParticles(const Scene& scene, const metrics::Exact& exact,
                                      const sph::Particles& p, double t, const std::string& name) {
-  metrics::Samples num{p.u, p.v, std::vector<double>(p.size()), p.rho};
-  for (std::size_t i = 0; i < p.size(); ++i) num.p[i] = scene.scales.pressureOfDensity(p.rho[i]);
-  return metrics::particleErrors(scene, exact, p.x, p.y, num, p.m, t, name);
+  metrics::ParticleSamples s{p.x, p.y, p.u, p.v, std::vector<double>(p.size()), p.rho,
+                             std::vector<double>(p.size())};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    s.p[i] = scene.scales.pressureOfDensity(p.rho[i]);
+    s.volume[i] = p.m[i] / p.rho[i];
+  }
+  return metrics::particleErrors(scene, exact, s, t, name);
 }
 
 // The time directories of an earlier run (a number, or a number.lastGood, holding a particles
@@ -56,24 +61,15 @@ void removeEarlierRun(const std::string& sphDir) {
   }
 }
 
-void printTimes(std::ostream& out, const std::vector<metrics::TimeErrors>& times) {
-  out << "  time        U_L2        p_L2        ke_relerr   pCentre_relerr\n";
-  for (const auto& t : times) {
-    char line[160];
-    std::snprintf(line, sizeof line, "  %-11s %-10.3e  %-10.3e  %-10.3e  %.3e\n",
-                  t.timeName.c_str(), t.U.l2, t.p.l2, t.keRelError, t.pCentreRelError);
-    out << line;
-  }
-}
-
 class SphRunner : public Runner {
  public:
   std::string name() const override { return "sph"; }
   std::string solverName(const Scene&) const override { return "sph"; }
   std::string resultsName() const override { return "wctgv-sph"; }
   bool reads(const std::string& key) const override {
+    if (key.rfind("sph.", 0) == 0) return true;
     const Field<Scene>* f = findField(sceneFields(), key);
-    return !(f && f->foamOnly);
+    return f && !f->foamOnly;
   }
   int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
   std::vector<std::string> flags(const RunOptions& o) const override {
@@ -161,7 +157,7 @@ class SphRunner : public Runner {
         << fourDigits(solver.timeStep()) << " in " << fourDigits(seconds) << " s ("
         << fourDigits(pairs / seconds) << " pair interactions/s), acoustic noise "
         << fourDigits(r.acousticNoise) << "\n";
-    printTimes(out, times);
+    out << metrics::particleTable(times);
     out << "  -> " << resultsDir(casePath, o.against) << "/errors.csv, particles in " << outDir
         << "\n";
     return result;
@@ -195,7 +191,7 @@ class SphRunner : public Runner {
       metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times, *exact);
     out << casePath << ": sph, " << r.times.size() << " times -> "
         << resultsDir(casePath, o.against) << "/errors.csv\n";
-    printTimes(out, r.times);
+    out << metrics::particleTable(r.times);
     return r;
   }
 };

@@ -44,7 +44,7 @@ struct Range {
   static std::string num(double v) { return shortestText(v); }
 };
 
-enum class FieldKind { Number, Integer, Switch, Choice };
+enum class FieldKind { Number, Integer, Switch, Choice, Text };
 
 template <class S>
 struct Field {
@@ -54,7 +54,8 @@ struct Field {
   std::function<std::string(const S&)> text;  // as wctgvDict writes it
   // Number, Integer, Switch (0 or 1).
   std::function<void(S&, double)> setNumber;
-  // Choice: the word; UsageError naming `what` and the choices on an unknown one.
+  // Choice: the word; UsageError naming `what` and the choices on an unknown one. Text: the
+  // string as given (wctgvDict writes it quoted).
   std::function<void(S&, const std::string& word, const std::string& what)> setWord;
   std::optional<Range> range;  // Number: what validation accepts
   bool infinity = false;       // Number: "inf" is a value (Reynolds: inviscid)
@@ -161,6 +162,39 @@ Field<S> choice(const char* key, E S::*m, Name name, Parse parse, const char* do
   f.setWord = [m, parse](S& s, const std::string& word, const std::string& what) {
     s.*m = parse(word, what);
   };
+  return f;
+}
+
+// A field of a nested set (Scene::sph's delta) as a field of the outer one, under its own key.
+template <class S, class P>
+Field<S> within(P S::*m, const Field<P>& f) {
+  Field<S> g;
+  g.key = f.key;
+  g.doc = f.doc;
+  g.kind = f.kind;
+  g.range = f.range;
+  g.infinity = f.infinity;
+  g.foamOnly = f.foamOnly;
+  g.optional = f.optional;
+  if (f.text) g.text = [m, t = f.text](const S& s) { return t(s.*m); };
+  if (f.number) g.number = [m, n = f.number](const S& s) { return n(s.*m); };
+  if (f.setNumber) g.setNumber = [m, set = f.setNumber](S& s, double v) { set(s.*m, v); };
+  if (f.setWord)
+    g.setWord = [m, set = f.setWord](S& s, const std::string& w, const std::string& what) {
+      set(s.*m, w, what);
+    };
+  return g;
+}
+
+// A free string: a command line, a list of names. Checked by the set's validate(), not here.
+template <class S>
+Field<S> text(const char* key, std::string S::*m, const char* doc) {
+  Field<S> f;
+  f.key = key;
+  f.doc = doc;
+  f.kind = FieldKind::Text;
+  f.text = [m](const S& s) { return s.*m; };
+  f.setWord = [m](S& s, const std::string& word, const std::string&) { s.*m = word; };
   return f;
 }
 

@@ -20,9 +20,7 @@ void Scene::validate() const {
     throw InvalidParameter("writeInterval", "write-interval: expected a value in (0, end-time = " +
                                                 shortestText(endTime) + "], got " +
                                                 shortestText(writeInterval));
-  if (!(courant > 0.0 && courant <= 10.0))
-    throw InvalidParameter("courant",
-                           "courant: expected a value in (0, 10], got " + shortestText(courant));
+  checkRanges(sceneFields(), *this, "");
 }
 
 const std::vector<Field<Scene>>& sceneFields() {
@@ -70,18 +68,45 @@ const std::vector<Field<Scene>>& sceneFields() {
       field::number("endTime", &Scene::endTime, "dimensionless"),
       field::number("writeInterval", &Scene::writeInterval, "dimensionless"),
       field::foamOnly(
-          field::number("courant", &Scene::courant, "acoustic Courant number (c0 + U0) dt/dx")),
+          field::number("courant", &Scene::courant, "acoustic Courant number (c0 + U0) dt/dx",
+                        Range::leftOpen(0, 10))),
   };
   return table;
 }
 
+const std::vector<SceneBlock>& sceneBlocks() {
+  static const std::vector<SceneBlock> blocks = [] {
+    SceneBlock sph{"sph", "The delta-SPH solver (`wctgv sph`) on the same scene; see src/scene/sph_params.hpp.",
+                   {}, [](const Scene& s) { s.sph.validate(); }};
+    for (const auto& f : sphFields()) sph.fields.push_back(field::within(&Scene::sph, f));
+    SceneBlock external{
+        "external",
+        "Another code on the same scene (`wctgv run-case --solver external`); see docs/external.md.",
+        {}, [](const Scene& s) { s.external.validate(); }};
+    for (const auto& f : externalFields())
+      external.fields.push_back(field::optional(field::within(&Scene::external, f)));
+    return std::vector<SceneBlock>{sph, external};
+  }();
+  return blocks;
+}
+
+std::pair<const SceneBlock*, const Field<Scene>*> blockField(const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return {nullptr, nullptr};
+  for (const auto& b : sceneBlocks())
+    if (key.compare(0, dot, b.name) == 0 && dot == b.name.size())
+      if (const auto* f = findField(b.fields, key.substr(dot + 1))) return {&b, f};
+  return {nullptr, nullptr};
+}
+
+const Field<Scene>* sceneField(const std::string& key) {
+  if (const auto* f = findField(sceneFields(), key)) return f;
+  return blockField(key).second;
+}
+
 std::string defaultText(const std::string& key) {
   static const Scene defaults;
-  if (key.rfind("sph.", 0) == 0) {
-    if (const auto* f = findField(sphFields(), key.substr(4))) return f->text(defaults.sph);
-  } else if (const auto* f = findField(sceneFields(), key)) {
-    return f->text(defaults);
-  }
+  if (const auto* f = sceneField(key)) return f->text(defaults);
   throw std::logic_error("defaultText: no parameter '" + key + "'");
 }
 
@@ -117,9 +142,10 @@ std::vector<std::string> differingKeys(const Scene& a, const Scene& b) {
   std::vector<std::string> out;
   for (const auto& f : sceneFields())
     if (f.text(a) != f.text(b)) out.push_back(f.key + " (" + f.text(a) + " vs " + f.text(b) + ")");
-  for (const auto& f : sphFields())
-    if (f.text(a.sph) != f.text(b.sph))
-      out.push_back("sph." + f.key + " (" + f.text(a.sph) + " vs " + f.text(b.sph) + ")");
+  for (const auto& block : sceneBlocks())
+    for (const auto& f : block.fields)
+      if (f.text(a) != f.text(b))
+        out.push_back(block.name + "." + f.key + " (" + f.text(a) + " vs " + f.text(b) + ")");
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analytic/wctgv_solution.hpp"
+#include "scene/external_params.hpp"
 #include "scene/field.hpp"
 #include "scene/openfoam.hpp"
 #include "scene/scales.hpp"
@@ -31,6 +32,7 @@ struct Scene {
   double courant = 0.2;
 
   SphParams sph;  // the particle solver's numerics, same scene
+  ExternalParams external;  // another code run on it (the `external` runner)
 
   // UsageError naming the first parameter out of range. Mach above 0.3 is valid but warned of by
   // the CLI (the expansion in Ma^2 loses accuracy there).
@@ -51,8 +53,23 @@ struct Scene {
   std::vector<double> writeTimes() const;
 };
 
-// The top-level parameters, in wctgvDict's order (the SPH ones are sphFields()).
+// The top-level parameters, in wctgvDict's order (the blocks' are sceneBlocks()).
 const std::vector<Field<Scene>>& sceneFields();
+
+// A block of wctgvDict ("sph { ... }", "external { ... }"): its fields seen from the Scene, so
+// wctgvDict, a spec's keys (<block>.<key>) and the results' columns treat every block alike.
+struct SceneBlock {
+  std::string name;
+  std::string comment;  // written above it in wctgvDict
+  std::vector<Field<Scene>> fields;  // keys without the block's prefix
+  std::function<void(const Scene&)> validate;  // InvalidParameter naming the key inside it
+};
+const std::vector<SceneBlock>& sceneBlocks();
+// The block of a key "sph.delta" and its field; {nullptr, nullptr} for a top-level key or an
+// unknown block or key.
+std::pair<const SceneBlock*, const Field<Scene>*> blockField(const std::string& key);
+// Any parameter by its key, a top-level one or <block>.<key>; nullptr when there is none.
+const Field<Scene>* sceneField(const std::string& key);
 // The keys whose values differ between two scenes (sph.<key> for the SPH ones), each as
 // "key (A vs B)" with the values as wctgvDict writes them, in wctgvDict's order.
 std::vector<std::string> differingKeys(const Scene& a, const Scene& b);

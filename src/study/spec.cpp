@@ -15,8 +15,13 @@ namespace {
 using foam::Dictionary;
 using foam::Token;
 
-bool sphOnly(const std::string& key) {
-  return key.rfind("sph.", 0) == 0;
+// The wctgvDict block of a spec key ("sph" for sph.delta), "" for a top-level key.
+std::string blockOf(const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return "";
+  for (const auto& b : sceneBlocks())
+    if (key.compare(0, dot, b.name) == 0 && dot == b.name.size()) return b.name;
+  return "";
 }
 
 std::vector<std::string> keysOf(const Dictionary& d) {
@@ -75,13 +80,15 @@ Spec parseSpec(std::string_view text, const std::string& file) {
   // The defaults as a wctgvDict, named after the spec so that messages point into it.
   s.scene = Dictionary::parse(foam::sceneDictText(Scene{}), file);
   const std::vector<std::string> topKeys = keysOf(s.scene);
-  const std::vector<std::string> sphKeys = keysOf(s.scene.subDict("sph"));
+  std::string blockKeys;  // for the message on an unknown key
+  for (const auto& b : sceneBlocks())
+    blockKeys += ", or " + b.name + ".<key> with <key> one of: " + list(keysOf(s.scene.subDict(b.name)));
   if (d.find("scene")) {
     const Dictionary& given = d.subDict("scene");
     for (const auto& e : given.entries()) {
-      if (e.key == "sph" && e.dict) {
-        Dictionary& sph = s.scene.subDictToChange("sph");
-        for (const auto& se : e.dict->entries()) sph.set(se);
+      if (e.dict && !blockOf(e.key + ".").empty()) {
+        Dictionary& sub = s.scene.subDictToChange(e.key);
+        for (const auto& se : e.dict->entries()) sub.set(se);
       } else {
         s.scene.set(e);
       }
@@ -92,12 +99,13 @@ Spec parseSpec(std::string_view text, const std::string& file) {
   if (d.find("vary")) {
     const Dictionary& vary = d.subDict("vary");
     for (const auto& e : vary.entries()) {
-      const bool known = sphOnly(e.key)
-                             ? std::count(sphKeys.begin(), sphKeys.end(), e.key.substr(4)) > 0
-                             : std::count(topKeys.begin(), topKeys.end(), e.key) > 0;
+      const std::string block = blockOf(e.key);
+      const bool known = block.empty()
+                             ? std::count(topKeys.begin(), topKeys.end(), e.key) > 0
+                             : blockField(e.key).second != nullptr;
       if (!known)
         throw InputError(foam::where(vary, e) + "unknown scene key; expected one of: " +
-                         list(topKeys) + ", or sph.<key> with <key> one of: " + list(sphKeys));
+                         list(topKeys) + blockKeys);
       s.vary.push_back(Axis{e.key, e.line, listItems(vary, e)});
     }
   }
@@ -115,8 +123,13 @@ Spec parseSpec(std::string_view text, const std::string& file) {
       if (std::count(s.solvers.begin(), s.solvers.end(), t.text) == 0) s.solvers.push_back(t.text);
     }
   } else {
-    s.solvers = runners;
+    for (const run::Runner* r : run::runners())
+      if (r->byDefault()) s.solvers.push_back(r->name());
   }
+  if (std::count(s.solvers.begin(), s.solvers.end(), "external") > 0 &&
+      s.scene.subDict("external").word("command").empty())
+    throw InputError(foam::where(d, d.require("solvers")) +
+                     "external needs scene { external { command \"...\"; } } (docs/external.md)");
   if (d.find("against")) {
     try {
       s.against = metrics::parseAgainst(d.word("against"), "against");
@@ -165,9 +178,10 @@ std::vector<Case> expand(const Spec& spec) {
       Dictionary::Entry e;
       e.line = axis.line;
       e.value = {value};
-      if (sphOnly(axis.key)) {
-        e.key = axis.key.substr(4);
-        d.subDictToChange("sph").set(e);
+      const std::string block = blockOf(axis.key);
+      if (!block.empty()) {
+        e.key = axis.key.substr(block.size() + 1);
+        d.subDictToChange(block).set(e);
       } else {
         e.key = axis.key;
         d.set(e);

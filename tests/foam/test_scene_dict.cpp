@@ -175,6 +175,18 @@ void changeField(const Field<S>& f, S& s) {
       const auto& [a, b] = words.at(f.key);
       f.setWord(s, f.text(s) == a ? b : a, f.key);
       break;
+    case FieldKind::Text: {
+      // A valid value other than the default, spaces and braces included for the command.
+      static const std::map<std::string, std::string> texts = {
+          {"label", "pysph-edac"},
+          {"command", "python3 run.py --state {state} --output {output}"},
+          {"state", "h5part"},
+          {"format", "pysph"},
+          {"fields", "u=Vel.x,v=Vel.y"}};
+      ASSERT_TRUE(texts.count(f.key)) << f.key << ": give the test a value of it";
+      f.setWord(s, texts.at(f.key), f.key);
+      break;
+    }
   }
 }
 
@@ -187,14 +199,15 @@ TEST(SceneFields, EveryKeyRoundTripsThroughWctgvDict) {
     EXPECT_EQ(f.text(b), f.text(a)) << f.key;
     EXPECT_EQ(sceneDictText(b), sceneDictText(a)) << f.key;
   }
-  for (const auto& f : sphFields()) {
-    Scene a;
-    changeField(f, a.sph);
-    ASSERT_NE(f.text(a.sph), f.text(SphParams{})) << f.key;
-    const Scene b = sceneFromDict(Dictionary::parse(sceneDictText(a), "wctgvDict"));
-    EXPECT_EQ(f.text(b.sph), f.text(a.sph)) << "sph." << f.key;
-    EXPECT_EQ(sceneDictText(b), sceneDictText(a)) << "sph." << f.key;
-  }
+  for (const auto& block : sceneBlocks())
+    for (const auto& f : block.fields) {
+      Scene a;
+      changeField(f, a);
+      ASSERT_NE(f.text(a), f.text(Scene{})) << block.name << "." << f.key;
+      const Scene b = sceneFromDict(Dictionary::parse(sceneDictText(a), "wctgvDict"));
+      EXPECT_EQ(f.text(b), f.text(a)) << block.name << "." << f.key;
+      EXPECT_EQ(sceneDictText(b), sceneDictText(a)) << block.name << "." << f.key;
+    }
 }
 
 TEST(SceneFields, TheDefaultsAreTheScenesAndWhatTheDictWrites) {

@@ -1,0 +1,96 @@
+#include "metrics/particle_errors.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sph/kernel.hpp"
+#include "sph/operators.hpp"
+
+namespace wctgv::metrics {
+
+ParticleSamples particleSamples(const Scene& scene, const particles::Resolved& f,
+                                bool dimensional, std::size_t& wrapped) {
+  const Scales& s = scene.scales;
+  const std::size_t n = f.x.size();
+  ParticleSamples p;
+  p.x.resize(n);
+  p.y.resize(n);
+  p.u.resize(n);
+  p.v.resize(n);
+  p.p.resize(n);
+  p.rho.resize(n);
+  p.volume.resize(n);
+  wrapped = 0;
+  const double L = dimensional ? s.length : 1.0;
+  const double massScale = dimensional ? s.density * s.length * s.length : 1.0;  // per unit depth
+  for (std::size_t i = 0; i < n; ++i) {
+    double x = f.x[i] / L, y = f.y[i] / L;
+    if (x < 0 || x >= 1 || y < 0 || y >= 1) {
+      ++wrapped;
+      x -= std::floor(x);
+      y -= std::floor(y);
+    }
+    p.x[i] = x;
+    p.y[i] = y;
+    p.u[i] = dimensional ? s.fromVelocity(f.u[i]) : f.u[i];
+    p.v[i] = dimensional ? s.fromVelocity(f.v[i]) : f.v[i];
+    if (!f.rho.empty()) p.rho[i] = dimensional ? s.fromDensity(f.rho[i]) : f.rho[i];
+    if (!f.p.empty()) p.p[i] = dimensional ? s.fromPressure(f.p[i]) : f.p[i];
+    // The state equation of the scene supplies the one the code did not write.
+    if (f.p.empty()) p.p[i] = s.pressureOfDensity(p.rho[i]);
+    if (f.rho.empty()) p.rho[i] = 1.0 + s.eps() * p.p[i];
+    if (!f.mass.empty())
+      p.volume[i] = f.mass[i] / massScale / p.rho[i];
+    else if (!f.volume.empty())
+      p.volume[i] = f.volume[i] / (L * L);
+    else
+      p.volume[i] = 1.0 / static_cast<double>(n);
+  }
+  return p;
+}
+
+TimeErrors particleErrors(const Scene& scene, const Exact& exact, const ParticleSamples& P,
+                          double time, const std::string& timeName) {
+  const std::size_t n = P.size();
+  Samples ex{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+             std::vector<double>(n)};
+  std::vector<double> eomega(n);
+  exact.evaluate(time, P.x.data(), P.y.data(), n, 0.0, 0.0,
+                 {ex.u.data(), ex.v.data(), ex.p.data(), ex.rho.data(), eomega.data()});
+  const Samples num{P.u, P.v, P.p, P.rho};
+  TimeErrors t = compare(num, ex, P.volume, exact.kineticEnergy(time));
+  t.timeName = timeName;
+  t.time = time;
+  t.hasRho = true;
+  const double h = scene.sph.hOverDx / scene.cells;
+  t.omega = errorNorms(sph::vorticity(P.x, P.y, P.u, P.v, P.volume, h), eomega, P.volume, 1);
+  t.hasOmega = true;
+  // p at the centre: the exact value plus the Shepard interpolation of the particles' errors
+  // over the kernel support. Interpolating p itself would smooth the pressure peak there by
+  // O((kh)^2) (-3.5% at 50^2, already at t = 0) and read as noise; the error field has no peak.
+  const sph::WendlandC2 kernel(h);
+  double sumW = 0, sumEW = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::hypot(P.x[i] - 0.5, P.y[i] - 0.5);
+    const double w = kernel.value(r) * P.volume[i];
+    sumW += w;
+    sumEW += w * (P.p[i] - ex.p[i]);
+  }
+  t.pCentreExact = exact.centrePressure(time);
+  t.pCentre = t.pCentreExact + sumEW / sumW;
+  t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
+  return t;
+}
+
+std::string particleTable(const std::vector<TimeErrors>& times) {
+  std::string out = "  time        U_L2        p_L2        ke_relerr   pCentre_relerr\n";
+  for (const auto& t : times) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-11s %-10.3e  %-10.3e  %-10.3e  %.3e\n",
+                  t.timeName.c_str(), t.U.l2, t.p.l2, t.keRelError, t.pCentreRelError);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace wctgv::metrics

@@ -1,0 +1,40 @@
+// The one particle measurement: the built-in SPH's particles and another code's files
+// (particles/) are measured by the same function, so that both are judged alike and against the
+// same exact solution as the mesh solvers (metrics/case_errors.hpp).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "metrics/case_errors.hpp"
+#include "metrics/exact.hpp"
+#include "particles/fields.hpp"
+#include "scene/scene.hpp"
+
+namespace wctgv::metrics {
+
+// Particles as the measure sees them, dimensionless: positions on the unit torus, the fields,
+// and the volume each particle stands for (the weight of every norm).
+struct ParticleSamples {
+  std::vector<double> x, y, u, v, p, rho, volume;
+  std::size_t size() const { return x.size(); }
+};
+
+// Another code's fields as samples: scaled back through the scene's Scales when `dimensional`;
+// p from rho by the state equation where the file has only rho, rho from p where it has only p;
+// volumes m / rho, else the file's volume, else the domain shared equally. Positions are
+// wrapped onto the torus; `wrapped` counts those that were outside it.
+ParticleSamples particleSamples(const Scene& scene, const particles::Resolved& fields,
+                                bool dimensional, std::size_t& wrapped);
+
+// Every metric of one time: the norms weighted by the volumes, the kinetic energy, the
+// vorticity from the renormalised SPH curl (smoothing length the scene's sph.hOverDx dx), and
+// the centre pressure. `exact` gives the solution measured against.
+TimeErrors particleErrors(const Scene& scene, const Exact& exact, const ParticleSamples& particles,
+                          double time, const std::string& timeName);
+
+// The table `wctgv sph` and `wctgv errors --particles` print: a line per time, its main norms.
+std::string particleTable(const std::vector<TimeErrors>& times);
+
+}  // namespace wctgv::metrics

@@ -1,0 +1,108 @@
+#include "run/particle_files.hpp"
+
+#include <algorithm>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "core/fs.hpp"
+#include "core/text.hpp"
+#include "core/time.hpp"
+#include "foam/scene_dict.hpp"
+#include "metrics/error_table.hpp"
+#include "metrics/particle_errors.hpp"
+#include "particles/readers.hpp"
+#include "particles/series.hpp"
+#include "run/reference.hpp"
+
+namespace wctgv::run {
+namespace {
+
+struct Loaded {
+  metrics::ParticleSamples samples;
+  double time = 0;  // dimensionless
+};
+
+// One file as the measure takes it, every check against the scene made.
+Loaded load(const Scene& scene, const particles::Entry& entry, const ParticleFileOptions& o,
+            std::size_t index, std::ostream& log) {
+  const particles::Frame frame = particles::readEntry(entry, o.particleArray);
+  Loaded l;
+  if (!o.times.empty()) {
+    l.time = o.times[index];
+  } else if (frame.time) {
+    l.time = o.dimensional ? scene.scales.fromTime(*frame.time) : *frame.time;
+  } else {
+    throw InputError(frame.source +
+                     ": no time in the file (none of TimeValue, a .pvd timestep, PySPH's "
+                     "solver data); give each file's time with --times");
+  }
+  if (!(l.time >= 0 && (l.time <= scene.endTime || sameTime(l.time, scene.endTime))))
+    throw InputError(frame.source + ": time " + shortestText(l.time) +
+                     " is outside the scene's run [0, " + shortestText(scene.endTime) +
+                     "] (dimensionless" + (o.dimensional ? ", from the file's " + shortestText(*frame.time) + " s" : "") + ")");
+  const particles::Resolved fields = particles::resolveFields(frame, o.fields);
+  const std::size_t expected = static_cast<std::size_t>(scene.cells) * scene.cells;
+  if (fields.x.size() != expected && !o.allowCount)
+    throw InputError(frame.source + ": " + std::to_string(fields.x.size()) +
+                     " particles, the scene's lattice has " + std::to_string(expected) +
+                     " (cells " + std::to_string(scene.cells) +
+                     "); --allow-count measures a code that adds or removes particles");
+  std::size_t wrapped = 0;
+  l.samples = metrics::particleSamples(scene, fields, o.dimensional, wrapped);
+  if (wrapped > 0)
+    log << "wctgv: warning: " << frame.source << ": " << wrapped
+        << " particle(s) outside the domain [0, " << formatNumber(o.dimensional ? scene.scales.length : 1.0)
+        << ")^2, wrapped onto the torus\n";
+  return l;
+}
+
+}  // namespace
+
+Measured measureParticleFiles(const std::string& casePath, const std::string& path,
+                              const ParticleFileOptions& o, std::ostream& log) {
+  Measured r;
+  r.path = casePath;
+  r.scene = foam::readScene(casePath);
+  const auto entries = particles::findSeries(path, o.format);
+  if (!o.times.empty() && o.times.size() != entries.size())
+    throw UsageError("--times: " + std::to_string(o.times.size()) + " time(s) for " +
+                     std::to_string(entries.size()) + " file(s) in " + path);
+
+  // The spectral reference is solved at the measured times, so those are read first; the
+  // analytic solution is evaluated anywhere, so each file is read once.
+  std::vector<double> times;
+  std::vector<Loaded> kept;
+  if (o.against == metrics::Against::Spectral) {
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      times.push_back(load(r.scene, entries[k], o, k, log).time);
+  }
+  const auto exact = exactSolution(o.against, r.scene.solutionParameters(), [&] {
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+  }(), casePath, log);
+
+  std::vector<std::pair<double, std::string>> seen;  // time, file: two files of one time
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const Loaded l = load(r.scene, entries[k], o, k, log);
+    for (const auto& [t, file] : seen)
+      if (sameTime(t, l.time))
+        throw InputError(entries[k].file + ": time " + shortestText(l.time) + " again (also " +
+                         file + "); one file a time");
+    seen.emplace_back(l.time, entries[k].file);
+    // Named by its time: a series' file names need not differ (a .pvd of dir/particles.vtp).
+    r.times.push_back(
+        metrics::particleErrors(r.scene, *exact, l.samples, l.time, shortestText(l.time)));
+  }
+  std::sort(r.times.begin(), r.times.end(),
+            [](const metrics::TimeErrors& a, const metrics::TimeErrors& b) { return a.time < b.time; });
+  const std::string dir =
+      metrics::writeErrorFiles(casePath, o.resultsName, o.solver, r.scene, r.times, *exact);
+  log << casePath << ": " << o.solver << ", " << r.times.size() << " times from " << path
+      << ", acoustic noise " << fourDigits(metrics::acousticNoise(r.scene, r.times)) << " -> "
+      << dir << "/errors.csv\n"
+      << metrics::particleTable(r.times);
+  return r;
+}
+
+}  // namespace wctgv::run
