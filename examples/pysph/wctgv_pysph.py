@@ -31,6 +31,7 @@ meant for.
 
 import argparse
 import math
+import os
 import sys
 
 import numpy as np
@@ -50,22 +51,28 @@ RHO0 = 1.0
 INTERVAL_TOLERANCE = 1e-9
 
 
+class BadInput(Exception):
+    pass
+
+
 def read_state(path):
-    """The exported particles as a dict of columns; one line naming the problem otherwise."""
+    """The exported particles as a dict of columns; BadInput naming the problem otherwise."""
     try:
         with open(path) as f:
             header = f.readline().strip()
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     except OSError as e:
-        sys.exit("%s: cannot read the state: %s" % (path, e.strerror))
+        raise BadInput("%s: cannot read the state: %s" % (path, e.strerror))
+    except ValueError as e:
+        raise BadInput("%s: expected numbers after the header: %s" % (path, e))
     if header.split(",") != COLUMNS:
-        sys.exit("%s:1: expected the header %s, found %r" % (path, ",".join(COLUMNS), header))
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        raise BadInput("%s:1: expected the header %s, found %r" % (path, ",".join(COLUMNS), header))
     if data.shape[1] != len(COLUMNS) or data.shape[0] == 0:
-        sys.exit("%s: expected rows of %d values, found %d x %d"
-                 % (path, len(COLUMNS), data.shape[0], data.shape[1]))
+        raise BadInput("%s: expected rows of %d values, found %d x %d"
+                       % (path, len(COLUMNS), data.shape[0], data.shape[1]))
     if not np.all(np.isfinite(data)):
         row = int(np.argwhere(~np.isfinite(data))[0][0])
-        sys.exit("%s:%d: NaN or Inf" % (path, row + 2))
+        raise BadInput("%s:%d: NaN or Inf" % (path, row + 2))
     return {name: data[:, i].copy() for i, name in enumerate(COLUMNS)}
 
 
@@ -74,7 +81,7 @@ def parse_reynolds(text):
         return math.inf
     value = float(text)
     if not value > 0:
-        raise ValueError("--reynolds must be > 0 or inf, got %s" % text)
+        raise ValueError("must be > 0 or inf")
     return value
 
 
@@ -114,21 +121,34 @@ class WctgvTaylorGreen(Application):
             "--output", action="store", type=str, default=None,
             help="Output directory (the same as PySPH's -d/--directory).")
 
+    def _process_command_line(self):
+        # PySPH makes the output directory before it hands over the options: a bad option or
+        # state must not leave an empty one behind.
+        out = os.path.abspath(self.options.output_dir)
+        existed = os.path.isdir(out)
+        try:
+            super()._process_command_line()
+        except BadInput as e:
+            if not existed and os.path.isdir(out) and not os.listdir(out):
+                os.rmdir(out)
+            sys.exit("wctgv_pysph: %s" % e)
+
     def consume_user_options(self):
         o = self.options
+        if not 0 < o.mach < 1:
+            raise BadInput("--mach %g: expected a number in (0, 1)" % o.mach)
+        if not (o.end_time > 0 and o.write_interval > 0):
+            raise BadInput("--end-time %g, --write-interval %g: expected both > 0"
+                           % (o.end_time, o.write_interval))
+        try:
+            re = parse_reynolds(o.reynolds)
+        except ValueError as e:
+            raise BadInput("--reynolds %s: %s" % (o.reynolds, e))
         self.state = read_state(o.state)
         n = self.state["x"].size
         cells = int(round(math.sqrt(n)))
         if cells * cells != n:
-            sys.exit("%s: %d particles, not an N x N lattice" % (o.state, n))
-        if not 0 < o.mach < 1:
-            sys.exit("--mach must be in (0, 1), got %g" % o.mach)
-        if not (o.end_time > 0 and o.write_interval > 0):
-            sys.exit("--end-time and --write-interval must be > 0")
-        try:
-            re = parse_reynolds(o.reynolds)
-        except ValueError as e:
-            sys.exit(str(e))
+            raise BadInput("%s: %d particles, not an N x N lattice" % (o.state, n))
         self.c0 = 1.0 / o.mach
         self.nu = 0.0 if math.isinf(re) else 1.0 / re
         self.dx = 1.0 / cells

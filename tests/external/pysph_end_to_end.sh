@@ -6,9 +6,10 @@
 #
 #   tests/external/pysph_end_to_end.sh path/to/wctgv
 #
-# Exit 77 (CTest SKIP_RETURN_CODE) where PySPH or h5py is missing. PySPH compiles each scheme's
-# generated code on first use (about 40 s for edac-tvf here, cached in ~/.pysph afterwards);
-# PYSPH_SCHEME picks another scheme (wcsph compiles in about 18 s).
+# Exit 77 (CTest SKIP_RETURN_CODE) where PySPH or h5py is missing. About 24 s once PySPH's compiled
+# code is cached in ~/.pysph; the first run compiles the scheme's generated code first (18-48 s,
+# most of a 70 s cold run on the 2 shared cores). PYSPH_SCHEME picks another of the application's
+# schemes (wcsph, edac, edac-tvf, tvf).
 set -eu
 
 WCTGV=${1:?usage: pysph_end_to_end.sh path/to/wctgv}
