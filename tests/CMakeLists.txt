@@ -91,5 +91,5 @@ set_tests_properties(cli.study.print_lists_builtins PROPERTIES
 # the html, the findings' sentences made from the numbers, their caveats and expected values.
 add_test(NAME study.report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/test_report.py
-          ${PROJECT_SOURCE_DIR}/scripts/report.py)
+          ${PROJECT_SOURCE_DIR}/scripts/report.py $<TARGET_FILE:wctgv>)
 set_tests_properties(study.report PROPERTIES LABELS "study" TIMEOUT 300)

@@ -3,7 +3,6 @@ and the definitions of every measure they and the figures use."""
 import math
 
 from .formatting import KEY_SHORT, Table, cells_text, fmt, fmt_re, g4, pct
-from .inputs import relevant
 from .measures import (EXPECTED_ORDER, KE_DEGRADED, TOO_COARSE, U_DEGRADED, classify, ke_change,
                        noise_groups, order_label, study_const, work_precision_winner)
 from .values import finite, group_by, jsonable, num, same_value
@@ -25,9 +24,9 @@ class Finding:
                 "caveat": self.caveat}
 
 
-def where_text(keys, values, solver=None):
+def where_text(study, keys, values, solver=None):
     """'Ma=0.1, Re=inf, N=64' for the keys that mean something for the solver."""
-    mine = relevant(keys, solver) if solver else keys
+    mine = study.relevant(keys, solver) if solver else keys
     return ", ".join(f"{KEY_SHORT.get(k, k)}={fmt_re(v) if k == 'reynolds' else fmt(v)}"
                      for k, v in zip(keys, values) if k in mine)
 
@@ -49,7 +48,7 @@ def noise_findings(study):
         flow = "inviscid" if re is None else f"Re {fmt(re)}"
         at = f"At Mach {fmt(ma)}, {flow}" + (f", on {cells_text(n)}" if finite(n) else "")
         rest = [k for k in others if k not in ("mach", "reynolds", "cells")]
-        extra = where_text(rest, [values[k] for k in rest], solver)
+        extra = where_text(study, rest, [values[k] for k in rest], solver)
         if extra:
             at += f" ({extra})"
         if ratio < 1:
@@ -83,7 +82,7 @@ def noise_findings(study):
                       "discretisation error, which falls as the mesh is refined"
                       + (f" ({finer_text})." if finer_text else "."))
         found.append(Finding("noise ratio",
-                             f"{solver}, {where_text(others, [values[k] for k in others], solver)}",
+                             f"{solver}, {where_text(study, others, [values[k] for k in others], solver)}",
                              sentence, ratio, expected, caveat))
     return found
 
@@ -100,7 +99,7 @@ def order_findings(study):
         cells = o.get("cells") or []
         errors = o.get("errors") or []
         fixed = o.get("fixed") or {}
-        label = order_label(o)
+        label = order_label(study, o)
         span = ", ".join(fmt(c) for c in cells)
         sentence = (f"{solver}'s {norm} converges at observed order {g4(order)} over N = {span}"
                     + (f" ({label})" if label else "")) if order > 0 else (

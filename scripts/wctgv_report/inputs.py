@@ -41,6 +41,13 @@ class Run:
         self.noise_mf = d.get("acousticNoiseMeanFree")
         latest = d.get("latest")
         self.latest = latest if isinstance(latest, dict) else {}
+        # The parameters the run's solver reads (the study asks its runner); None from a study
+        # written before summary.json listed them: then every parameter counts.
+        reads = d.get("reads")
+        if reads is not None and not (isinstance(reads, list) and
+                                      all(isinstance(k, str) for k in reads)):
+            raise InputError(path, f"{where}: expected \"reads\" to be a list of parameter names")
+        self.reads = None if reads is None else set(reads)
         self.series = {}  # column -> np.array over time, from results.csv
 
     @property
@@ -100,6 +107,12 @@ class Study:
             raise InputError(path, "expected \"orderNorms\" to be a list of objects with a name")
         self.order_norms = norms
         self.runs = [Run(r, i, path) for i, r in enumerate(s["runs"])]
+        self.reads = {}  # solver -> the parameters any of its runs reads (None: not listed)
+        for r in self.runs:
+            if r.reads is None or self.reads.get(r.solver, set()) is None:
+                self.reads[r.solver] = None
+            else:
+                self.reads[r.solver] = self.reads.get(r.solver, set()) | r.reads
         self._read_results()
 
     def _read_results(self):
@@ -133,7 +146,7 @@ class Study:
 
     # Labels that say what differs between runs, not everything about them.
     def label(self, run, keys=None, solver=True, fallback=True):
-        keys = relevant(self.vary if keys is None else keys, run.solver)
+        keys = self.relevant(self.vary if keys is None else keys, run.solver)
         parts = [run.solver] if solver else []
         for k in keys:
             v = run.p(k)
@@ -142,11 +155,21 @@ class Study:
             elif k == "reynolds":
                 parts.append(f"Re={fmt_re(v)}")
             else:
-                # In an SPH run's label sph.courant can only be SPH's: drop the prefix.
-                name = k[4:] if run.solver == "sph" and k.startswith("sph.") else k
+                # A block's key (sph.courant) can only be the block's where the solver reads
+                # no top-level key of that name: drop the prefix.
+                name = k
+                block, _, rest = k.partition(".")
+                mine = self.reads.get(run.solver)
+                if rest and mine is not None and rest not in mine:
+                    name = rest
                 parts.append(f"{KEY_SHORT.get(k, name)}={fmt(v)}")
         # Nothing varied to tell runs apart: the case name does (unless the caller wants "").
         return " ".join(parts) if parts or not fallback else run.case
+
+    def relevant(self, keys, solver):
+        """The keys that mean something for this solver: those its runs read (summary.json)."""
+        mine = self.reads.get(solver)
+        return list(keys) if mine is None else [k for k in keys if k in mine]
 
     def solvers(self, runs=None):
         out = []
@@ -159,14 +182,6 @@ class Study:
         return f"wctgv report {self.dir}"
 
 
-MESH_ONLY = {"courant", "cellValue", "solver", "format"}  # as the study runs them (spec.cpp)
-
-
-def relevant(keys, solver):
-    """The keys that mean something for this solver: sph.* only for SPH, MESH_ONLY not for it."""
-    if solver == "sph":
-        return [k for k in keys if k not in MESH_ONLY]
-    return [k for k in keys if not k.startswith("sph.")]
 
 
 def read_contours(study):

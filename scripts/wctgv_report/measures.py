@@ -3,7 +3,6 @@ running noise, the classic/wc pairs, the work-precision comparison."""
 import numpy as np
 
 from .formatting import KEY_SHORT, fmt, fmt_re
-from .inputs import relevant
 from .values import distinct, finite, group_by, same_value
 
 # Thresholds of the stability classes (stated in the definitions and the map's legend).
@@ -23,7 +22,7 @@ def noise_groups(study):
         if k not in others:
             others.insert(0 if k == "mach" else 1, k)
     def key(r):
-        mine = relevant(others, r.solver)
+        mine = study.relevant(others, r.solver)
         return (r.solver,) + tuple(r.p(k) if k in mine else None for k in others)
     groups = group_by(study.runs, key)
     order = study.solvers()
@@ -35,9 +34,9 @@ def fixed_matches(fixed, run):
     return all(same_value(run.p(k), v) for k, v in fixed.items() if k in run.params)
 
 
-def order_label(o):
+def order_label(study, o):
     fixed = o.get("fixed") or {}
-    fixed = {k: fixed[k] for k in relevant(list(fixed), o.get("solver"))}
+    fixed = {k: fixed[k] for k in study.relevant(list(fixed), o.get("solver"))}
     return ", ".join(f"{KEY_SHORT.get(k, k)}={fmt_re(v) if k == 'reynolds' else fmt(v)}"
                      for k, v in fixed.items())
 

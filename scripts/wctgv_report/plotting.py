@@ -13,9 +13,17 @@ import numpy as np  # noqa: E402
 from .outputs import FILE_MODE  # noqa: E402
 
 DPI = 110
-SOLVER_LINESTYLE = {"sonicLiquidFoam": "-", "rhoPimpleFoam": "-.", "sph": "--"}
-SOLVER_MARKER = {"sonicLiquidFoam": "o", "rhoPimpleFoam": "s", "sph": "^"}
-SOLVER_COLOUR = ["tab:green", "tab:purple", "tab:orange", "tab:brown"]  # by solver, in order
+# Each solver's colour, marker and line style. The toolkit's own solvers keep theirs in every
+# study; any other name (an external code's label, e.g. pysph-wcsph) takes the styles below in the
+# order of the sorted unknown names, so the same set of solvers is drawn the same way every time.
+KNOWN_SOLVER_STYLE = {"sonicLiquidFoam": ("tab:green", "o", "-"),
+                      "sph": ("tab:purple", "^", "--"),
+                      "rhoPimpleFoam": ("tab:orange", "s", "-."),
+                      "spectral": ("tab:brown", "*", (0, (1, 1)))}
+OTHER_SOLVER_COLOURS = ["tab:cyan", "tab:olive", "tab:pink", "tab:gray", "navy", "maroon",
+                        "darkgoldenrod", "teal"]
+OTHER_SOLVER_MARKERS = ["D", "v", "P", "X", "<", ">", "p", "h"]
+OTHER_SOLVER_LINESTYLES = [":", (0, (5, 1)), (0, (3, 1, 1, 1)), (0, (5, 2, 1, 2, 1, 2))]
 INIT_COLOUR = {"classic": "tab:blue", "wc": "tab:red"}  # as the benchmark's figure
 # The norms to draw come from summary.json's "orderNorms" (the toolkit's norm table), coloured in
 # this order.
@@ -23,6 +31,22 @@ NORM_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown"
                 "tab:olive", "tab:cyan", "tab:grey", "tab:red"]
 CLASS_COLOUR = {"accurate": "#7bc47f", "degraded": "#f0b44c", "blown up": "#e06666",
                 "not run": "#cccccc"}
+
+
+class SolverStyle:
+    def __init__(self, colour, marker, linestyle):
+        self.colour, self.marker, self.linestyle = colour, marker, linestyle
+
+
+def solver_styles(solvers):
+    """solver name -> SolverStyle, for every name in `solvers` (see KNOWN_SOLVER_STYLE)."""
+    out = {s: SolverStyle(*KNOWN_SOLVER_STYLE[s]) for s in solvers if s in KNOWN_SOLVER_STYLE}
+    others = sorted({s for s in solvers if s not in KNOWN_SOLVER_STYLE})
+    for k, s in enumerate(others):
+        out[s] = SolverStyle(OTHER_SOLVER_COLOURS[k % len(OTHER_SOLVER_COLOURS)],
+                             OTHER_SOLVER_MARKERS[k % len(OTHER_SOLVER_MARKERS)],
+                             OTHER_SOLVER_LINESTYLES[k % len(OTHER_SOLVER_LINESTYLES)])
+    return out
 
 
 def save_figure(fig, study, sec):

@@ -1,16 +1,26 @@
 #!/usr/bin/env python3
-"""scripts/report.py on a small synthetic study output (no solver runs): the html embeds every
-figure and the findings, the findings' sentences carry the numbers they were made from with
-their caveats and expected values, and the stability classes tell blown-up, degraded and
-accurate runs apart.
+"""scripts/report.py on a small study output (no solver runs): the html embeds every figure and
+the findings, the findings' sentences carry the numbers they were made from with their caveats
+and expected values, and the stability classes tell blown-up, degraded and accurate runs apart.
 
-    test_report.py REPORT_PY        (CTest: study.report)
+The inputs are those a real `wctgv study` wrote (data/report-study/: summary.json, results.csv
+and the report's contours.json, from study.spec), with the numbers each test needs put into
+them, so that they keep the study's shape. Given WCTGV, a tiny SPH-only study is run and its
+files are compared with the fixture's shape: a change of what the study writes fails here until
+the fixture is made again:
+
+    WM_PROJECT_DIR=/usr/share/openfoam wctgv study tests/study/data/report-study/study.spec /tmp/s
+    wctgv report /tmp/s
+    cp /tmp/s/summary.json /tmp/s/results.csv /tmp/s/report/data/contours.json \
+       tests/study/data/report-study/
+
+    test_report.py REPORT_PY [WCTGV]        (CTest: study.report)
 """
+import copy
 import csv
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -18,12 +28,21 @@ import tempfile
 import unittest
 
 REPORT_PY = None
+WCTGV = None
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
-NORMS = [{"name": "U_L2", "field": "U", "kind": "L2", "meaning": "L2 velocity error"},
-         {"name": "p_L2", "field": "p", "kind": "L2", "meaning": "L2 pressure error"}]
-COLUMNS = ["time", "U_L2", "U_L2rel", "p_L2", "ke", "ke_exact", "ke_relerr", "pCentre",
-           "pCentre_exact", "pCentre_relerr"]
+FIXTURE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "report-study")
 FIGURES = ["centrePressure", "ke", "convergence", "workPrecision", "stability", "contours"]
+
+
+def read_fixture():
+    with open(os.path.join(FIXTURE, "summary.json"), encoding="utf-8") as f:
+        summary = json.load(f)
+    with open(os.path.join(FIXTURE, "results.csv"), newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        header, rows = reader.fieldnames, list(reader)
+    with open(os.path.join(FIXTURE, "contours.json"), encoding="utf-8") as f:
+        contours = json.load(f)
+    return summary, header, rows, contours
 
 
 def series(noise, ke_end, u_rel, n=11, end=1.0, ke0=0.25):
@@ -41,68 +60,106 @@ def series(noise, ke_end, u_rel, n=11, end=1.0, ke0=0.25):
     return rows
 
 
-class Synthetic:
-    """A study with two solvers at 32^2 and 64^2, classic and wc, Mach 0.1, Re 100."""
+# (solver, cells, init) -> (noise, ke change, U_L2rel, status): two solvers at the fixture's
+# 16^2 and 24^2, classic and wc, Mach 0.1.
+PLAN = {("sonicLiquidFoam", 16, "classic"): (0.0143, -0.001, 0.002, "ok"),
+        ("sonicLiquidFoam", 16, "wc"): (0.0111, -0.001, 0.001, "ok"),
+        ("sonicLiquidFoam", 24, "classic"): (0.0110, -0.001, 0.004, "ok"),
+        ("sonicLiquidFoam", 24, "wc"): (0.0011, -0.001, 0.0003, "ok"),
+        ("sph", 16, "classic"): (0.02, -0.97, 0.5, "ok"),       # lost 97%: degraded
+        ("sph", 16, "wc"): (0.02, -0.01, 0.02, "failed"),       # blew up
+        ("sph", 24, "classic"): (0.008, -0.002, 0.01, "ok"),
+        ("sph", 24, "wc"): (0.002, -0.002, 0.005, "ok")}
+# (solver, initialState, norm) -> (order, errors at 16 and 24)
+ORDERS = {("sonicLiquidFoam", "classic", "U_L2"): (-0.97, [5.18e-4, 1.014e-3]),
+          ("sonicLiquidFoam", "wc", "U_L2"): (0.55, [4.97e-4, 2.83e-4]),
+          ("sph", "wc", "U_L2"): (1.5, [1e-2, 3.5e-3])}
 
-    def __init__(self, root):
+
+class Synthetic:
+    """The fixture study with the numbers of PLAN and ORDERS (and, given `external`, the SPH runs
+    once more under that solver name, as the `external` runner labels a code's runs)."""
+
+    def __init__(self, root, plan=PLAN, orders=ORDERS, external=None):
         self.dir = os.path.join(root, "s")
         os.makedirs(self.dir)
+        summary, header, fixture_rows, contours = read_fixture()
+        by_run = {}
+        for row in fixture_rows:
+            by_run.setdefault((row["case"], row["solver"]), []).append(row)
+        template = {(r["solver"], r["params"]["cells"], r["params"]["initialState"]): r
+                    for r in summary["runs"]}
         runs, results = [], []
-        # (solver, cells, init) -> (noise, ke change, U_L2rel, status)
-        plan = {("sonicLiquidFoam", 32, "classic"): (0.0143, -0.001, 0.002, "ok"),
-                ("sonicLiquidFoam", 32, "wc"): (0.0111, -0.001, 0.001, "ok"),
-                ("sonicLiquidFoam", 64, "classic"): (0.0110, -0.001, 0.004, "ok"),
-                ("sonicLiquidFoam", 64, "wc"): (0.0011, -0.001, 0.0003, "ok"),
-                ("sph", 32, "classic"): (0.02, -0.97, 0.5, "ok"),       # lost 97%: degraded
-                ("sph", 32, "wc"): (0.02, -0.01, 0.02, "failed"),       # blew up
-                ("sph", 64, "classic"): (0.008, -0.002, 0.01, "ok"),
-                ("sph", 64, "wc"): (0.002, -0.002, 0.005, "ok")}
+        plan = dict(plan)
+        if external:
+            for (solver, cells, init), v in list(plan.items()):
+                if solver == "sph":
+                    plan[(external, cells, init)] = v
         for (solver, cells, init), (noise, ke_end, u_rel, status) in plan.items():
-            case = f"cells-{cells}_initialState-{init}"
+            base = template[("sph" if solver == external else solver, cells, init)]
+            run = copy.deepcopy(base)
             rows = series(noise, ke_end, u_rel, n=6 if status == "failed" else 11)
-            for r in rows:
-                results.append({"case": case, "solver": solver, "status": status, **r})
-            runs.append({"case": case, "solver": solver, "status": status,
-                         "message": "NaN in rho" if status == "failed" else "",
-                         "failedAt": 0.5 if status == "failed" else None,
-                         "reachedTime": rows[-1]["time"], "wall_s": cells / 8.0,
-                         "cpu_s": cells / 8.0, "acousticNoise": noise,
-                         "acousticNoiseMeanFree": noise,
-                         "params": {"mach": 0.1, "reynolds": 100, "cells": cells,
-                                    "initialState": init},
-                         "latest": rows[-1]})
-        orders = [
-            {"solver": "sonicLiquidFoam", "fixed": {"initialState": "classic"}, "norm": "U_L2",
-             "order": -0.97, "cells": [32, 64], "errors": [5.18e-4, 1.014e-3]},
-            {"solver": "sonicLiquidFoam", "fixed": {"initialState": "wc"}, "norm": "U_L2",
-             "order": 0.55, "cells": [32, 64], "errors": [4.97e-4, 2.83e-4]},
-            {"solver": "sph", "fixed": {"initialState": "wc"}, "norm": "U_L2",
-             "order": 1.5, "cells": [32, 64], "errors": [1e-2, 3.5e-3]}]
-        summary = {"study": "synthetic", "title": "Synthetic study", "command": "wctgv study x",
-                   "figures": FIGURES, "vary": ["cells", "initialState"],
-                   "orderNorms": NORMS, "runs": runs, "orders": orders}
+            old = by_run[(base["case"], base["solver"])]
+            for i, r in enumerate(rows):
+                row = dict(old[min(i, len(old) - 1)])  # every column the study writes
+                row.update({k: repr(v) for k, v in r.items()})
+                row.update({"solver": solver, "status": status, "wall_s": repr(cells / 8.0),
+                            "cpu_s": repr(cells / 8.0)})
+                results.append(row)
+            run.update({"solver": solver, "status": status,
+                        "message": "NaN in rho" if status == "failed" else "",
+                        "failedAt": 0.5 if status == "failed" else None,
+                        "reachedTime": rows[-1]["time"], "wall_s": cells / 8.0,
+                        "cpu_s": cells / 8.0, "acousticNoise": noise,
+                        "acousticNoiseMeanFree": noise})
+            run["latest"].update(rows[-1])
+            if solver == external:
+                # What an external code reads: the scene, its own block, not SPH's.
+                run["reads"] = [k for k in run["reads"] if not k.startswith("sph.")] + [
+                    k for k in run["params"] if k.startswith("external.")]
+            runs.append(run)
+        kept = []
+        for o in summary["orders"]:
+            got = orders.get((o["solver"], o["fixed"].get("initialState"), o["norm"]))
+            if got:
+                kept.append(dict(o, order=got[0], errors=got[1]))
+        summary.update({"title": "Synthetic study", "figures": FIGURES, "runs": runs,
+                        "orders": kept})
         with open(os.path.join(self.dir, "summary.json"), "w") as f:
             json.dump(summary, f)
         with open(os.path.join(self.dir, "results.csv"), "w", newline="") as f:
-            w = csv.DictWriter(f, ["case", "solver", "status"] + COLUMNS)
+            w = csv.DictWriter(f, header)
             w.writeheader()
             w.writerows(results)
         data = os.path.join(self.dir, "report", "data")
         os.makedirs(data)
-        n = 8
+        n = contours["cells"]
+        solvers = ["sonicLiquidFoam", "sph"] + ([external] if external else [])
         with open(os.path.join(data, "contours.json"), "w") as f:
-            json.dump({"case": "cells-64_initialState-wc", "time": 1, "cells": n,
-                       "file": "contours.csv", "solvers": ["sonicLiquidFoam", "sph"]}, f)
-        with open(os.path.join(data, "contours.csv"), "w") as f:
-            f.write("x,y,p_exact,omega_exact,p_sonicLiquidFoam,omega_sonicLiquidFoam,"
-                    "p_sph,omega_sph\n")
+            json.dump(dict(contours, solvers=solvers), f)
+        with open(os.path.join(data, contours["file"]), "w") as f:
+            f.write(",".join(["x", "y", "p_exact", "omega_exact"] +
+                             [f"{q}_{s}" for s in solvers for q in ("p", "omega")]) + "\n")
             for j in range(n):
                 for i in range(n):
                     x, y = (i + 0.5) / n, (j + 0.5) / n
                     p = (math.cos(4 * math.pi * x) + math.cos(4 * math.pi * y)) / 4
                     w = 4 * math.pi * math.sin(2 * math.pi * x) * math.sin(2 * math.pi * y)
                     # SPH's pressure carries a mean offset of 0.3: the map must not show it.
-                    f.write(f"{x},{y},{p},{w},{p * 1.001},{w * 0.999},{p + 0.3},{w * 0.98}\n")
+                    values = [x, y, p, w, p * 1.001, w * 0.999, p + 0.3, w * 0.98]
+                    if external:
+                        values += [p * 0.99, w * 0.97]
+                    f.write(",".join(repr(v) for v in values) + "\n")
+
+
+def render(study):
+    out = os.path.join(study.dir, "report")
+    proc = subprocess.run([PYTHON, REPORT_PY, study.dir, out], capture_output=True, text=True)
+    with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+        html = f.read()
+    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+        summary = json.load(f)
+    return proc, html, summary
 
 
 class ReportTest(unittest.TestCase):
@@ -110,13 +167,7 @@ class ReportTest(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp()
         cls.study = Synthetic(cls.tmp)
-        out = os.path.join(cls.study.dir, "report")
-        cls.proc = subprocess.run([PYTHON, REPORT_PY, cls.study.dir, out],
-                                  capture_output=True, text=True)
-        with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
-            cls.html = f.read()
-        with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-            cls.summary = json.load(f)
+        cls.proc, cls.html, cls.summary = render(cls.study)
         cls.findings = cls.summary["keyFindings"]
 
     @classmethod
@@ -140,7 +191,7 @@ class ReportTest(unittest.TestCase):
             self.assertIn(f["sentence"].replace("'", "&#x27;"), self.html)
 
     def test_noise_sentence_from_the_numbers(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=64")
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=24")
         self.assertAlmostEqual(f["value"], 0.0011 / 0.0110, places=12)
         self.assertEqual(f["expected"], 0.1)  # the benchmark: about Ma
         self.assertIn("cuts sonicLiquidFoam's centre-pressure noise 10x (0.011 to 0.0011)",
@@ -149,11 +200,11 @@ class ReportTest(unittest.TestCase):
         self.assertIsNone(f["caveat"])  # ratio at Ma: nothing to excuse
 
     def test_coarse_resolution_has_its_caveat(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=32")
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=16")
         self.assertAlmostEqual(f["value"], 0.0111 / 0.0143, places=12)
         self.assertIn("0.7762", f["sentence"])  # 4 significant digits
-        self.assertIn("32² is too coarse to show the headline", f["caveat"])
-        self.assertIn("on 64² it is 0.1", f["caveat"])
+        self.assertIn("16² is too coarse to show the headline", f["caveat"])
+        self.assertIn("on 24² it is 0.1", f["caveat"])
 
     def test_negative_order_explained(self):
         f = self.finding("observed order", "initialState=classic")
@@ -180,9 +231,9 @@ class ReportTest(unittest.TestCase):
         self.assertEqual(f["value"], 2)  # accurate runs
         table = next(x for x in self.summary["figures"] if x["name"] == "stability")
         cls = {(r[0], r[1]): r[table["columns"].index("class")] for r in table["rows"]}
-        self.assertEqual(cls[("cells-32_initialState-classic", "sph")], "degraded")
-        self.assertEqual(cls[("cells-32_initialState-wc", "sph")], "blown up")
-        self.assertEqual(cls[("cells-64_initialState-wc", "sph")], "accurate")
+        self.assertEqual(cls[("cells-16_initialState-classic", "sph")], "degraded")
+        self.assertEqual(cls[("cells-16_initialState-wc", "sph")], "blown up")
+        self.assertEqual(cls[("cells-24_initialState-wc", "sph")], "accurate")
 
     def test_ke_relative_to_t0(self):
         f = self.finding("ke change", "sonicLiquidFoam")
@@ -203,6 +254,120 @@ class ReportTest(unittest.TestCase):
         self.assertGreater(rows[("sonicLiquidFoam", "p - mean(p)")][2], 1e-5)
 
 
+class ExternalSolverTest(unittest.TestCase):
+    """A third solver with a name the report has never seen (as the external runner labels a
+    code's runs): every figure draws it, the findings name and compare it."""
+    NAME = "pysph-wcsph"
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.study = Synthetic(cls.tmp, external=cls.NAME)
+        cls.proc, cls.html, cls.summary = render(cls.study)
+        cls.findings = cls.summary["keyFindings"]
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_every_figure_renders_and_tabulates_it(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
+        for name in FIGURES:
+            self.assertRegex(self.html, f'<img alt="{name}" src="data:image/png;base64,')
+        for fig in self.summary["figures"]:
+            if fig["name"] == "convergence":
+                continue  # the orders' table: the fixture has none of the external code
+            col = fig["columns"].index("solver")
+            self.assertIn(self.NAME, [r[col] for r in fig["rows"]], fig["name"])
+
+    def test_findings_name_it(self):
+        stab = [f for f in self.findings if f["measure"] == "stability" and
+                f["where"].startswith(self.NAME)]
+        self.assertEqual(len(stab), 1)
+        self.assertIn(f"Of {self.NAME}'s 4 runs: 2 accurate, 1 degraded, 1 blown up",
+                      stab[0]["sentence"])
+        noise = [f for f in self.findings if f["measure"] == "noise ratio" and
+                 f["where"] == f"{self.NAME}, Ma=0.1, Re=100, N=24"]
+        self.assertEqual(len(noise), 1)
+        self.assertIn(f"cuts {self.NAME}'s centre-pressure noise 4x (0.008 to 0.002)",
+                      noise[0]["sentence"])
+        wp = [f for f in self.findings if f["measure"] == "work-precision"]
+        self.assertEqual(len(wp), 1)
+        self.assertIn(f"{self.NAME} ", wp[0]["sentence"])
+
+    def test_its_labels_keep_only_the_keys_it_reads(self):
+        sys.path.insert(0, os.path.dirname(os.path.abspath(REPORT_PY)))
+        from wctgv_report.inputs import Study
+        study = Study(self.study.dir, os.path.join(self.tmp, "unused"))
+        keys = ["sph.delta", "external.label", "courant", "cells"]
+        self.assertEqual(study.relevant(keys, self.NAME), ["external.label", "cells"])
+        self.assertEqual(study.relevant(keys, "sph"), ["sph.delta", "cells"])
+        self.assertEqual(study.relevant(keys, "sonicLiquidFoam"), ["courant", "cells"])
+
+
+class SolverStyleTest(unittest.TestCase):
+    def setUp(self):
+        sys.path.insert(0, os.path.dirname(os.path.abspath(REPORT_PY)))
+        from wctgv_report import plotting
+        self.plotting = plotting
+
+    def test_known_solvers_keep_theirs_and_others_are_distinct_and_stable(self):
+        names = ["pysph-wcsph", "sonicLiquidFoam", "pysph-edac-tvf", "sph", "spectral", "dualsph"]
+        a = self.plotting.solver_styles(names)
+        b = self.plotting.solver_styles(list(reversed(names)))
+        self.assertEqual(set(a), set(names))
+        for n in names:
+            self.assertEqual(vars(a[n]), vars(b[n]), n)  # not the order of appearance
+        self.assertEqual(a["sonicLiquidFoam"].colour, "tab:green")
+        self.assertEqual(a["sph"].marker, "^")
+        # The unknown names take the free styles in sorted order: none shares another's.
+        for attr in ("colour", "marker"):
+            values = [getattr(a[n], attr) for n in names]
+            self.assertEqual(len(set(map(str, values))), len(names), attr)
+        self.assertEqual(a["dualsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[0])
+        self.assertEqual(a["pysph-wcsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[2])
+
+
+class FixtureShapeTest(unittest.TestCase):
+    """The fixture has the shape of what `wctgv study` writes today (needs WCTGV)."""
+
+    def test_a_real_study_writes_the_fixture_shape(self):
+        if not WCTGV:
+            self.skipTest("no wctgv given (test_report.py REPORT_PY WCTGV)")
+        tmp = tempfile.mkdtemp()
+        try:
+            spec = os.path.join(tmp, "tiny.spec")
+            with open(spec, "w") as f:
+                f.write("name tiny;\nscene { mach 0.1; reynolds 100; endTime 0.02; "
+                        "writeInterval 0.01; }\nvary { cells (8 12); }\nsolvers (sph);\n"
+                        "figures (ke convergence);\n")
+            proc = subprocess.run([WCTGV, "study", spec, os.path.join(tmp, "s")],
+                                  capture_output=True, text=True)
+            self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+            with open(os.path.join(tmp, "s", "summary.json"), encoding="utf-8") as f:
+                got = json.load(f)
+            with open(os.path.join(tmp, "s", "results.csv"), newline="", encoding="utf-8") as f:
+                header = next(csv.reader(f))
+        finally:
+            shutil.rmtree(tmp)
+        want, want_header, _, _ = read_fixture()
+        redo = " (the study's output changed: make the fixture again, see this file's docstring)"
+        self.assertEqual(list(got), list(want), "summary.json's keys" + redo)
+        run, fixture_run = got["runs"][0], want["runs"][0]
+        self.assertEqual(list(run), list(fixture_run), "a run's keys" + redo)
+        self.assertEqual(list(run["latest"]), list(fixture_run["latest"]),
+                         "a run's latest values" + redo)
+        self.assertLessEqual(set(fixture_run["params"]), set(run["params"]), "params" + redo)
+        self.assertTrue(got["orders"])
+        self.assertEqual(list(got["orders"][0]), list(want["orders"][0]), "an order's keys" + redo)
+        params = set(run["params"])
+        self.assertEqual([c for c in header if c not in params],
+                         [c for c in want_header if c not in set(fixture_run["params"])],
+                         "results.csv's columns" + redo)
+
+
 if __name__ == "__main__":
     REPORT_PY = sys.argv.pop(1)
+    if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
+        WCTGV = sys.argv.pop(1)
     unittest.main()

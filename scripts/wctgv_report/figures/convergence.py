@@ -2,7 +2,6 @@
 import numpy as np
 
 from ..formatting import DL, Table
-from ..inputs import relevant
 from ..measures import fixed_matches, order_label
 from ..plotting import NORM_COLOURS, legend, plt, save_figure
 from ..values import distinct, finite, group_by, num
@@ -11,7 +10,7 @@ from ..values import distinct, finite, group_by, num
 def fig_convergence(study, sec):
     sec.table = Table(["solver", "fixed", "norm", "order", "cells", "errors"])
     for o in study.orders:
-        sec.table.add(o.get("solver"), order_label(o), o.get("norm"), o.get("order"),
+        sec.table.add(o.get("solver"), order_label(study, o), o.get("norm"), o.get("order"),
                       o.get("cells"), o.get("errors"))
     runs = [r for r in study.runs if r.ok and finite(r.p("cells"))]
     if len(distinct([r.p("cells") for r in runs])) < 2:
@@ -24,7 +23,7 @@ def fig_convergence(study, sec):
     panels = []
     for solver in study.solvers(runs):
         mine = [r for r in runs if r.solver == solver]
-        for _, grp in group_by(mine, lambda r: tuple(r.p(k) for k in relevant(rest, solver))):
+        for _, grp in group_by(mine, lambda r: tuple(r.p(k) for k in study.relevant(rest, solver))):
             if len(distinct([r.p("cells") for r in grp])) >= 2:
                 panels.append((solver, sorted(grp, key=lambda r: r.p("cells"))))
     if not panels:

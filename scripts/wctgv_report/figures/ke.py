@@ -1,7 +1,7 @@
 """Figure "ke": kinetic energy relative to each run's t = 0 value, one panel per Reynolds number."""
 from ..formatting import DL, Table, fmt_re
 from ..measures import ke_change
-from ..plotting import SOLVER_COLOUR, legend, plt, save_figure, shade
+from ..plotting import legend, plt, save_figure, shade, solver_styles
 from ..values import distinct, same_value
 
 
@@ -25,7 +25,7 @@ def fig_ke(study, sec):
     nrow = -(-len(res) // ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(max(8.0, 5.2 * ncol), 4.6 * nrow),
                              squeeze=False)
-    solvers = study.solvers(runs)
+    solver_style = solver_styles(study.solvers())
     cells = distinct([r.p("cells") for r in runs])
     inits = distinct([r.p("initialState") for r in runs])
     styles = ["-", "--", ":", "-."]
@@ -33,13 +33,12 @@ def fig_ke(study, sec):
         ax = axes[n // ncol][n % ncol]
         here = [r for r in runs if same_value(r.p("reynolds"), re)]
         for r in here:
-            si = solvers.index(r.solver)
             ci = next(i for i, v in enumerate(cells) if same_value(v, r.p("cells")))
             k = len(cells) - 1 - ci  # finest first
             ii = next(i for i, v in enumerate(inits) if same_value(v, r.p("initialState")))
             t, ke = r.series["time"], r.series["ke"]
             ax.plot(t, 100.0 * (ke / ke[0] - 1.0),
-                    color=shade(SOLVER_COLOUR[si % len(SOLVER_COLOUR)], k, len(cells)),
+                    color=shade(solver_style[r.solver].colour, k, len(cells)),
                     ls=styles[ii % len(styles)], lw=2.0 - 0.8 * k / max(len(cells) - 1, 1),
                     label=study.label(r))
         best = max((r for r in here if r.has_series("ke_exact")),

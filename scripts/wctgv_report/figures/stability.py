@@ -4,7 +4,6 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
 
 from ..formatting import DL, KEY_SHORT, Table, fmt, fmt_re, g4, pct
-from ..inputs import relevant
 from ..measures import KE_DEGRADED, U_DEGRADED, classify, ke_change, running_noise
 from ..plotting import CLASS_COLOUR, colours, legend, plt, save_figure
 from ..values import distinct, finite, same_value
@@ -42,7 +41,7 @@ def fig_stability(study, sec):
 
 def map_keys(study, solver):
     """The map's axes: the first two varied keys other than cells that matter to the solver."""
-    keys = [k for k in relevant(study.vary, solver) if k != "cells"][:2]
+    keys = [k for k in study.relevant(study.vary, solver) if k != "cells"][:2]
     if not keys and "cells" in study.vary:
         keys = ["cells"]
     return keys
@@ -54,7 +53,7 @@ def stability_map(study, ax, solver, keys):
     yk = keys[1] if len(keys) > 1 else None
     xs = distinct([r.p(xk) for r in runs]) if xk else [None]
     ys = distinct([r.p(yk) for r in runs]) if yk else [None]
-    extra = [k for k in relevant(study.vary, solver) if k not in keys]
+    extra = [k for k in study.relevant(study.vary, solver) if k not in keys]
     for i, xv in enumerate(xs):
         for j, yv in enumerate(ys):
             here = [r for r in runs if (xk is None or same_value(r.p(xk), xv)) and
@@ -121,7 +120,7 @@ def stability_growth(study, ax_ke, ax_noise, solver, keys):
     for r, c in zip(runs, run_colours):
         t = r.series["time"]
         ls, lw = ("-", 1.5) if r.ok else ((0, (3, 2)), 1.1)
-        lab = study.label(r, relevant(study.vary, solver), solver=False) + (
+        lab = study.label(r, study.relevant(study.vary, solver), solver=False) + (
             "" if r.ok else " (failed)")
         if by_key:
             lab = "_nolegend_"

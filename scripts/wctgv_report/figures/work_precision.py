@@ -1,7 +1,6 @@
 """Figure "workPrecision": U_L2 at the latest time against wall time."""
 from ..formatting import DL, Table, fmt
-from ..inputs import relevant
-from ..plotting import SOLVER_LINESTYLE, SOLVER_MARKER, colours, legend, plt, save_figure
+from ..plotting import colours, legend, plt, save_figure, solver_styles
 from ..values import finite, group_by, num
 
 
@@ -18,15 +17,16 @@ def fig_work_precision(study, sec):
         sec.note = "No ok run with both a wall time and a velocity error: figure skipped."
         return
     groups = group_by(pts, lambda r: (r.solver,) + tuple(r.p(k) for k in
-                                                          relevant(rest, r.solver)))
+                                                          study.relevant(rest, r.solver)))
+    styles = solver_styles(study.solvers())
     fig, ax = plt.subplots(figsize=(8, 5.2))
     for (key, grp), c in zip(groups, colours(len(groups))):
         grp = sorted(grp, key=lambda r: num(r.p("cells")))
         x = [r.wall_s for r in grp]
         y = [r.last("U_L2") for r in grp]
         lab = study.label(grp[0], rest)
-        ax.loglog(x, y, marker=SOLVER_MARKER.get(key[0], "D"), color=c, ms=6,
-                  ls=SOLVER_LINESTYLE.get(key[0], ":"), lw=1.3, label=lab)
+        style = styles[key[0]]
+        ax.loglog(x, y, marker=style.marker, color=c, ms=6, ls=style.linestyle, lw=1.3, label=lab)
         for r, xi, yi in zip(grp, x, y):
             ax.annotate(f"{fmt(r.p('cells'))}", (xi, yi), textcoords="offset points",
                         xytext=(5, 4), fontsize=7.5, color=c)
