@@ -24,6 +24,7 @@ add_executable(wctgv_tests
   fuzz/fuzz_entry.cpp
   fuzz/test_fuzz_replay.cpp
   metrics/test_case_errors.cpp
+  particles/test_readers.cpp
   sph/test_pair_kernels.cpp
   sph/test_reproducibility.cpp
   sph/test_sph.cpp
@@ -36,7 +37,8 @@ add_executable(wctgv_tests
 target_include_directories(wctgv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wctgv_tests PRIVATE wctgv_cli GTest::gtest_main)
 target_compile_definitions(wctgv_tests PRIVATE WCTGV_EXECUTABLE="$<TARGET_FILE:wctgv>"
-  WCTGV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz" WCTGV_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+  WCTGV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz" WCTGV_PARTICLES_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/particles/data"
+  WCTGV_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(wctgv_tests wctgv)
 gtest_discover_tests(wctgv_tests DISCOVERY_TIMEOUT 60)
 

@@ -25,7 +25,7 @@ const std::map<std::string, std::vector<std::string>>& defaults() {
       {"p", {"p", "pressure", "Press"}},
       {"rho", {"rho", "density", "Rhop", "Rho"}},
       {"mass", {"m", "mass", "Mass"}},
-      {"volume", {"volume", "V"}},
+      {"volume", {"volume", "Volume", "vol"}},
       {"h", {"h"}}};
   return d;
 }

@@ -731,7 +731,11 @@ class Legacy {
         word();
         const std::size_t arrays = number("the number of arrays");
         for (std::size_t k = 0; k < arrays; ++k) {
-          const std::string name = word();
+          std::string name = word();
+          while (name == "METADATA") {
+            skipMetadata();
+            name = word();
+          }
           if (name == "NULL_ARRAY") continue;
           if (name.empty()) fail("FIELD ends after " + std::to_string(k) + " arrays");
           const std::size_t comps = number("the number of components");
@@ -752,10 +756,7 @@ class Legacy {
           }
         }
       } else if (w == "METADATA") {
-        // VTK 5.1's METADATA block (component names, information keys) ends at a blank line.
-        line();
-        while (pos_ < t_.size() && !trimmed(line()).empty()) {
-        }
+        skipMetadata();
       } else {
         fail("unexpected '" + printable(w) +
              "' (expected POINTS, cells, POINT_DATA, CELL_DATA, SCALARS, VECTORS or FIELD)");
@@ -767,7 +768,13 @@ class Legacy {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(file_, lineAt(t_, pos_), what);
+    throw InputError(file_, lineAt(t_, token_), what);
+  }
+  // VTK 5.1's METADATA block (component names, information keys) ends at a blank line.
+  void skipMetadata() {
+    line();
+    while (pos_ < t_.size() && !trimmed(line()).empty()) {
+    }
   }
   static std::string_view trimmed(std::string_view s) {
     while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
@@ -775,6 +782,7 @@ class Legacy {
     return s;
   }
   std::string_view line() {
+    token_ = pos_;
     const std::size_t e = t_.find('\n', pos_);
     const std::size_t stop = e == std::string::npos ? t_.size() : e;
     std::string_view l(t_.data() + pos_, stop - pos_);
@@ -784,6 +792,7 @@ class Legacy {
   std::string word() {
     while (pos_ < t_.size() && isSpace(t_[pos_])) ++pos_;
     const std::size_t b = pos_;
+    token_ = b;
     while (pos_ < t_.size() && !isSpace(t_[pos_])) ++pos_;
     return t_.substr(b, pos_ - b);
   }
@@ -829,7 +838,7 @@ class Legacy {
         if (p < end && *p == '+') ++p;
         double v = 0.0;
         const auto r = std::from_chars(p, end, v);
-        pos_ = static_cast<std::size_t>(p - t_.data());
+        pos_ = token_ = static_cast<std::size_t>(p - t_.data());
         if (p == end) fail(std::to_string(i) + " of " + std::to_string(count) + " values, then the end of the file");
         if ((r.ec != std::errc() && r.ec != std::errc::result_out_of_range) ||
             (r.ptr < end && !isSpace(*r.ptr))) {
@@ -860,7 +869,7 @@ class Legacy {
 
   const std::string& t_;
   const std::string& file_;
-  std::size_t pos_ = 0;
+  std::size_t pos_ = 0, token_ = 0;  // the cursor, and where the token a message names starts
   bool binary_ = false;
 };
 

@@ -14,6 +14,8 @@
 #include "foam/mesh.hpp"
 #include "foam/mesh_reader.hpp"
 #include "foam/scene_dict.hpp"
+#include "particles/fields.hpp"
+#include "particles/readers.hpp"
 
 namespace wctgv::fuzz {
 namespace {
@@ -102,8 +104,9 @@ class MeshDir {
 }  // namespace
 
 const std::vector<Target>& allTargets() {
-  static const std::vector<Target> all{Target::FoamFile, Target::Field, Target::Dictionary,
-                                       Target::Mesh};
+  static const std::vector<Target> all{Target::FoamFile,    Target::Field,  Target::Dictionary,
+                                       Target::Mesh,        Target::ParticleCsv,
+                                       Target::VtkXml,      Target::LegacyVtk};
   return all;
 }
 
@@ -117,6 +120,12 @@ std::string name(Target target) {
       return "dictionary";
     case Target::Mesh:
       return "mesh";
+    case Target::ParticleCsv:
+      return "particle_csv";
+    case Target::VtkXml:
+      return "vtk_xml";
+    case Target::LegacyVtk:
+      return "legacy_vtk";
   }
   return "?";
 }
@@ -131,6 +140,12 @@ std::string fileNameOf(Target target) {
       return "fuzz/system/wctgvDict";
     case Target::Mesh:
       return "wctgv-fuzz-mesh-";
+    case Target::ParticleCsv:
+      return "fuzz/particles.csv";
+    case Target::VtkXml:
+      return "fuzz/particles.vtp";
+    case Target::LegacyVtk:
+      return "fuzz/particles.vtk";
   }
   return "?";
 }
@@ -153,6 +168,20 @@ std::optional<Rejection> run(Target target, const std::uint8_t* data, std::size_
         mesh.run(text);
         break;
       }
+      // Each particle reader, then the field resolver on what it read (its lookups of vector
+      // components and its length checks see the reader's arrays as they come).
+      case Target::ParticleCsv:
+        particles::resolveFields(particles::readCsv(text, fileNameOf(target)));
+        break;
+      case Target::VtkXml:
+        if (text.find("\"Collection\"") != std::string::npos)
+          particles::readPvd(text, fileNameOf(target));
+        else
+          particles::resolveFields(particles::readVtkXml(text, fileNameOf(target)));
+        break;
+      case Target::LegacyVtk:
+        particles::resolveFields(particles::readLegacyVtk(text, fileNameOf(target)));
+        break;
     }
   } catch (const Error& e) {
     return Rejection{e.exitCode(), e.what()};

@@ -12,7 +12,7 @@
 
 namespace wctgv::fuzz {
 
-enum class Target { FoamFile, Field, Dictionary, Mesh };
+enum class Target { FoamFile, Field, Dictionary, Mesh, ParticleCsv, VtkXml, LegacyVtk };
 
 const std::vector<Target>& allTargets();
 std::string name(Target target);  // as the folders under tests/fuzz/{corpus,regressions}
