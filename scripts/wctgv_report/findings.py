@@ -4,7 +4,8 @@ import math
 
 from .formatting import KEY_SHORT, Table, cells_text, fmt, fmt_re, g4, pct
 from .measures import (EXPECTED_ORDER, KE_DEGRADED, TOO_COARSE, U_DEGRADED, classify, ke_change,
-                       noise_groups, order_label, study_const, work_precision_winner)
+                       noise_groups, order_label, study_const, work_precision_winner,
+                       convergence_stops, work_points)
 from .values import finite, group_by, jsonable, num, same_value
 
 MAX_ORDER_FINDINGS = 8
@@ -198,11 +199,13 @@ def stability_findings(study):
 def work_precision_findings(study):
     if "workPrecision" not in study.figures:
         return []
-    pts = [r for r in study.runs if r.ok and finite(r.wall_s) and r.wall_s > 0
-           and finite(r.last("U_L2")) and r.last("U_L2") > 0]
+    pts = work_points(study)
     if not pts:
         return []
     text = work_precision_winner(study, pts)
+    stops = convergence_stops(study, pts)
+    if stops:
+        text += "; " + "; ".join(stops)
     return [Finding("work-precision", "U_L2 against wall time",
                     f"Work against precision (U_L2 at the latest time against wall time): {text}.",
                     None, None, "Wall times are of this machine and its load; errors are not.")]
@@ -233,7 +236,10 @@ DEFINITIONS = {
                  f"than {KE_DEGRADED:.0%} or its U_L2rel exceeds {U_DEGRADED:.0%} at the latest "
                  "time; accurate: neither.",
     "work-precision": "which solver reaches a given U_L2 in less wall time, at the smallest "
-                      "error every solver reaches.",
+                      "error every solver reaches, each solver's time interpolated linearly in "
+                      "log(time) against log(U_L2) between its two runs either side of that "
+                      "error; a solver stops converging where a finer run's U_L2 is not below "
+                      "the coarser one's.",
     "U_L2rel": "the L2 velocity error divided by the L2 norm of the exact velocity.",
     "viscous floor": "in a viscous run the analytic solution itself is exact only to "
                      "O(Ma²/Re) (docs/solution.md, Validity): errors cannot converge below it.",

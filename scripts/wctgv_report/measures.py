@@ -1,9 +1,11 @@
 """The measures the figures and the findings share: kinetic-energy change, stability class,
 running noise, the classic/wc pairs, the work-precision comparison."""
+import math
+
 import numpy as np
 
 from .formatting import KEY_SHORT, fmt, fmt_re
-from .values import distinct, finite, group_by, same_value
+from .values import distinct, finite, group_by, num, same_value
 
 # Thresholds of the stability classes (stated in the definitions and the map's legend).
 KE_DEGRADED = 0.10  # |ke change from t = 0 minus the exact change| past this: degraded
@@ -87,8 +89,49 @@ def running_noise(r):
     return np.where(rms > 0, rms, np.nan)  # t = 0 has no error yet: nothing to put on a log axis
 
 
+def work_points(study):
+    """The ok runs with a wall time and a velocity error: the work-precision figure's points."""
+    return [r for r in study.runs if r.ok and finite(r.wall_s) and r.wall_s > 0
+            and finite(r.last("U_L2")) and r.last("U_L2") > 0]
+
+
+def work_curves(study, pts):
+    """[(solver, variant values), runs in order of resolution]: one curve per solver and values
+    of the other varied parameters it reads, as the work-precision figure draws them."""
+    rest = [k for k in study.vary if k != "cells"]
+    groups = group_by(pts, lambda r: (r.solver,) + tuple(r.p(k) for k in
+                                                          study.relevant(rest, r.solver)))
+    return [(key, sorted(grp, key=lambda r: num(r.p("cells")))) for key, grp in groups]
+
+
+def time_to_reach(curve, level):
+    """The wall time at which a curve (runs in order of resolution) first reaches U_L2 <= level,
+    interpolated linearly in log(time) against log(error) between the two runs either side of
+    it; None where no run of the curve reaches the level. Not the time of the first run below
+    the level: a run just above it and a much finer one well below would say that reaching it
+    costs the finer run's time."""
+    pts = [(r.wall_s, r.last("U_L2")) for r in curve]
+    if pts[0][1] <= level:
+        return float(pts[0][0])
+    for (t0, e0), (t1, e1) in zip(pts, pts[1:]):
+        if e1 <= level < e0:
+            f = math.log(e0 / level) / math.log(e0 / e1)
+            return math.exp(math.log(t0) + f * (math.log(t1) - math.log(t0)))
+    return None
+
+
+def stops_converging(curve):
+    """The index of the first run of a curve whose error is not below the one before it (the
+    refinement that buys nothing), or None while every refinement lowers the error."""
+    for i in range(1, len(curve)):
+        if curve[i].last("U_L2") >= curve[i - 1].last("U_L2"):
+            return i
+    return None
+
+
 def work_precision_winner(study, pts):
-    """At the smallest error every solver reaches, the solver that gets there in least wall time."""
+    """At the smallest error every solver reaches, the solver that gets there in least wall
+    time, each solver's time interpolated along its curves (time_to_reach)."""
     by = {s: [r for r in pts if r.solver == s] for s in study.solvers(pts)}
     if len(by) < 2:
         return f"only one solver ({next(iter(by))})"
@@ -98,7 +141,28 @@ def work_precision_winner(study, pts):
     if level > min(hi.values()):
         ranges = ", ".join(f"{s} {fmt(lo[s])}..{fmt(hi[s])}" for s in by)
         return f"no overlap (U_L2 ranges: {ranges})"
-    cost = {s: min(r.wall_s for r in rs if r.last("U_L2") <= level) for s, rs in by.items()}
+    curves = work_curves(study, pts)
+    cost = {}
+    for s in by:
+        times = [time_to_reach(c, level) for key, c in curves if key[0] == s]
+        cost[s] = min(t for t in times if t is not None)
     best = min(cost, key=cost.get)
     times = ", ".join(f"{s} {fmt(cost[s])} s" for s in by)
-    return f"{best} is faster at U_L2 <= {fmt(level)} ({times})"
+    return (f"{best} is faster at U_L2 <= {fmt(level)} ({times}; each solver's time interpolated "
+            "log-log between its runs)")
+
+
+def convergence_stops(study, pts):
+    """'solver (variant) stops converging past N = n (U_L2 a to b)' for each curve that does."""
+    rest = [k for k in study.vary if k != "cells"]
+    out = []
+    for key, curve in work_curves(study, pts):
+        i = stops_converging(curve)
+        if i is None:
+            continue
+        variant = study.label(curve[0], rest, solver=False, fallback=False)
+        out.append(f"{key[0]}{f' ({variant})' if variant else ''} stops converging past "
+                   f"N = {fmt(curve[i - 1].p('cells'))} (U_L2 {fmt(curve[i - 1].last('U_L2'))} "
+                   f"at N = {fmt(curve[i - 1].p('cells'))}, {fmt(curve[i].last('U_L2'))} at "
+                   f"N = {fmt(curve[i].p('cells'))})")
+    return out

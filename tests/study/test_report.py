@@ -246,6 +246,12 @@ class ReportTest(unittest.TestCase):
                   "stability", "viscous floor", "U_L2", "p_L2"):
             self.assertIn(t, terms)
 
+    def test_work_precision_says_where_a_solver_stops_converging(self):
+        f = self.finding("work-precision", "U_L2")
+        # The classic sonicLiquidFoam runs: U_L2 0.0014 on 16^2, 0.0028 on 24^2.
+        self.assertIn("sonicLiquidFoam (classic) stops converging past N = 16 (U_L2 0.0014 at "
+                      "N = 16, 0.0028 at N = 24)", f["sentence"])
+
     def test_contours_mean_free_pressure(self):
         table = next(x for x in self.summary["figures"] if x["name"] == "contours")
         rows = {(r[0], r[1]): r for r in table["rows"]}
@@ -303,6 +309,65 @@ class ExternalSolverTest(unittest.TestCase):
         self.assertEqual(study.relevant(keys, self.NAME), ["external.label", "cells"])
         self.assertEqual(study.relevant(keys, "sph"), ["sph.delta", "cells"])
         self.assertEqual(study.relevant(keys, "sonicLiquidFoam"), ["courant", "cells"])
+
+
+class WorkPrecisionTest(unittest.TestCase):
+    """Issue 24's example: on a Re 100 study against the spectral reference the finding said
+    "sph is faster at U_L2 <= 0.000467 (sonicLiquidFoam 16.75 s, sph 7.836 s)", taking OpenFOAM's
+    64^2 run because its 32^2 run (5.7e-4) is just above the level, while OpenFOAM's own curve
+    reaches 4.67e-4 at about 4 s."""
+
+    def setUp(self):
+        sys.path.insert(0, os.path.dirname(os.path.abspath(REPORT_PY)))
+        from wctgv_report import inputs, measures
+        self.m = measures
+
+        class Runs:  # what the measures ask of a study
+            vary = ["cells"]
+            runs = []
+
+            def relevant(self, keys, solver):
+                return list(keys)
+
+            def solvers(self, runs=None):
+                return inputs.Study.solvers(self, runs)
+
+            def label(self, run, keys=None, solver=True, fallback=True):
+                return ""
+
+        self.study = Runs()
+
+        def run(solver, cells, wall, u):
+            return inputs.Run({"case": f"cells-{cells}", "solver": solver, "status": "ok",
+                               "wall_s": wall, "params": {"cells": cells},
+                               "latest": {"U_L2": u}}, 0, "summary.json")
+        self.run = run
+
+    def test_interpolates_each_solvers_curve_before_comparing(self):
+        foam = [self.run("sonicLiquidFoam", 16, 0.6, 2.3e-3), self.run("sonicLiquidFoam", 32, 3.0, 5.7e-4),
+                self.run("sonicLiquidFoam", 64, 16.75, 1.5e-4)]
+        sph = [self.run("sph", 32, 2.0, 1.9e-3), self.run("sph", 64, 7.836, 4.67e-4)]
+        text = self.m.work_precision_winner(self.study, foam + sph)
+        # log t = log 3 + (log 16.75 - log 3) log(5.7e-4 / 4.67e-4) / log(5.7e-4 / 1.5e-4)
+        f = math.log(5.7e-4 / 4.67e-4) / math.log(5.7e-4 / 1.5e-4)
+        t = math.exp(math.log(3.0) + f * (math.log(16.75) - math.log(3.0)))
+        self.assertAlmostEqual(t, 3.878, places=3)  # "about 4 s"
+        self.assertAlmostEqual(self.m.time_to_reach(foam, 4.67e-4), t, places=12)
+        self.assertTrue(text.startswith(
+            f"sonicLiquidFoam is faster at U_L2 <= 0.000467 (sonicLiquidFoam {t:.4g} s, "
+            "sph 7.836 s"), text)
+        # Nothing to interpolate where the cheapest run is already below; never above the curve.
+        self.assertEqual(self.m.time_to_reach(foam, 3e-3), 0.6)
+        self.assertIsNone(self.m.time_to_reach(foam, 1e-4))
+
+    def test_where_a_solver_stops_converging(self):
+        curve = [self.run("sph", 16, 1.0, 1e-3), self.run("sph", 32, 4.0, 5e-4),
+                 self.run("sph", 64, 16.0, 6e-4)]
+        self.assertEqual(self.m.stops_converging(curve), 2)
+        self.assertIsNone(self.m.stops_converging(curve[:2]))
+        self.assertEqual(self.m.convergence_stops(self.study, curve),
+                         ["sph stops converging past N = 32 (U_L2 0.0005 at N = 32, 0.0006 at "
+                          "N = 64)"])
 
 
 class SolverStyleTest(unittest.TestCase):

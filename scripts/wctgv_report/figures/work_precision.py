@@ -1,7 +1,7 @@
 """Figure "workPrecision": U_L2 at the latest time against wall time."""
 from ..formatting import DL, Table, fmt
+from ..measures import stops_converging, work_curves, work_points
 from ..plotting import colours, legend, plt, save_figure, solver_styles
-from ..values import finite, group_by, num
 
 
 def fig_work_precision(study, sec):
@@ -11,17 +11,15 @@ def fig_work_precision(study, sec):
     for r in runs:
         sec.table.add(r.solver, study.label(r, rest, solver=False, fallback=False) or "—",
                       r.p("cells"), r.wall_s, r.cpu_s, r.last("U_L2"))
-    pts = [r for r in runs if finite(r.wall_s) and r.wall_s > 0 and finite(r.last("U_L2"))
-           and r.last("U_L2") > 0]
+    pts = work_points(study)
     if not pts:
         sec.note = "No ok run with both a wall time and a velocity error: figure skipped."
         return
-    groups = group_by(pts, lambda r: (r.solver,) + tuple(r.p(k) for k in
-                                                          study.relevant(rest, r.solver)))
+    groups = work_curves(study, pts)
     styles = solver_styles(study.solvers())
     fig, ax = plt.subplots(figsize=(8, 5.2))
+    stopped = False
     for (key, grp), c in zip(groups, colours(len(groups))):
-        grp = sorted(grp, key=lambda r: num(r.p("cells")))
         x = [r.wall_s for r in grp]
         y = [r.last("U_L2") for r in grp]
         lab = study.label(grp[0], rest)
@@ -30,9 +28,19 @@ def fig_work_precision(study, sec):
         for r, xi, yi in zip(grp, x, y):
             ax.annotate(f"{fmt(r.p('cells'))}", (xi, yi), textcoords="offset points",
                         xytext=(5, 4), fontsize=7.5, color=c)
+        i = stops_converging(grp)
+        if i is not None:
+            # The refinement that bought no accuracy: ringed, with the segment leading to it.
+            ax.loglog(x[i], y[i], "o", ms=14, mfc="none", mec="red", mew=1.6)
+            ax.annotate("stops converging", (x[i], y[i]), textcoords="offset points",
+                        xytext=(8, -14), fontsize=7.5, color="red")
+            stopped = True
     ax.set_xlabel("wall time [s]")
     ax.set_ylabel(f"U_L2 at the latest time {DL}")
     ax.set_title("Work-precision (labels: cells per side)")
     ax.grid(True, which="both", alpha=0.3)
+    if stopped:
+        ax.plot([], [], ls="none", marker="o", ms=10, mfc="none", mec="red", mew=1.6,
+                label="stops converging: finer, no smaller error")
     legend(ax, loc="best")
     save_figure(fig, study, sec)
