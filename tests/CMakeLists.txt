@@ -9,6 +9,7 @@ add_executable(wctgv_tests
   scene/test_sph_params.cpp
   core/test_process.cpp
   cli/test_errors_command.cpp
+  cli/test_export_command.cpp
   cli/test_bad_input_matrix.cpp
   cli/test_init_command.cpp
   cli/test_interrupt.cpp
@@ -24,6 +25,7 @@ add_executable(wctgv_tests
   fuzz/fuzz_entry.cpp
   fuzz/test_fuzz_replay.cpp
   metrics/test_case_errors.cpp
+  particles/test_writers.cpp
   particles/test_readers.cpp
   sph/test_pair_kernels.cpp
   sph/test_reproducibility.cpp
