@@ -12,10 +12,6 @@
 #include "scene/scene.hpp"
 
 namespace wctgv::cli {
-namespace {
-// Above this a case is refused without --allow-long: 1e6 steps of a 64^2 case are hours.
-constexpr long kMaxSteps = 1000000;
-}  // namespace
 
 void setupInit(CLI::App& app) {
   auto o = std::make_shared<InitOptions>();
@@ -78,14 +74,8 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
         << " is above 0.3: the expansion in Ma^2 is no longer accurate there\n";
 
   const long steps = scene.plannedSteps();
-  if (steps > kMaxSteps && !o.allowLong)
-    throw UsageError("the case would take " + std::to_string(steps) + " time steps (dt " +
-                     formatNumber(scene.timeStep()) + " to t = " + formatNumber(scene.endTime) +
-                     "), more than 1e6; check --reynolds, --courant and --end-time, or pass "
-                     "--allow-long");
-
   const auto start = std::chrono::steady_clock::now();
-  foam::writeCase(o.casePath, scene, o.force);
+  foam::writeCase(o.casePath, scene, o.force, o.allowLong);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << "wrote " << o.casePath << ": " << scene.cells << "x" << scene.cells << " cells, "

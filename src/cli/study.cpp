@@ -58,6 +58,8 @@ void setupStudy(CLI::App& app) {
   sub->add_flag("--keep", o->keep,
                 "with another spec: move the cases it no longer has to DIR/kept/ instead of "
                 "removing them");
+  sub->add_flag("--allow-long", o->allowLong,
+                "make cases of more than 1e6 time steps (refused otherwise, as by `wctgv init`)");
   sub->add_flag("--emit-jobs", o->emitJobs,
                 "make the cases and write DIR/jobs.txt (a shell command a line) instead of "
                 "running them; a later `wctgv study SPEC DIR` collects");
@@ -97,6 +99,7 @@ void runStudy(const StudyOptions& o, std::ostream& out, std::ostream& err) {
   so.sphThreads = o.sphThreads;
   so.force = o.force;
   so.keep = o.keep;
+  so.allowLong = o.allowLong;
   const bool terminal = ::isatty(2) != 0;
   so.progress = o.progress || terminal ? &err : nullptr;
   so.redraw = terminal;

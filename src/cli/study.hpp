@@ -17,6 +17,7 @@ struct StudyOptions {
   int cores = 0, sphThreads = 1;
   bool force = false, emitJobs = false;
   bool keep = false;          // another spec: the cases it no longer has to DIR/kept/
+  bool allowLong = false;     // cases of more than 1e6 time steps
   bool progress = false;      // the progress line even when stderr is not a terminal
   std::string print;          // --print NAME: the built-in spec's text
   bool listBuiltins = false;  // --print without NAME

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -102,6 +103,37 @@ std::string readFile(const fs::path& path) {
   in.read(data.data(), size);
   if (!in) throw IoError(path.string() + ": read failed");
   return data;
+}
+
+std::optional<double> lastNumberAfter(const fs::path& file, const std::string& prefix) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;
+  const std::streamoff size = in.tellg();
+  if (size < 0) return std::nullopt;
+  // The last 64 KiB hold the line in a log that is written to as it runs; a longer tail without
+  // it (a solver's dying words) widens the window.
+  for (std::streamoff window = 65536;; window *= 4) {
+    const std::streamoff from = std::max<std::streamoff>(0, size - window);
+    in.clear();
+    in.seekg(from);
+    std::string tail(static_cast<std::size_t>(size - from), '\0');
+    in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+    tail.resize(static_cast<std::size_t>(in.gcount()));
+    for (std::size_t end = tail.size(); end > 0;) {
+      const std::size_t newline = tail.rfind('\n', end - 1);
+      if (newline == std::string::npos && from > 0) break;  // cut by the window: the next one
+      const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+      if (tail.compare(start, prefix.size(), prefix) == 0) {
+        const char* number = tail.c_str() + start + prefix.size();
+        char* stop = nullptr;
+        const double v = std::strtod(number, &stop);
+        if (stop != number) return v;
+      }
+      if (newline == std::string::npos) break;
+      end = newline;
+    }
+    if (from == 0) return std::nullopt;
+  }
 }
 
 StagedDirectory::StagedDirectory(const fs::path& destination, bool force)

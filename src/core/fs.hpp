@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,12 @@ void writeFileAtomic(const fs::path& path, std::string_view data);
 
 // The whole file, or IoError naming it.
 std::string readFile(const fs::path& path);
+
+// The number after `prefix` on the last line of `file` that starts with it and has a number there
+// ("Time = 0.25" with "Time = "): a log's latest progress. Searched from the end, so that a
+// long log is not read whole while its writer appends to it; none when no line has it or the
+// file cannot be read.
+std::optional<double> lastNumberAfter(const fs::path& file, const std::string& prefix);
 
 // A directory built under a temporary name beside its destination and moved there by commit():
 // if the builder is destroyed before commit (an exception, an interrupted run), the temporary

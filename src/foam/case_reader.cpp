@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/fs.hpp"
+#include "core/time.hpp"
 #include "foam/foam_file.hpp"
 #include "foam/mesh_reader.hpp"
 
@@ -21,11 +23,11 @@ bool parseTime(const std::string& s, double& value) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(value);
 }
 
-bool sameTime(double a, double b) {
-  return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
-}
-
 }  // namespace
+
+std::optional<double> lastLoggedTime(const std::string& logPath) {
+  return lastNumberAfter(logPath, "Time = ");
+}
 
 std::vector<TimeDir> listTimes(const std::string& dir) {
   std::vector<TimeDir> out;

@@ -4,6 +4,7 @@
 // cells through its cellProcAddressing, so no reconstructPar is needed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ std::vector<TimeDir> listTimes(const std::string& dir);
 // ("0.1:0.5", ":0.5", "0.5:"), "latest" or "all". Times match to 1e-9 relative, as OpenFOAM's
 // time comparisons do. UsageError naming --time for a malformed item or one that matches nothing.
 std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::string& spec);
+
+// The time (dimensional) of an OpenFOAM solver's log's last "Time = X" line, the one it prints at
+// each step: how far a running solver has come, or where a dead one died; none before the first.
+std::optional<double> lastLoggedTime(const std::string& logPath);
 
 class CaseReader {
  public:

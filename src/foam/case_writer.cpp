@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
+#include "core/text.hpp"
 #include "foam/field_writer.hpp"
 #include "foam/format.hpp"
 #include "foam/mesh.hpp"
@@ -136,8 +137,18 @@ std::string foamFileName(const std::string& casePath) {
   return p.filename().string() + ".foam";
 }
 
-void writeCase(const std::string& casePath, const Scene& scene, bool force) {
+void requireFewSteps(const Scene& scene, bool allowLong) {
+  const long steps = scene.plannedSteps();
+  if (steps > kMaxSteps && !allowLong)
+    throw UsageError("the case would take " + std::to_string(steps) + " time steps (dt " +
+                     formatNumber(scene.timeStep()) + " to t = " + formatNumber(scene.endTime) +
+                     "), more than 1e6; check --reynolds, --courant and --end-time, or pass "
+                     "--allow-long");
+}
+
+void writeCase(const std::string& casePath, const Scene& scene, bool force, bool allowLong) {
   scene.validate();
+  requireFewSteps(scene, allowLong);
   StagedDirectory stage(casePath, force);
   const std::string dir = stage.path().string();
   instantiateTemplate(templateRoot() + "/" + toString(scene.solver), dir, templateValues(scene));

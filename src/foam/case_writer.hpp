@@ -43,8 +43,17 @@ std::vector<VolField> initialFields(const Scene& scene);
 // ParaView's OpenFOAM reader (File > Open CASE/CASE.foam).
 std::string foamFileName(const std::string& casePath);
 
-// Writes the whole case (see above). IoError when `casePath` exists and is not empty and `force`
-// is false, or cannot be written.
-void writeCase(const std::string& casePath, const Scene& scene, bool force);
+// Above this many time steps a case is refused unless asked for (`--allow-long`): 1e6 steps of a
+// 64^2 case are hours, and a slip such as reynolds 0.001 plans millions.
+constexpr long kMaxSteps = 1000000;
+
+// UsageError "the case would take N time steps (...), more than 1e6; ... or pass --allow-long"
+// when the scene plans more than kMaxSteps and `allowLong` is false.
+void requireFewSteps(const Scene& scene, bool allowLong);
+
+// Writes the whole case (see above), refused by requireFewSteps unless `allowLong`. IoError when
+// `casePath` exists and is not empty and `force` is false, or cannot be written.
+void writeCase(const std::string& casePath, const Scene& scene, bool force,
+               bool allowLong = false);
 
 }  // namespace wctgv::foam

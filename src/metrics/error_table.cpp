@@ -1,5 +1,6 @@
 #include "metrics/error_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -87,22 +88,60 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
   return json::dump(s);
 }
 
+double ErrorTable::at(std::size_t row, const std::string& column) const {
+  const auto it = std::find(columns.begin(), columns.end(), column);
+  return it == columns.end() ? std::nan("")
+                             : rows[row][static_cast<std::size_t>(it - columns.begin())];
+}
+
+ErrorTable readErrorTable(const std::string& path) {
+  ErrorTable t;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return t;
+  const std::string text = readFile(path);
+  std::size_t pos = 0;
+  long line = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string row = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line;
+    if (row.empty()) continue;
+    std::vector<std::string> cells;
+    for (std::size_t a = 0;;) {
+      const std::size_t b = row.find(',', a);
+      cells.push_back(row.substr(a, b == std::string::npos ? std::string::npos : b - a));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    if (t.columns.empty()) {
+      t.columns = cells;
+      continue;
+    }
+    if (cells.size() != t.columns.size())
+      throw InputError(path, line,
+                       "expected " + std::to_string(t.columns.size()) + " values, got " +
+                           std::to_string(cells.size()));
+    std::vector<double> values;
+    for (const auto& c : cells) {
+      char* stop = nullptr;
+      values.push_back(std::strtod(c.c_str(), &stop));
+      if (c.empty() || *stop != '\0')
+        throw InputError(path, line, "expected a number, got '" + c + "'");
+    }
+    t.rows.push_back(std::move(values));
+  }
+  return t;
+}
+
 std::vector<double> measuredTimes(const std::string& csvPath) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(csvPath, ec)) return {};
-  const std::string text = readFile(csvPath);
-  const std::string header = errorsCsv({});
-  if (text.compare(0, header.size(), header) != 0) return {};
+  const ErrorTable table = readErrorTable(csvPath);
+  if (table.columns != errorColumns()) return {};
   std::vector<double> times;
-  for (std::size_t at = header.size(); at < text.size();) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string::npos) end = text.size();
-    char* stop = nullptr;
-    const std::string line = text.substr(at, end - at);
-    const double t = std::strtod(line.c_str(), &stop);
-    if (stop != line.c_str() && *stop == ',' && std::isfinite(t)) times.push_back(t);
-    at = end + 1;
-  }
+  for (const auto& row : table.rows)
+    if (std::isfinite(row[0])) times.push_back(row[0]);
   return times;
 }
 

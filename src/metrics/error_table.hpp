@@ -20,6 +20,20 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
                         const std::vector<TimeErrors>& times, double acousticNoise,
                         const Exact& exact);
 
+// An errors.csv read back: its header and its rows of numbers ("nan" included).
+struct ErrorTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  // Row `row`'s value in `column`; NaN when the table has no such column.
+  double at(std::size_t row, const std::string& column) const;
+  double latest(const std::string& column) const { return at(rows.size() - 1, column); }
+};
+
+// The file as errorsCsv wrote it, whichever version's columns; an empty table when there is no
+// file. InputError naming the file and line for a row of another length than the header or a
+// value that is not a number.
+ErrorTable readErrorTable(const std::string& csvPath);
+
 // The times (dimensionless) of the rows of an errors.csv written before, so that a measurement of
 // some times keeps the others; empty when there is none, or when its header is not this
 // version's (those times are then not kept).

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "core/time.hpp"
 
 namespace wctgv::metrics {
 
@@ -40,7 +41,7 @@ void AnalyticExact::evaluate(double t, const double* x, const double* y, std::si
 
 const reference::Snapshot& SpectralExact::at(double t) const {
   for (const auto& s : run_.snapshots)
-    if (std::abs(s.time - t) <= 1e-9 * std::max(1.0, std::abs(t))) return s;
+    if (sameTime(s.time, t)) return s;
   throw InputError("spectral reference: no solution at t = " + shortestText(t) +
                    " (it was computed for the case's write times)");
 }

@@ -98,9 +98,10 @@ bool readCache(const std::string& path, const Json& k, const analytic::Parameter
 }  // namespace
 
 std::string referenceCachePath(const std::string& casePath, const analytic::Parameters& p,
-                               int modes) {
+                               int modes, bool check) {
   return casePath + "/postProcessing/wctgv-reference/" + analytic::toString(p.form) + "-" +
-         analytic::toString(p.state) + "-" + std::to_string(modes) + ".cbor";
+         analytic::toString(p.state) + "-" + std::to_string(modes) + (check ? "" : "-unchecked") +
+         ".cbor";
 }
 
 std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
@@ -111,7 +112,7 @@ std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
   if (against == metrics::Against::Analytic)
     return std::make_unique<metrics::AnalyticExact>(parameters);
   const Json k = key(parameters, options, times, check);
-  const std::string path = referenceCachePath(casePath, parameters, options.modes);
+  const std::string path = referenceCachePath(casePath, parameters, options.modes, check);
   reference::Run run{{}, std::nan(""), 0, 0};
   if (readCache(path, k, parameters, options.modes, run)) {
     log << "reference: " << path << " reused (" << options.modes << "^2 modes, self-check "

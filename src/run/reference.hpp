@@ -28,8 +28,10 @@ std::unique_ptr<metrics::Exact> exactSolution(metrics::Against against,
                                               const reference::Options& options = {},
                                               bool check = true);
 
-// The cache file of one solution under CASE (by viscous form, initial state and modes).
+// The cache file of one solution under CASE (by viscous form, initial state and modes; one
+// solved without the self-check, the spectral runner's own, in a file of its own, so that at the
+// reference's modes the two do not take each other's place).
 std::string referenceCachePath(const std::string& casePath, const analytic::Parameters& parameters,
-                               int modes = reference::Options{}.modes);
+                               int modes = reference::Options{}.modes, bool check = true);
 
 }  // namespace wctgv::run

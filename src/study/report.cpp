@@ -12,8 +12,11 @@
 #include "core/json.hpp"
 #include "core/process.hpp"
 #include "core/text.hpp"
+#include "core/time.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
+#include "metrics/case_errors.hpp"
+#include "metrics/exact.hpp"
 #include "metrics/fv_mesh.hpp"
 #include "run/record.hpp"
 #include "run/runner.hpp"
@@ -57,34 +60,25 @@ bool openfoamFields(const std::string& path, const Scene& scene, double t, const
   const auto& s = scene.scales;
   const auto times = reader.times();
   const auto it = std::find_if(times.begin(), times.end(), [&](const foam::TimeDir& d) {
-    return std::abs(s.fromTime(d.value) - t) <= 1e-9 * std::max(1.0, t);
+    return sameTime(s.fromTime(d.value), t);
   });
   if (it == times.end()) return false;
   const metrics::FvMesh fv(reader.mesh());
-  const auto U = reader.field(*it, "U").values;
-  const auto P = reader.field(*it, "p").values;
   const std::size_t n = fv.cells();
   if (n != g.x.size()) return false;
-  std::vector<double> uv(2 * n);
-  for (std::size_t c = 0; c < n; ++c) {
-    uv[2 * c] = s.fromVelocity(U[3 * c]);
-    uv[2 * c + 1] = s.fromVelocity(U[3 * c + 1]);
-  }
-  const auto w = fv.vorticity(uv);
-  const analytic::Solution exact(scene.solutionParameters());
-  const bool average = scene.cellValue == CellValue::Average;
+  const metrics::CellSamples c = metrics::cellSamples(
+      scene, metrics::AnalyticExact(scene.solutionParameters()), fv,
+      {reader.field(*it, "U").values, reader.field(*it, "p").values, {}}, t);
   p.assign(n, std::nan(""));
   omega.assign(n, std::nan(""));
   const auto& centres = fv.geometry().cellCentres;
-  for (std::size_t c = 0; c < n; ++c) {
-    const double x = s.fromLength(centres[3 * c]), y = s.fromLength(centres[3 * c + 1]);
-    const auto e = average ? exact.cellAverage(x, y, scene.cellSize(), scene.cellSize(), t)
-                           : exact.at(x, y, t);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = s.fromLength(centres[3 * k]), y = s.fromLength(centres[3 * k + 1]);
     const int i = std::clamp(static_cast<int>(x * g.n), 0, g.n - 1);
     const int j = std::clamp(static_cast<int>(y * g.n), 0, g.n - 1);
-    const auto k = static_cast<std::size_t>(j * g.n + i);
-    p[k] = g.p[k] + s.fromPressure(P[c]) - e.p;
-    omega[k] = g.omega[k] + w[c] * s.length - e.omega;  // dimensionless u over metres: times L
+    const auto at = static_cast<std::size_t>(j * g.n + i);
+    p[at] = g.p[at] + c.numeric.p[k] - c.exact.p[k];
+    omega[at] = g.omega[at] + c.omega[k] - c.exactOmega[k];
   }
   return true;
 }

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <thread>
@@ -19,9 +18,12 @@
 #include "core/json.hpp"
 #include "core/process.hpp"
 #include "core/text.hpp"
+#include "core/time.hpp"
+#include "foam/case_reader.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/convergence.hpp"
+#include "metrics/error_table.hpp"
 #include "metrics/norm_table.hpp"
 
 namespace wctgv::study {
@@ -65,63 +67,13 @@ std::vector<Param> paramsOf(const Scene& s) {
   return p;
 }
 
-// errors.csv as written by metrics/error_table: a header, then numbers ("nan" included).
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-  double at(std::size_t row, const std::string& column) const {
-    const auto it = std::find(columns.begin(), columns.end(), column);
-    return it == columns.end() ? std::nan("")
-                               : rows[row][static_cast<std::size_t>(it - columns.begin())];
-  }
-};
-
-Table readErrorsCsv(const std::string& path) {
-  Table t;
-  if (!fs::exists(path)) return t;
-  const std::string text = readFile(path);
-  std::size_t pos = 0;
-  long line = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string row = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line;
-    if (row.empty()) continue;
-    std::vector<std::string> cells;
-    for (std::size_t a = 0;;) {
-      const std::size_t b = row.find(',', a);
-      cells.push_back(row.substr(a, b == std::string::npos ? std::string::npos : b - a));
-      if (b == std::string::npos) break;
-      a = b + 1;
-    }
-    if (t.columns.empty()) {
-      t.columns = cells;
-      continue;
-    }
-    if (cells.size() != t.columns.size())
-      throw InputError(path, line,
-                       "expected " + std::to_string(t.columns.size()) + " values, got " +
-                           std::to_string(cells.size()));
-    std::vector<double> values;
-    for (const auto& c : cells) {
-      char* stop = nullptr;
-      values.push_back(std::strtod(c.c_str(), &stop));
-      if (c.empty() || *stop != '\0')
-        throw InputError(path, line, "expected a number, got '" + c + "'");
-    }
-    t.rows.push_back(std::move(values));
-  }
-  return t;
-}
-
 struct Run {
   const Case* c;
   const run::Runner* runner;
   std::string solver;  // the name results carry
   std::string status;  // ok, failed, missing
   run::RunRecord record;
-  Table errors;
+  metrics::ErrorTable errors;
 };
 
 // Every run the cases call for, with its record and errors.csv where it has finished.
@@ -135,7 +87,7 @@ std::vector<Run> readRuns(const std::vector<Case>& cases, const std::string& dir
       if (const auto rec = run::readRunRecord(runner->resultsDir(path, c.against))) {
         r.record = *rec;
         r.status = rec->ok ? "ok" : "failed";
-        r.errors = readErrorsCsv(runner->resultsDir(path, c.against) + "/errors.csv");
+        r.errors = metrics::readErrorTable(runner->resultsDir(path, c.against) + "/errors.csv");
       }
       runs.push_back(std::move(r));
     }
@@ -185,13 +137,16 @@ json::Json ordersJson(const std::vector<Run>& runs, std::ostream& out) {
   json::Json orders = json::Json::array();
   for (const auto& [key, members] : groups) {
     if (members.size() < 2) continue;
-    const double t = members[0]->record.reachedTime;
-    bool sameTime = true, distinctCells = false;
+    const auto norms = metrics::studyOrderColumns();
+    std::vector<metrics::MeshErrors> meshes;
+    bool distinctCells = false;
     for (const Run* m : members) {
-      sameTime = sameTime && std::abs(m->record.reachedTime - t) <= 1e-9 * std::max(1.0, t);
+      metrics::MeshErrors e{m->c->scene.cells, m->record.reachedTime, {}};
+      for (const metrics::Column* norm : norms) e.errors.push_back(m->errors.latest(norm->name));
+      meshes.push_back(std::move(e));
       distinctCells = distinctCells || m->c->scene.cells != members[0]->c->scene.cells;
     }
-    if (!sameTime || !distinctCells) continue;
+    if (metrics::atAnotherTime(meshes) || !distinctCells) continue;
     json::Json fixed = json::Json::object();
     std::string fixedText;
     const auto params = paramsOf(members[0]->c->scene);
@@ -204,27 +159,21 @@ json::Json ordersJson(const std::vector<Run>& runs, std::ostream& out) {
             (fixedText.empty() ? "" : ", ") + json::Json(k).dump() + ": " + fixed[k].dump();
       }
     std::string line;
-    for (const metrics::Column* norm : metrics::studyOrderColumns()) {
-      std::vector<double> h, e;
+    for (const metrics::NormOrder& q : metrics::observedOrders(meshes, norms)) {
+      if (!std::isfinite(q.order)) continue;
       json::Json cells = json::Json::array(), errors = json::Json::array();
-      for (const Run* m : members) {
-        const double v = std::abs(m->errors.at(m->errors.rows.size() - 1, norm->name));
-        h.push_back(1.0 / m->c->scene.cells);
-        e.push_back(v);
-        cells.push_back(m->c->scene.cells);
-        errors.push_back(json::number(v));
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        cells.push_back(members[k]->c->scene.cells);
+        errors.push_back(json::number(q.errors[k]));
       }
-      if (std::any_of(e.begin(), e.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }))
-        continue;
-      const double q = metrics::observedOrder(h, e);
       orders.push_back({{"solver", members[0]->solver},
                         {"fixed", fixed},
-                        {"norm", norm->name},
-                        {"order", json::number(q)},
+                        {"norm", q.norm->name},
+                        {"order", json::number(q.order)},
                         {"cells", cells},
                         {"errors", errors}});
-      line += std::string(line.empty() ? "" : ", ") + norm->name + " " +
-              shortestText(std::round(q * 100) / 100);
+      line += std::string(line.empty() ? "" : ", ") + q.norm->name + " " +
+              shortestText(std::round(q.order * 100) / 100);
     }
     if (!line.empty())
       out << "orders (" << members[0]->solver << (fixedText.empty() ? "" : ", ") << fixedText
@@ -373,6 +322,7 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
       writeFileAtomic(specCopy, spec.text);  // last: a stopped adoption is made again
     }
   } else if (fs::exists(dir) && !fs::is_empty(dir)) {
+  for (const Case& c : cases) foam::requireFewSteps(c.scene, o.allowLong);
     if (!o.force)
       throw UsageError(dir + ": exists and is not a study (no study.dict); --force replaces it");
     fs::remove_all(dir);
@@ -389,7 +339,8 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
                          ": differs from the scene the spec gives this case; --force starts over");
       continue;
     }
-    foam::writeCase(path, c.scene, true);  // staged: a killed init leaves no half case
+    // Staged: a killed init leaves no half case.
+    foam::writeCase(path, c.scene, true, o.allowLong);
   }
   return cases;
 }
@@ -425,37 +376,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The last line of `file` starting with `prefix` (searched in its last 64 KiB): the number
-// after it, or -1.
-double lastNumberAfter(const std::string& file, const std::string& prefix) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) return -1;
-  const std::streamoff size = in.tellg();
-  const std::streamoff from = std::max<std::streamoff>(0, size - 65536);
-  in.seekg(from);
-  std::string tail(static_cast<std::size_t>(size - from), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  for (std::size_t end = tail.size(); end > 0;) {
-    const std::size_t begin = tail.rfind('\n', end - 1);
-    const std::size_t start = begin == std::string::npos ? 0 : begin + 1;
-    if (tail.compare(start, prefix.size(), prefix) == 0) {
-      char* stop = nullptr;
-      const double v = std::strtod(tail.c_str() + start + prefix.size(), &stop);
-      if (stop != tail.c_str() + start + prefix.size()) return v;
-    }
-    if (begin == std::string::npos) break;
-    end = begin;
-  }
-  return -1;
-}
-
 // The simulated (dimensionless) time a running job has reached, -1 when not known yet.
 double reachedTime(const Job& j) {
   if (j.runner->name() == "sph")
-    return lastNumberAfter(j.casePath + "/log.run-sph", "progress t = ");
+    return lastNumberAfter(j.casePath + "/log.run-sph", "progress t = ").value_or(-1);
   const Scene scene = foam::readScene(j.casePath);
-  const double t = lastNumberAfter(j.casePath + "/log." + j.runner->solverName(scene), "Time = ");
-  return t < 0 ? t : t / j.timeScale;
+  const auto t = foam::lastLoggedTime(j.casePath + "/log." + j.runner->solverName(scene));
+  return t ? *t / j.timeScale : -1;
 }
 
 std::string duration(double seconds) {
@@ -476,6 +403,27 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
   std::size_t next = 0, done = 0;
   Clock::time_point shown = Clock::now();
   bool drawn = false;
+std::optional<double> secondsLeft(const std::vector<RunProgress>& running,
+                                  const std::vector<double>& finishedWalls, std::size_t left,
+                                  int cores) {
+  double remaining = 0, projected = 0;
+  int known = 0;
+  for (const RunProgress& r : running)
+    if (r.reached > 0 && r.endTime > 0) {
+      const double total = r.elapsed * r.endTime / std::min(r.reached, r.endTime);
+      remaining += std::max(0.0, total - r.elapsed);
+      projected += total;
+      ++known;
+    }
+  double mean = 0;
+  for (double w : finishedWalls) mean += w / static_cast<double>(finishedWalls.size());
+  if (finishedWalls.empty() && known > 0) mean = projected / static_cast<double>(known);
+  if (!(mean > 0 || (known > 0 && left == 0))) return std::nullopt;
+  const double l = static_cast<double>(left);
+  const double inFlight = static_cast<double>(running.size()) + l;
+  return (remaining + mean * l) / std::max(1.0, std::min(static_cast<double>(cores), inFlight));
+}
+
   auto clearLine = [&] {
     if (drawn && o.redraw) *o.progress << "\r\033[K" << std::flush;
     drawn = false;
@@ -490,8 +438,7 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     std::string line = "study: " + std::to_string(done) + " done, " +
                        std::to_string(running.size()) + " running, " +
                        std::to_string(jobs.size() - next) + " left";
-    double remaining = 0, projected = 0;
-    int known = 0;
+    std::vector<RunProgress> progress;
     std::string each;
     for (const auto& [pid, k] : running) {
       const Job& j = jobs[k];
@@ -500,30 +447,14 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
         t = reachedTime(j);
       } catch (const Error&) {  // a log or dictionary being written: next time
       }
-      const double elapsed = std::chrono::duration<double>(now - started[k]).count();
+      progress.push_back({std::chrono::duration<double>(now - started[k]).count(), t, j.endTime});
       each += (each.empty() ? "; " : ", ") + fs::path(j.casePath).filename().string() + " " +
               j.runner->name() + " t = " + (t < 0 ? std::string("?") : fourDigits(t)) + "/" +
               fourDigits(j.endTime);
-      if (t > 0 && j.endTime > 0) {
-        const double total = elapsed * j.endTime / std::min(t, j.endTime);
-        remaining += std::max(0.0, total - elapsed);
-        projected += total;
-        ++known;
-      }
     }
     line += each;
-    // The runs left each take the mean of those finished (else of the running ones' projected
-    // totals), spread over the slots the runs fill.
-    double mean = 0;
-    for (double w : walls) mean += w / static_cast<double>(walls.size());
-    if (walls.empty() && known > 0) mean = projected / static_cast<double>(known);
-    if (mean > 0 || (known > 0 && next == jobs.size())) {
-      const double left = static_cast<double>(jobs.size() - next);
-      const double inFlight = static_cast<double>(running.size()) + left;
-      const double eta =
-          (remaining + mean * left) / std::max(1.0, std::min(static_cast<double>(cores), inFlight));
-      line += "; ETA " + duration(eta);
-    }
+    if (const auto eta = secondsLeft(progress, walls, jobs.size() - next, cores))
+      line += "; ETA " + duration(*eta);
     if (o.redraw)
       *o.progress << "\r\033[K" << line << std::flush;
     else

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct StudyOptions {
                            // parallel scale better than threads within one)
   bool force = false;      // start over: remove DIR, every finished run included
   bool keep = false;       // another spec: move the cases it no longer has to DIR/kept/
+  bool allowLong = false;  // cases of more than 1e6 time steps (foam::kMaxSteps), as init's flag
   std::string executable;  // the wctgv that runs the jobs; empty: this process's executable
   // Where the progress line goes while runs are in flight (runs done/running/left, each
   // running run's simulated time, an ETA); null: none. `redraw`: one line redrawn in place
@@ -61,6 +63,18 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
 // last "progress t = " line (run-case prints one a second). Returns how many failed to produce a
 // record.
 int runJobs(const std::vector<Job>& jobs, const StudyOptions& options, std::ostream& out);
+// A running run as the progress line sees it: seconds since it started, and the simulated time it
+// has reached (< 0 while not known) of its end time.
+struct RunProgress {
+  double elapsed = 0, reached = -1, endTime = 0;
+};
+// The progress line's ETA in seconds: each running run's remaining time from its rate so far;
+// the `left` runs not started each take the mean wall time of the finished ones (else of the
+// running ones' projected totals), spread over the slots the runs fill. None while nothing is
+// known to estimate from.
+std::optional<double> secondsLeft(const std::vector<RunProgress>& running,
+                                  const std::vector<double>& finishedWalls, std::size_t left,
+                                  int cores);
 // Writes results.csv and summary.json from the records and errors.csv files there are.
 void collect(const Spec& spec, const std::vector<Case>& cases, const std::string& dir,
              const std::string& command, std::ostream& out);
