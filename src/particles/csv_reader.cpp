@@ -160,9 +160,18 @@ Frame readCsv(const std::string& text, const std::string& file) {
     const char* q = row.data();
     const char* const e = row.data() + row.size();
     std::size_t j = 0;
+    const char* last = q;  // where the last number read starts
     for (;; ++j) {
       while (q < e && isBlank(*q)) ++q;
       if (j == columns) {
+        if (q < e && *q != sep) {  // "1.5q": the last number runs into something else
+          const char* stop = q;
+          while (stop < e && *stop != sep) ++stop;
+          throw InputError(
+              file, line,
+              "column '" + names[j - 1] + "': expected a number, found '" +
+                  printable(std::string_view(last, static_cast<std::size_t>(stop - last))) + "'");
+        }
         // A separator closing the line, as in the header.
         if (q < e && *q == sep) ++q;
         while (q < e && isBlank(*q)) ++q;
@@ -176,6 +185,7 @@ Frame readCsv(const std::string& text, const std::string& file) {
       }
       double v = 0.0;
       const char* const start = q;
+      last = q;
       const char* after = parseNumber(q, e, v);
       if (!after) {
         const char* stop = q;

@@ -363,6 +363,8 @@ TEST(BadParticleFiles, Csv) {
                           "a.csv:2: column 'y': expected a number, found 'abc'");
   expectError<InputError>([] { readCsv("x,y\n1.5q,2\n", "a.csv"); },
                           "a.csv:2: column 'x': expected a number, found '1.5q'");
+  expectError<InputError>([] { readCsv("x,y\n1,2e\n", "a.csv"); },
+                          "a.csv:2: column 'y': expected a number, found '2e'");
   expectError<InputError>([] { readCsv("1,2\n3,4\n", "a.csv"); },
                           "a.csv:1: expected a header line of column names, found the number '1'");
   expectError<InputError>([] { readCsv("x,x\n1,2\n", "a.csv"); }, "a.csv:1: column 'x' appears twice");
