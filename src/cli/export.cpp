@@ -21,23 +21,30 @@ std::string extensionOf(particles::Format f) {
   return f == particles::Format::H5Part ? ".h5part" : "." + particles::toString(f);
 }
 
+// The formats export writes, by name or by --output's extension; the readers' others (vtu,
+// pysph, ...) are refused by name rather than listed as choices.
 particles::Format chosenFormat(const ExportOptions& o, bool cells) {
   using particles::Format;
+  const std::string written = "csv, vtp, h5part or vti (cells)";
   Format f = Format::Auto;
-  if (!o.format.empty())
-    f = particles::parseFormat(o.format, "--format");
-  else if (!o.output.empty())
+  if (!o.format.empty()) {
+    for (const Format g : {Format::Csv, Format::Vtp, Format::H5Part, Format::Vti})
+      if (o.format == particles::toString(g)) f = g;
+    if (f == Format::Auto)
+      throw UsageError("--format: expected " + written + ", got '" + o.format + "'");
+  } else if (!o.output.empty()) {
     f = particles::formatOfFile(o.output);
+  }
   if (f == Format::Auto)
-    throw UsageError("--format: required (csv, vtp or h5part; vti with --mesh)" +
-                     (o.output.empty() ? std::string()
-                                       : " where --output " + o.output + " does not say"));
-  if (f == Format::Vti && !cells)
-    throw UsageError("--format vti: holds cells; pass --mesh centre|average (particles: csv, "
-                     "vtp or h5part)");
+    throw UsageError(
+        "--format: required (" + written + ")" +
+        (o.output.empty() ? std::string() : " where --output " + o.output + " does not say"));
   if (f != Format::Csv && f != Format::Vtp && f != Format::H5Part && f != Format::Vti)
-    throw UsageError("--format " + particles::toString(f) + ": export writes " +
-                     particles::writtenFormats());
+    throw UsageError("--output " + o.output + ": export writes " + written + ", not " +
+                     particles::toString(f) + "; give --format");
+  if (f == Format::Vti && !cells)
+    throw UsageError(
+        "--format vti: holds cells; pass --mesh centre|average (particles: csv, vtp or h5part)");
   return f;
 }
 
@@ -78,11 +85,11 @@ void runExport(const ExportOptions& o, std::ostream& out) {
   if (o.seedGiven && o.perturb == 0.0)
     throw UsageError("--seed " + std::to_string(o.seed) + ": only with --perturb F");
   const particles::Format format = chosenFormat(o, cells);
-  const std::string path =
-      !o.output.empty() ? o.output
-                        : (fs::path(o.casePath) / "export" /
-                           ((cells ? "initial-cells" : "initial") + extensionOf(format)))
-                              .string();
+  const std::string path = !o.output.empty()
+                               ? o.output
+                               : (fs::path(o.casePath) / "export" /
+                                  ((cells ? "initial-cells" : "initial") + extensionOf(format)))
+                                     .string();
   std::error_code ec;
   if (fs::exists(path, ec) && !o.force)
     throw UsageError(path + ": exists; pass --force to replace it");
@@ -92,8 +99,8 @@ void runExport(const ExportOptions& o, std::ostream& out) {
   eo.dimensional = o.dimensional;
   eo.perturb = o.perturb;
   eo.seed = o.seed;
-  const particles::Frame frame =
-      cells ? particles::meshState(scene, value, o.dimensional) : particles::latticeState(scene, eo);
+  const particles::Frame frame = cells ? particles::meshState(scene, value, o.dimensional)
+                                       : particles::latticeState(scene, eo);
 
   // The directories are made only now, and removed again if the write fails, so a failed
   // export leaves the case as it was.
@@ -110,15 +117,14 @@ void runExport(const ExportOptions& o, std::ostream& out) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string what =
-      cells ? frame.source
-            : o.perturb > 0.0 ? "particles perturbed by up to " + shortestText(o.perturb) +
-                                    " dx (seed " + std::to_string(o.seed) + ")"
-                              : "particles";
+  const std::string what = cells ? frame.source
+                           : o.perturb > 0.0
+                               ? "particles perturbed by up to " + shortestText(o.perturb) +
+                                     " dx (seed " + std::to_string(o.seed) + ")"
+                               : "particles";
   out << "wrote " << path << ": " << scene.cells << "x" << scene.cells << " " << what << ", "
-      << analytic::toString(scene.initialState) << " state, Ma "
-      << formatNumber(scene.scales.mach) << ", "
-      << (o.dimensional ? "dimensional" : "dimensionless") << ", t = 0, "
+      << analytic::toString(scene.initialState) << " state, Ma " << formatNumber(scene.scales.mach)
+      << ", " << (o.dimensional ? "dimensional" : "dimensionless") << ", t = 0, "
       << particles::toString(format) << ", " << fourDigits(seconds) << " s\n";
 }
 

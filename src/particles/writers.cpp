@@ -23,8 +23,8 @@ struct Column {
 
 // The toolkit's names in the order every format lists them; others follow by name.
 const std::vector<std::string>& canonicalOrder() {
-  static const std::vector<std::string> order{"x", "y", "z", "u", "v", "w", "p",
-                                              "rho", "mass", "volume", "h"};
+  static const std::vector<std::string> order{"x", "y",   "z",    "u",      "v", "w",
+                                              "p", "rho", "mass", "volume", "h"};
   return order;
 }
 
@@ -63,7 +63,8 @@ std::vector<Column> columns(const Frame& f, const std::vector<std::string>& skip
     for (int k = 0; k < a.components; ++k) {
       Column c{n + "_" + std::to_string(k), std::vector<double>(f.count)};
       for (std::size_t i = 0; i < f.count; ++i)
-        c.values[i] = a.values[i * static_cast<std::size_t>(a.components) + static_cast<std::size_t>(k)];
+        c.values[i] =
+            a.values[i * static_cast<std::size_t>(a.components) + static_cast<std::size_t>(k)];
       out.push_back(std::move(c));
     }
   }
@@ -156,12 +157,11 @@ std::string attributeArrays(Appended& data, const Frame& f) {
 std::string vtpText(const Frame& f) {
   Appended data;
   const std::string n = std::to_string(f.count);
-  std::string xml = vtkHeader("PolyData") + "<PolyData>\n" + fieldData(data, f) +
-                    "<Piece NumberOfPoints=\"" + n + "\" NumberOfVerts=\"" + n + "\">\n" +
-                    "<PointData Scalars=\"p\" Vectors=\"U\">\n" + attributeArrays(data, f) +
-                    "</PointData>\n<Points>\n" +
-                    data.array("Float64", "Points", 3, interleave(f, "x", "y", "z")) +
-                    "</Points>\n<Verts>\n";
+  std::string xml =
+      vtkHeader("PolyData") + "<PolyData>\n" + fieldData(data, f) + "<Piece NumberOfPoints=\"" + n +
+      "\" NumberOfVerts=\"" + n + "\">\n" + "<PointData Scalars=\"p\" Vectors=\"U\">\n" +
+      attributeArrays(data, f) + "</PointData>\n<Points>\n" +
+      data.array("Float64", "Points", 3, interleave(f, "x", "y", "z")) + "</Points>\n<Verts>\n";
   // One vertex cell per particle, so that ParaView draws them.
   std::vector<std::int64_t> connectivity(f.count), offsets(f.count);
   for (std::size_t i = 0; i < f.count; ++i) {
@@ -229,24 +229,23 @@ std::string h5partImage(const std::string& path, const Frame& f) {
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, path,
               "create the file in memory");
   {
-    Handle group(H5Gcreate2(file, "Step#0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                 path, "create group Step#0");
+    Handle group(H5Gcreate2(file, "Step#0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,
+                 "create group Step#0");
     std::vector<Column> cols;
     for (const char* n : {"x", "y", "z", "u", "v", "w"}) cols.push_back({n, scalarOrZero(f, n)});
     for (auto& c : columns(f, {"x", "y", "z", "u", "v", "w"})) cols.push_back(std::move(c));
     const hsize_t dims[1] = {static_cast<hsize_t>(f.count)};
     Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, path, "create a dataspace");
     for (const auto& c : cols) {
-      Handle set(H5Dcreate2(group, c.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT,
-                            H5P_DEFAULT, H5P_DEFAULT),
+      Handle set(H5Dcreate2(group, c.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT,
+                            H5P_DEFAULT),
                  H5Dclose, path, ("create dataset Step#0/" + c.name).c_str());
-      check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.values.data()),
-            path, "write dataset Step#0/" + c.name);
+      check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.values.data()), path,
+            "write dataset Step#0/" + c.name);
     }
     if (f.time) {
       Handle scalar(H5Screate(H5S_SCALAR), H5Sclose, path, "create a dataspace");
-      Handle attr(H5Acreate2(group, "TimeValue", H5T_IEEE_F64LE, scalar, H5P_DEFAULT,
-                             H5P_DEFAULT),
+      Handle attr(H5Acreate2(group, "TimeValue", H5T_IEEE_F64LE, scalar, H5P_DEFAULT, H5P_DEFAULT),
                   H5Aclose, path, "create attribute TimeValue");
       check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &*f.time), path, "write attribute TimeValue");
     }

@@ -47,8 +47,9 @@ TEST(ExportCommand, WritesTheDefaultFileAndSaysWhat) {
   TempDir tmp;
   const std::string c = makeCase(tmp);
   const std::string line = run(options(c, "csv"));
-  EXPECT_EQ(line.rfind("wrote " + c + "/export/initial.csv: 16x16 particles, wc state, Ma 0.1, "
-                       "dimensionless, t = 0, csv, ",
+  EXPECT_EQ(line.rfind("wrote " + c +
+                           "/export/initial.csv: 16x16 particles, wc state, Ma 0.1, "
+                           "dimensionless, t = 0, csv, ",
                        0),
             0u)
       << line;
@@ -62,8 +63,9 @@ TEST(ExportCommand, WritesTheDefaultFileAndSaysWhat) {
   ExportOptions cells = options(c, "vti");
   cells.mesh = "average";
   cells.dimensional = true;
-  EXPECT_EQ(run(cells).rfind("wrote " + c + "/export/initial-cells.vti: 16x16 cell averages, wc "
-                             "state, Ma 0.1, dimensional, t = 0, vti, ",
+  EXPECT_EQ(run(cells).rfind("wrote " + c +
+                                 "/export/initial-cells.vti: 16x16 cell averages, wc "
+                                 "state, Ma 0.1, dimensional, t = 0, vti, ",
                              0),
             0u);
   // Nothing but the four files: the temporary files were renamed.
@@ -86,9 +88,9 @@ TEST(ExportCommand, FormatFromTheOutputsExtension) {
                          0),
             0u);
   o.output = tmp / "p.dat";
-  expectError<UsageError>([&] { run(o); }, "--format: required (csv, vtp or h5part; vti with "
-                                           "--mesh) where --output " +
-                                               tmp / "p.dat" + " does not say");
+  expectError<UsageError>([&] { run(o); },
+                          "--format: required (csv, vtp, h5part or vti (cells)) where --output " +
+                              tmp / "p.dat" + " does not say");
 }
 
 TEST(ExportCommand, RefusesAnExistingOutputWithoutForce) {
@@ -108,16 +110,20 @@ TEST(ExportCommand, BadFlagsAreUsageErrorsAndLeaveNothing) {
   TempDir tmp;
   const std::string c = makeCase(tmp);
   expectError<UsageError>([&] { run(options(c, "xyz")); },
-                          "--format: expected auto, csv, vtp, vtu, vtk, pvd, h5part, pysph, "
-                          "npz, vti, got 'xyz'");
+                          "--format: expected csv, vtp, h5part or vti (cells), got 'xyz'");
   expectError<UsageError>([&] { run(options(c, "vtu")); },
-                          "--format vtu: export writes csv, vtp, h5part, vti");
+                          "--format: expected csv, vtp, h5part or vti (cells), got 'vtu'");
+  ExportOptions other = options(c, "");
+  other.output = tmp / "a.vtu";
+  expectError<UsageError>([&] { run(other); },
+                          "--output " + tmp / "a.vtu" +
+                              ": export writes csv, vtp, h5part or vti (cells), not vtu; give "
+                              "--format");
   expectError<UsageError>([&] { run(options(c, "vti")); },
                           "--format vti: holds cells; pass --mesh centre|average");
   ExportOptions o = options(c, "csv");
   o.perturb = 0.5;
-  expectError<UsageError>([&] { run(o); },
-                          "--perturb 0.5: expected a fraction of dx in [0, 0.5)");
+  expectError<UsageError>([&] { run(o); }, "--perturb 0.5: expected a fraction of dx in [0, 0.5)");
   o.perturb = 0.0;
   o.seedGiven = true;
   expectError<UsageError>([&] { run(o); }, "--seed 1: only with --perturb F");
@@ -126,7 +132,8 @@ TEST(ExportCommand, BadFlagsAreUsageErrorsAndLeaveNothing) {
   expectError<UsageError>([&] { run(o); }, "--mesh");
   o.mesh = "centre";
   o.perturb = 0.1;
-  expectError<UsageError>([&] { run(o); }, "--perturb: moves particles; it does not go with --mesh");
+  expectError<UsageError>([&] { run(o); },
+                          "--perturb: moves particles; it does not go with --mesh");
   EXPECT_FALSE(fs::exists(c + "/export"));
 }
 
@@ -147,9 +154,8 @@ TEST(ExportCommand, AFailedWriteRemovesTheDirectoriesItMade) {
 TEST(ExportCommand, ExitCodesFromTheExecutable) {
   TempDir tmp;
   const std::string c = makeCase(tmp);
-  auto r = testing::runProcess({WCTGV_EXECUTABLE, "export", c, "--format", "csv", "--perturb",
-                                "0.7"},
-                               tmp.path());
+  auto r = testing::runProcess(
+      {WCTGV_EXECUTABLE, "export", c, "--format", "csv", "--perturb", "0.7"}, tmp.path());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err, "wctgv: error: --perturb 0.7: expected a fraction of dx in [0, 0.5)\n");
   r = testing::runProcess({WCTGV_EXECUTABLE, "export", tmp / "none", "--format", "csv"},

@@ -65,8 +65,8 @@ std::vector<T> appendedArray(const std::string& xml, const std::string& name) {
 }
 
 TEST(InitialState, LatticeIsTheSphSolversStartToTheBit) {
-  for (const auto state : {analytic::InitialState::WeaklyCompressible,
-                           analytic::InitialState::Classic})
+  for (const auto state :
+       {analytic::InitialState::WeaklyCompressible, analytic::InitialState::Classic})
     for (const double re : {100.0, std::numeric_limits<double>::infinity()}) {
       const Scene scene = smallScene(state, re);
       const sph::Solver solver(scene);
@@ -370,7 +370,7 @@ TEST(Writers, RoundTripThroughTheReadersToTheBit) {
     }
     const Resolved r = resolveFields(back);
     const std::vector<std::pair<const char*, const std::vector<double>*>> fields{
-        {"x", &r.x},   {"y", &r.y},       {"u", &r.u},          {"v", &r.v}, {"p", &r.p},
+        {"x", &r.x},     {"y", &r.y},       {"u", &r.u},           {"v", &r.v}, {"p", &r.p},
         {"rho", &r.rho}, {"mass", &r.mass}, {"volume", &r.volume}, {"h", &r.h}};
     for (const auto& [name, got] : fields) EXPECT_EQ(*got, values(f, name)) << path << " " << name;
   }
@@ -404,8 +404,9 @@ TEST(Writers, RefusesWhatItCannotWriteAndLeavesNothing) {
                           tmp / "a.vti" +
                               ": vti holds the cells of an N x N image from the origin; these 256 "
                               "points are not (export --mesh centre|average)");
-  expectError<UsageError>([&] { writeFrame(tmp / "a.vtu", Format::Vtu, scattered); },
-                          tmp / "a.vtu" + ": cannot write format 'vtu' (writes csv, vtp, h5part, vti)");
+  expectError<UsageError>(
+      [&] { writeFrame(tmp / "a.vtu", Format::Vtu, scattered); },
+      tmp / "a.vtu" + ": cannot write format 'vtu' (writes csv, vtp, h5part, vti)");
   expectError<IoError>([&] { writeFrame(tmp / "no/such/a.csv", Format::Csv, scattered); },
                        tmp / "no/such/a.csv: cannot write");
   EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
