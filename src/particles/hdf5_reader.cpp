@@ -143,7 +143,11 @@ std::vector<H5PartStep> h5partSteps(const std::string& file) {
       if (!s.time) s.time = numberAttribute(g.get(), attr);
     steps.push_back(s);
   }
-  if (steps.empty()) throw InputError(file + ": no Step#k group (not an H5Part file)");
+  if (steps.empty())
+    throw InputError(file + ": no Step#k group (not an H5Part file" +
+                     (H5Lexists(f.get(), "particles", H5P_DEFAULT) > 0
+                          ? std::string("; its 'particles' group is PySPH's: --format pysph)")
+                          : std::string(")")));
   std::sort(steps.begin(), steps.end(),
             [](const H5PartStep& a, const H5PartStep& b) { return a.step < b.step; });
   return steps;

@@ -381,6 +381,11 @@ TEST(BadParticleFiles, Hdf5AndPvd) {
                           "x.hdf5: not an HDF5 file (or a damaged one)");
   expectError<IoError>([&] { readFrame(tmp / "y.hdf5", Format::Auto); },
                        "y.hdf5: cannot read (no such file)");
+  writeFileAtomic(tmp / "tg_3.h5", slurp(data + "/pysph/taylor_green_00009.hdf5"));
+  expectError<InputError>([&] { readFrame(tmp / "tg_3.h5", Format::Auto); },
+                          "tg_3.h5: no Step#k group (not an H5Part file; its 'particles' group "
+                          "is PySPH's: --format pysph)");
+  EXPECT_EQ(readFrame(tmp / "tg_3.h5", Format::Pysph).count, 100u);
   expectError<InputError>([] { readPysph(data + "/steps.h5part"); },
                           "steps.h5part: no group 'particles' (not a PySPH output file)");
   expectError<InputError>(
