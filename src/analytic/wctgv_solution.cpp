@@ -29,6 +29,18 @@ double pressureCoefficient(ViscousForm form) {
   return 0.0;
 }
 
+// The spatial shapes the solution combines, shared by the fields and their terms.
+inline double p4Shape(const Harmonics& hx, const Harmonics& hy) {
+  return (31.0 / 6080.0) * (hx.c2 + hy.c2 - hx.c4 - hy.c4) + (159.0 / 1520.0) * hx.c2 * hy.c2 -
+         (1.0 / 190.0) * (hx.c2 * hy.c4 + hx.c4 * hy.c2);
+}
+inline double p3Shape(const Harmonics& hx, const Harmonics& hy) {
+  return hx.c3 * hy.c1 - hx.c1 * hy.c3;
+}
+inline double w3Shape(const Harmonics& hx, const Harmonics& hy) {
+  return 54.0 * hx.s3 * hy.s3 + 10.0 * (hx.s1 * hy.s3 + hx.s3 * hy.s1);
+}
+
 }  // namespace
 
 const char* toString(ViscousForm form) {
@@ -118,19 +130,29 @@ Solution::Weights Solution::weights(double t) const {
 }
 
 PointValues Solution::combine(const Weights& w, const Harmonics& hx, const Harmonics& hy) {
-  const double P4 = (31.0 / 6080.0) * (hx.c2 + hy.c2 - hx.c4 - hy.c4) +
-                    (159.0 / 1520.0) * hx.c2 * hy.c2 -
-                    (1.0 / 190.0) * (hx.c2 * hy.c4 + hx.c4 * hy.c2);
+  const double P4 = p4Shape(hx, hy);
   PointValues r;
   r.u = w.u0 * hx.s1 * hy.c1 + w.u2 * hx.s2 +
         w.u3 * (97.0 * hx.s1 * hy.c3 - 221.0 * hx.s3 * hy.c1 + 63.0 * hx.s3 * hy.c3);
   r.v = -w.u0 * hx.c1 * hy.s1 + w.u2 * hy.s2 +
         w.u3 * (221.0 * hx.c1 * hy.s3 - 97.0 * hx.c3 * hy.s1 - 63.0 * hx.c3 * hy.s3);
-  r.p = w.pc2 * (hx.c2 + hy.c2) + w.p3 * (hx.c3 * hy.c1 - hx.c1 * hy.c3) + w.p4 * P4;
+  r.p = w.pc2 * (hx.c2 + hy.c2) + w.p3 * p3Shape(hx, hy) + w.p4 * P4;
   r.rho = 1.0 + w.eps * r.p;
-  r.omega =
-      w.w0 * hx.s1 * hy.s1 + w.w3 * (54.0 * hx.s3 * hy.s3 + 10.0 * (hx.s1 * hy.s3 + hx.s3 * hy.s1));
+  r.omega = w.w0 * hx.s1 * hy.s1 + w.w3 * w3Shape(hx, hy);
   return r;
+}
+
+Terms Solution::terms(double x, double y) const {
+  const Harmonics hx = Harmonics::at(x), hy = Harmonics::at(y);
+  const double nu = params_.nu;
+  Terms t;
+  t.P0 = 0.25 * (hx.c2 + hy.c2);
+  t.P2 = params_.form == ViscousForm::N ? 4.0 * kPi * kPi * nu * nu / 3.0 * (hx.c2 + hy.c2) : 0.0;
+  t.P3 = nu * pressureCoefficient(params_.form) * p3Shape(hx, hy);
+  t.P4 = p4Shape(hx, hy);
+  t.W0 = 2.0 * kK * hx.s1 * hy.s1;
+  t.W3 = 7.0 * kK / 3040.0 * w3Shape(hx, hy);
+  return t;
 }
 
 PointValues Solution::at(double x, double y, double t) const {

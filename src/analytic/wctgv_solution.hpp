@@ -74,6 +74,14 @@ struct FieldArrays {
   double* omega = nullptr;
 };
 
+// The spatial terms of the first-order solution at a point, without their weights in F and eps
+// (docs/solution.md): p = F^2 P0 + eps (F^2 P2 + F^3 P3 + F^4 P4), omega = F W0 + eps F^3 W3.
+// P2 and P3 carry nu and the viscous form; U2 is a gradient, so the vorticity has no F^2 term.
+// The benchmark draws these as contour plots (`wctgv solution --terms`).
+struct Terms {
+  double P0, P2, P3, P4, W0, W3;
+};
+
 class Solution {
  public:
   explicit Solution(const Parameters& parameters);  // UsageError on eps or nu out of range
@@ -93,6 +101,9 @@ class Solution {
   // widths (dx, dy): trigonometry costs O(nx + ny), not O(nx ny).
   void evaluateGrid(double t, const double* xs, std::size_t nx, const double* ys, std::size_t ny,
                     double dx, double dy, const FieldArrays& out) const;
+
+  // The terms at (x, y): the same for both initial states (the classic one keeps P0 and W0).
+  Terms terms(double x, double y) const;
 
   // Closed forms.
   // Kinetic energy per unit mass sum(rho |u|^2 / 2) / sum(rho) = F^2 / 4 + O(eps^2), both states.

@@ -8,6 +8,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "cli/common.hpp"
 #include "core/error.hpp"
+#include "core/fs.hpp"
 #include "core/text.hpp"
 #include "scene/scales.hpp"
 
@@ -34,7 +35,16 @@ void setupSolution(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "solution", "Print the analytic WC-TGV (dimensionless) as CSV x,y,t,u,v,p,rho,omega");
   addSolutionFlags(*sub, *options);
-  sub->callback([options]() { runSolution(*options, std::cout); });
+  sub->add_option("--terms", options->terms,
+                  "write each term of the first-order pressure and vorticity (P0 P2 P3 P4 W0 "
+                  "W3) on the --grid (default 64) cell centres into DIR, one CSV per term");
+  sub->add_flag("--force", options->force, "with --terms: replace DIR if it is not empty");
+  sub->callback([options]() {
+    if (!options->terms.empty())
+      writeTerms(*options, std::cout);
+    else
+      runSolution(*options, std::cout);
+  });
 }
 
 analytic::Parameters solutionParameters(const SolutionOptions& o) {
@@ -63,12 +73,42 @@ void runSolution(const SolutionOptions& o, std::ostream& out) {
       out);
 }
 
+namespace {
+std::vector<double> cellCentres(int n) {
+  std::vector<double> xs(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = (static_cast<double>(i) + 0.5) / n;
+  return xs;
+}
+}  // namespace
+
+const std::vector<std::string> kTermNames = {"P0", "P2", "P3", "P4", "W0", "W3"};
+
+void writeTerms(const SolutionOptions& o, std::ostream& out) {
+  const analytic::Solution solution(solutionParameters(o));
+  const std::vector<double> xs = cellCentres(o.grid > 0 ? o.grid : 64);
+  std::vector<std::string> text(kTermNames.size());
+  for (std::size_t k = 0; k < kTermNames.size(); ++k) text[k] = "x,y," + kTermNames[k] + "\n";
+  for (double y : xs) {
+    for (double x : xs) {
+      const analytic::Terms t = solution.terms(x, y);
+      const double values[] = {t.P0, t.P2, t.P3, t.P4, t.W0, t.W3};
+      const std::string at = formatNumber(x) + ',' + formatNumber(y) + ',';
+      for (std::size_t k = 0; k < kTermNames.size(); ++k)
+        text[k] += at + formatNumber(values[k]) + '\n';
+    }
+  }
+  StagedDirectory dir(o.terms, o.force);
+  for (std::size_t k = 0; k < kTermNames.size(); ++k)
+    writeFileAtomic(dir.path() / (kTermNames[k] + ".csv"), text[k]);
+  dir.commit();
+  out << "terms: " << o.terms << "/{P0,P2,P3,P4,W0,W3}.csv on " << xs.size() << " x " << xs.size()
+      << " cell centres (scripts/solution-terms " << o.terms << " draws them)\n";
+}
+
 void printSolution(const SolutionOptions& o, const GridEvaluator& evaluate, std::ostream& out) {
   std::vector<double> xs, ys;
   if (o.grid > 0) {
-    const auto n = static_cast<std::size_t>(o.grid);
-    xs.resize(n);
-    for (std::size_t i = 0; i < n; ++i) xs[i] = (static_cast<double>(i) + 0.5) / o.grid;
+    xs = cellCentres(o.grid);
     ys = xs;
   } else {
     xs = {o.x};

@@ -370,6 +370,33 @@ class WorkPrecisionTest(unittest.TestCase):
                           "N = 64)"])
 
 
+class SolutionTermsTest(unittest.TestCase):
+    """scripts/solution-terms draws what `wctgv solution --terms` writes (needs WCTGV)."""
+
+    def test_draws_both_figures(self):
+        if not WCTGV:
+            self.skipTest("no wctgv given (test_report.py REPORT_PY WCTGV)")
+        tmp = tempfile.mkdtemp()
+        try:
+            terms = os.path.join(tmp, "terms")
+            proc = subprocess.run([WCTGV, "solution", "--terms", terms, "--grid", "16",
+                                   "--reynolds", "inf"], capture_output=True, text=True)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            script = os.path.join(os.path.dirname(os.path.abspath(REPORT_PY)), "solution-terms")
+            proc = subprocess.run([PYTHON, script, terms], capture_output=True, text=True)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            for name in ("pressure-terms.png", "vorticity-terms.png"):
+                with open(os.path.join(terms, name), "rb") as f:
+                    self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            os.unlink(os.path.join(terms, "P4.csv"))
+            proc = subprocess.run([PYTHON, script, terms], capture_output=True, text=True)
+            self.assertEqual(proc.returncode, 3)
+            self.assertEqual(proc.stderr, f"solution-terms: error: {terms}/P4.csv: not found "
+                             "(write it with `wctgv solution --terms DIR`)\n")
+        finally:
+            shutil.rmtree(tmp)
+
+
 class SolverStyleTest(unittest.TestCase):
     def setUp(self):
         sys.path.insert(0, os.path.dirname(os.path.abspath(REPORT_PY)))
