@@ -23,6 +23,16 @@ DensityDiffusion parseDensityDiffusion(const std::string& text, const std::strin
   throw UsageError(what + ": expected none, molteniColagrossi or antuono, got '" + text + "'");
 }
 
+const char* toString(ParticleMotion m) {
+  return m == ParticleMotion::Lagrangian ? "lagrangian" : "eulerian";
+}
+
+ParticleMotion parseParticleMotion(const std::string& text, const std::string& what) {
+  if (text == "lagrangian") return ParticleMotion::Lagrangian;
+  if (text == "eulerian") return ParticleMotion::Eulerian;
+  throw UsageError(what + ": expected lagrangian or eulerian, got '" + text + "'");
+}
+
 const char* toString(Continuity c) {
   return c == Continuity::Standard ? "standard" : "renormalised";
 }
@@ -60,8 +70,16 @@ const std::vector<Field<SphParams>>& sphFields() {
                     Range::leftOpen(0, 2)),
       field::onOff("shifting", &P::shifting, "particle shifting (delta-plus-SPH)"),
       field::optional(field::choice(
+          "motion", &P::motion, [](ParticleMotion m) { return toString(m); }, parseParticleMotion,
+          "lagrangian or eulerian (particles fixed)")),
+      field::optional(field::number("filter", &P::filter,
+                                    "velocity filter -beta U0 h (L_h/b - L_h/sqrt2/b1) u",
+                                    Range::closed(0, 1))),
+      field::optional(field::choice(
           "pressureGradient", &P::pressureGradient, [](PressureGradient g) { return toString(g); },
           parsePressureGradient, "symmetric or consistent")),
+      field::optional(field::onOff("deconvolution", &P::deconvolution,
+                                   "consistent gradient of p~ = p - a lap p")),
       field::optional(
           field::onOff("holdVolume", &P::holdVolume, "pin sum(m/rho) to the domain's area")),
       field::optional(field::number("shiftStrength", &P::shiftStrength,

@@ -29,7 +29,15 @@ enum class PressureGradient {
   Consistent,  // B^-1 sum (p~_j - p~_i) grad W V_j, p~ = p - a lap p: O((kh)^4) on the lattice
 };
 
+// How the particles move.
+enum class ParticleMotion {
+  Lagrangian,  // with u + du (du: the shifting velocity, when `shifting` is on)
+  Eulerian,    // not at all: du = -u, every field changes by its Lagrangian rate - u . grad f
+};
+
 const char* toString(DensityDiffusion d);
+const char* toString(ParticleMotion m);
+ParticleMotion parseParticleMotion(const std::string& text, const std::string& what);
 const char* toString(Continuity c);
 const char* toString(PressureGradient k);
 PressureGradient parsePressureGradient(const std::string& text, const std::string& what);
@@ -63,6 +71,9 @@ struct SphParams {
   // rearrangements at the hyperbolic points into pressure spikes there (docs/sph.md). The
   // difference form is exact for linear p but conserves momentum only to O(h^4) on the lattice.
   PressureGradient pressureGradient = PressureGradient::Consistent;
+  // The consistent gradient's deconvolved pressure p~ = p - a lap p (off: p~ = p, the O((kh)^2)
+  // smoothing error back): a switch for measuring what it does (docs/sph.md, stability).
+  bool deconvolution = true;
   // Pin the particles' volume sum(m/rho) to the domain's: it sets the mean pressure,
   // (1 - volume) / eps, which the non-conservative divergence and ALE terms let drift.
   bool holdVolume = true;
@@ -72,6 +83,18 @@ struct SphParams {
   // it the lattice that the vortex stretches at its hyperbolic points breaks up by t ~ 0.2.
   // The strength 16 (8x Sun et al.'s 2) keeps the stretched lattice regular enough there.
   bool shifting = true;
+  // Eulerian: the particles stay on the lattice and the ALE terms of the shifting carry the
+  // fields (du = -u at every stage, so dx/dt = u + du = 0 exactly). On the lattice every sum is
+  // mirror-symmetric, so the flow's symmetry breaks only by round-off and nothing amplifies it;
+  // Lagrangian particles rearrange where the vortex compresses the lattice at its hyperbolic
+  // points, each choice of the rearrangement a symmetry-breaking saddle (docs/sph.md,
+  // stability). `shifting` and its parameters apply to Lagrangian motion only.
+  ParticleMotion motion = ParticleMotion::Lagrangian;
+  // beta of the velocity filter -beta U0 h (L_h / b - L_{h/sqrt2} / b1) u in the momentum: the
+  // difference of the viscous term's two Morris Laplacians, O(h^2 k^4) on the vortex, ~7/h^2 at
+  // the particle scale. Eulerian particles need it: without it the centred advection's
+  // particle-scale modes grow (~6 per unit time at 64^2) until the run stops at t ~ 6.
+  double filter = 0.0;
   double shiftStrength = 16.0;
   double shiftR = 0.2;  // the tensile-instability term 1 + R (W / W(dx))^n
   double shiftN = 4.0;

@@ -91,7 +91,7 @@ Solver::Solver(const Scene& scene, Engine engine)
       b1 -= x * x * narrow.gradientOverR(r) * dx * dx;
       m4 -= x * x * x * x * g;
     }
-  if (scene.sph.pressureGradient == PressureGradient::Consistent) {
+  if (scene.sph.pressureGradient == PressureGradient::Consistent && scene.sph.deconvolution) {
     deconvolution_ = m4 / (6.0 * b * b) * c0_ * c0_;
     lapRho_.assign(count, 0.0);
   }
@@ -101,7 +101,19 @@ Solver::Solver(const Scene& scene, Engine engine)
       kernels::Kernel{kernel_.radius() * kernel_.radius(), 1.0 / h, G, 7.0 / (4.0 * M_PI * h * h)};
   viscousWide_ = -G / b;
   viscousNarrow_ = 2.0 * 4.0 * G / b1;
-  if (scene.sph.shifting) {
+  viscousFactor_ = -2.0 * nu_;
+  viscous_ = nu_ > 0;
+  if (scene.sph.filter > 0) {
+    // nu <lap u> - nu_f (L_h / b - L_{h/sqrt2} / b1) u, nu_f = beta U0 h: with L_h / b =
+    // 2 sum u_ji wide t^3 V_j and L_{h/sqrt2} / b1 = -sum u_ji narrow t1^3 V_j, one sum of
+    // u_ji [(-2 nu - 2 nu_f) wide t^3 + (-2 nu - nu_f) narrow t1^3] V_j.
+    const double nuF = scene.sph.filter * h;
+    viscousWide_ *= -2.0 * nu_ - 2.0 * nuF;
+    viscousNarrow_ *= -2.0 * nu_ - nuF;
+    viscousFactor_ = 1.0;
+    viscous_ = true;
+  }
+  if (scene.sph.shifting || scene.sph.motion == ParticleMotion::Eulerian) {
     shiftU_.assign(count, 0.0);
     shiftV_.assign(count, 0.0);
   }
@@ -165,7 +177,7 @@ void Solver::shiftingVelocity(const Particles& s) {
 template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
 void Solver::pairLoop(const Particles& s, Rate& r) {
   const double R2 = kernel_.radius() * kernel_.radius();
-  const double K = -2.0 * nu_;  // Morris: nu lap u = -2 nu sum (u_j - u_i) (1/r) dW/dr V_j
+  const double K = viscousFactor_;  // Morris: nu lap u = -2 nu sum (u_j - u_i) (1/r) dW/dr V_j
   const double invH = 1.0 / kernel_.h();
   const double diffusion = scene_.sph.delta * kernel_.h() * c0_;
   const bool renormalised = scene_.sph.continuity == Continuity::Renormalised;
@@ -279,6 +291,24 @@ const Particles& Solver::particles() const {
   return out_;
 }
 
+void Solver::setState(const Particles& state) {
+  if (steps_ > 0) throw UsageError("sph: the state can be set only before the first step");
+  if (state.size() != p_.size())
+    throw UsageError("sph: a state of " + std::to_string(state.size()) + " particles for " +
+                     std::to_string(p_.size()));
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const auto i = static_cast<std::size_t>(ids_[k]);
+    p_.x[k] = state.x[i];
+    p_.y[k] = state.y[i];
+    p_.u[k] = state.u[i];
+    p_.v[k] = state.v[i];
+    p_.rho[k] = state.rho[i];
+    p_.m[k] = state.m[i];
+  }
+  stage_ = p_;
+  next_ = p_;
+}
+
 void Solver::reorder(const std::vector<std::int32_t>& order) {
   const auto n = static_cast<long>(order.size());
   scratch_.resize(order.size());
@@ -364,9 +394,19 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Kernel& w = pairKernel_;
   const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
   const auto count = s.size();
-  // The shifting velocity is taken at the start of each step and held over its stages.
-  const bool shifting = scene_.sph.shifting;
-  const bool shiftNow = shifting && &s == &p_;
+  // The shifting velocity is taken at the start of each step and held over its stages; the
+  // Eulerian one, -u, at every stage, so that the particles do not move at all.
+  const bool eulerian = scene_.sph.motion == ParticleMotion::Eulerian;
+  const bool shifting = scene_.sph.shifting || eulerian;
+  const bool shiftNow = scene_.sph.shifting && !eulerian && &s == &p_;
+  if (eulerian) {
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < n; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      shiftU_[i] = -s.u[i];
+      shiftV_[i] = -s.v[i];
+    }
+  }
   const kernels::Shifting shift{scene_.sph.shiftStrength * h,
                                 scene_.sph.shiftR,
                                 scene_.sph.shiftN,
@@ -404,12 +444,12 @@ void Solver::rates(const Particles& s, Rate& r) {
   }
   if (vector) {
     const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
-    const kernels::RateTerms terms{nu_ > 0,
+    const kernels::RateTerms terms{viscous_,
                                    shifting,
                                    scene_.sph.continuity == Continuity::Renormalised,
                                    consistent,
                                    d,
-                                   -2.0 * nu_,
+                                   viscousFactor_,
                                    viscousWide_,
                                    viscousNarrow_,
                                    scene_.sph.delta * h * c0_,
@@ -426,9 +466,9 @@ void Solver::rates(const Particles& s, Rate& r) {
     for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
   } else if (shifting) {
     // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
-    dispatch<true>(nu_ > 0, d, s, r);
+    dispatch<true>(viscous_, d, s, r);
   } else {
-    dispatch<false>(nu_ > 0, d, s, r);
+    dispatch<false>(viscous_, d, s, r);
   }
   if (scene_.sph.holdVolume) holdVolume(s, r);
 }

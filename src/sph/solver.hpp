@@ -62,6 +62,9 @@ class Solver {
 
   // In the lattice's order (the vector engine keeps its own, the list's sorted one, inside).
   const Particles& particles() const;
+  // Replaces the state (in the lattice's order, as particles() gives it) before the first step:
+  // the stability harness's perturbed and disordered starts. UsageError after a step.
+  void setState(const Particles& state);
   double time() const { return t_; }
   long steps() const { return steps_; }
   double timeStep() const { return dt_; }
@@ -102,6 +105,10 @@ class Solver {
   double deconvolution_ = 0;
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
+  // Their factor (-2 nu), and whether the pass has the term: with the velocity filter its
+  // coefficients are folded into the two weights and the factor is 1.
+  double viscousFactor_ = 0;
+  bool viscous_ = false;
   Engine engine_;
   kernels::Kernel pairKernel_{};  // the Wendland kernel's constants for the vector engine
   CellList cells_;

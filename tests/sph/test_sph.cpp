@@ -221,15 +221,68 @@ TEST(Solver, TheParticleVolumeHoldsAsTheVortexShearsTheLattice) {
   EXPECT_LT(std::abs(volumeDriftAt(Continuity::Renormalised, true)), 1e-10);
 }
 
+// The velocity's defect under the flow's mirror symmetry x -> 1 - x (u -> -u, v -> v), particle
+// (i, j) against (N-1-i, j), relative to the velocity's norm.
+double mirrorDefect(const Particles& p, int n) {
+  double d = 0, norm = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto a = static_cast<std::size_t>(j * n + i);
+      const auto b = static_cast<std::size_t>(j * n + n - 1 - i);
+      d += std::pow(p.u[a] + p.u[b], 2) + std::pow(p.v[a] - p.v[b], 2);
+      norm += p.u[a] * p.u[a] + p.v[a] * p.v[a];
+    }
+  return std::sqrt(d / norm);
+}
+
+// Issue 23: the lattice and the initial state are mirror-symmetric, and so is every sum of the
+// scheme, so only round-off breaks the symmetry. Eulerian particles do not amplify it (defect
+// ~1e-15 at t = 1); the default Lagrangian particles rearrange where the vortex compresses the
+// lattice and amplify it to 8.5e-2 by t = 1 (scripts/sph-stability, docs/sph.md).
+TEST(Solver, EulerianParticlesKeepTheMirrorSymmetryToRoundOff) {
+  Scene s = scene(32, std::numeric_limits<double>::infinity());
+  s.endTime = 1.0;
+  s.writeInterval = 0.5;
+  s.sph.motion = ParticleMotion::Eulerian;
+  s.sph.filter = 0.05;
+  Solver solver(s);
+  const std::vector<double> x0 = solver.particles().x, y0 = solver.particles().y;
+  solver.advance(1.0);
+  const Particles& p = solver.particles();
+  EXPECT_LT(mirrorDefect(p, s.cells), 1e-10);
+  EXPECT_GT(mirrorDefect(p, s.cells), 0.0) << "round-off breaks it: the measure can fail";
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    ASSERT_EQ(p.x[k], x0[k]) << "particle " << k << " moved";
+    ASSERT_EQ(p.y[k], y0[k]) << "particle " << k << " moved";
+  }
+}
+
+TEST(Solver, TheStateIsSetOnlyBeforeTheFirstStep) {
+  Scene s = scene(8, 100);
+  Solver solver(s);
+  Particles p = solver.particles();
+  p.u[5] += 1e-3;
+  solver.setState(p);
+  EXPECT_EQ(solver.particles().u[5], p.u[5]);
+  solver.advance(0.1);
+  expectError<UsageError>([&] { solver.setState(p); },
+                          "sph: the state can be set only before the first step");
+  Particles small = p;
+  small.x.pop_back();
+  Solver fresh(s);
+  expectError<UsageError>([&] { fresh.setState(small); }, "sph: a state of 63 particles for 64");
+}
+
 TEST(Solver, ADensityOutsideTheBandStopsWithTimeStepAndParticle) {
   Scene s = scene(16, 100);
-  s.sph.densityBand = 1e-4;  // the initial state alone has |rho - 1| ~ 5e-3
+  s.sph.densityBand = 1;  // BREAK the initial state alone has |rho - 1| ~ 5e-3
   Solver solver(s);
   const double u0 = solver.particles().u[3];
   expectError<NumericalError>([&] { solver.advance(0.1); }, "sph: t = ");
   try {
     Solver again(s);
     again.advance(0.1);
+    ADD_FAILURE() << "advance did not throw";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find(", step 1, particle "), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("is outside [0.9999, 1.0001]"), std::string::npos)
