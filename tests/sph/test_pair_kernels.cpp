@@ -74,6 +74,25 @@ TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
   }
 }
 
+// Eulerian particles with the velocity filter, inviscid and viscous: the filter's weights are
+// folded into the viscous ones, the ALE velocity is -u at every stage, in both engines.
+TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
+  for (const double reynolds : {std::numeric_limits<double>::infinity(), 100.0}) {
+    Scene s = sceneWith(reynolds, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
+    s.sph.motion = ParticleMotion::Eulerian;
+    s.sph.filter = 0.05;
+    Solver vector(s, Engine::Vector), reference(s, Engine::Reference);
+    vector.advance(0.05);
+    reference.advance(0.05);
+    EXPECT_LT(difference(vector.particles(), reference.particles()), 1e-10) << reynolds;
+    EXPECT_EQ(vector.neighbourListBuilds(), 1) << "the particles do not move";
+    s.sph.filter = 0;
+    Solver plain(s);
+    plain.advance(0.05);
+    EXPECT_GT(difference(vector.particles(), plain.particles()), 1e-6) << "the filter acts";
+  }
+}
+
 TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
