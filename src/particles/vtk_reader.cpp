@@ -61,13 +61,18 @@ std::optional<Type> legacyType(std::string t) {
 }
 
 template <class T>
-double load(const unsigned char* p, bool swap) {
+T loadAs(const unsigned char* p, bool swap) {
   unsigned char b[sizeof(T)];
   std::memcpy(b, p, sizeof(T));
   if (swap) std::reverse(b, b + sizeof(T));
   T v;
   std::memcpy(&v, b, sizeof(T));
-  return static_cast<double>(v);
+  return v;
+}
+
+template <class T>
+double load(const unsigned char* p, bool swap) {
+  return static_cast<double>(loadAs<T>(p, swap));
 }
 
 constexpr bool hostLittle() {
@@ -365,8 +370,9 @@ struct ArrayRef {
 };
 
 std::uint64_t headerWord(const unsigned char* p, const XmlContext& c) {
-  return c.headerSize == 4 ? static_cast<std::uint64_t>(load<std::uint32_t>(p, c.big == hostLittle()))
-                           : static_cast<std::uint64_t>(load<std::uint64_t>(p, c.big == hostLittle()));
+  // Not through double: a corrupt UInt64 word near 2^64 has no exact double.
+  const bool swap = c.big == hostLittle();
+  return c.headerSize == 4 ? loadAs<std::uint32_t>(p, swap) : loadAs<std::uint64_t>(p, swap);
 }
 
 // The values of one DataArray: `tuples` x its NumberOfComponents.
