@@ -25,7 +25,7 @@ void writeFields(std::string& t, const std::vector<Field<S>>& table, const S& s,
     std::string k = f.key;
     k.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
     std::string v = (f.kind == FieldKind::Text ? quoted(f.text(s)) : f.text(s)) + ";";
-    v.resize(24, ' ');
+    if (v.size() < 24) v.resize(24, ' ');  // a longer value (a command) is written whole
     t += indent + k + v + "// " + f.doc + "\n";
   }
 }

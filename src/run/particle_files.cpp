@@ -13,6 +13,7 @@
 #include "particles/readers.hpp"
 #include "particles/series.hpp"
 #include "run/reference.hpp"
+#include "sph/output.hpp"
 
 namespace wctgv::run {
 namespace {
@@ -90,16 +91,18 @@ Measured measureParticleFiles(const std::string& casePath, const std::string& pa
         throw InputError(entries[k].file + ": time " + shortestText(l.time) + " again (also " +
                          file + "); one file a time");
     seen.emplace_back(l.time, entries[k].file);
-    // Named by its time: a series' file names need not differ (a .pvd of dir/particles.vtp).
+    // Named by its time as OpenFOAM names a time directory (12 digits): a series' file names
+    // need not differ (a .pvd of dir/particles.vtp), and a code's times carry its round-off.
     r.times.push_back(
-        metrics::particleErrors(r.scene, *exact, l.samples, l.time, shortestText(l.time)));
+        metrics::particleErrors(r.scene, *exact, l.samples, l.time, sph::timeName(l.time)));
   }
   std::sort(r.times.begin(), r.times.end(),
             [](const metrics::TimeErrors& a, const metrics::TimeErrors& b) { return a.time < b.time; });
   const std::string dir =
       metrics::writeErrorFiles(casePath, o.resultsName, o.solver, r.scene, r.times, *exact);
   log << casePath << ": " << o.solver << ", " << r.times.size() << " times from " << path
-      << ", acoustic noise " << fourDigits(metrics::acousticNoise(r.scene, r.times)) << " -> "
+      << ", acoustic noise " << fourDigits(metrics::acousticNoise(r.scene, r.times))
+      << " (mean-free " << fourDigits(metrics::acousticNoise(r.scene, r.times, true)) << ") -> "
       << dir << "/errors.csv\n"
       << metrics::particleTable(r.times);
   return r;

@@ -122,7 +122,7 @@ class Runner {
 // Every runner, in the order results list them.
 const std::vector<const Runner*>& runners();
 std::vector<std::string> runnerNames();
-// UsageError "WHAT: expected openfoam, sph or spectral, got 'NAME'" for an unknown name.
+// UsageError "WHAT: expected openfoam, sph, spectral or external, got 'NAME'" for an unknown name.
 const Runner& runner(const std::string& name, const std::string& what);
 
 // The case check of foam/case_check.hpp: InputError on a contradiction with `scene`, each warning

@@ -95,6 +95,36 @@ vary
 solvers (spectral);
 figures (centrePressure ke);
 )"},
+      {"pysph",
+       R"(// PySPH (Debian's python3-pysph), the first external code: its EDAC scheme with the
+// transport velocity (the most accurate of its schemes here, examples/pysph/) started from the
+// exported classic and wc states, beside OpenFOAM and the built-in SPH, inviscid, as the
+// benchmark's test is meant for SPH codes. PySPH runs serially (about 45 s at 32^2, six minutes
+// at 64^2, t = 1): the whole study is about half an hour on 2 cores.
+name    pysph;
+title   "PySPH (EDAC-TVF) beside OpenFOAM and the built-in SPH, inviscid, classic and wc start";
+scene
+{
+    reynolds        inf;
+    endTime         1;
+    writeInterval   0.02;
+    sph { shifting true; }
+    external
+    {
+        label       pysph-edac-tvf;
+        command     "/usr/bin/python3 {examples}/pysph/wctgv_pysph.py --scheme edac-tvf --state {state} --output {output} --mach {mach} --reynolds {reynolds} --end-time {endTime} --write-interval {writeInterval}";
+        format      pysph;
+    }
+}
+vary
+{
+    mach            (0.1 0.2);
+    cells           (32 64);
+    initialState    (classic wc);
+}
+solvers (openfoam sph external);
+figures (centrePressure ke convergence workPrecision);
+)"},
       {"reynolds", R"(// Kinetic-energy decay against exp(-16 pi^2 t / Re).
 name    reynolds;
 title   "Kinetic-energy decay across Reynolds numbers";

@@ -159,7 +159,8 @@ void changeField(const Field<S>& f, S& s) {
       {"format", {"ascii", "binary"}},
       {"diffusion", {"antuono", "molteniColagrossi"}},
       {"continuity", {"renormalised", "standard"}},
-      {"pressureGradient", {"consistent", "symmetric"}}};
+      {"pressureGradient", {"consistent", "symmetric"}},
+      {"motion", {"lagrangian", "eulerian"}}};
   switch (f.kind) {
     case FieldKind::Number:
     case FieldKind::Integer: {
@@ -170,11 +171,12 @@ void changeField(const Field<S>& f, S& s) {
     case FieldKind::Switch:
       f.setNumber(s, f.number(s) == 0 ? 1 : 0);
       break;
-    case FieldKind::Choice:
+    case FieldKind::Choice: {
       ASSERT_TRUE(words.count(f.key)) << f.key << ": give the test two values of it";
       const auto& [a, b] = words.at(f.key);
       f.setWord(s, f.text(s) == a ? b : a, f.key);
       break;
+    }
     case FieldKind::Text: {
       // A valid value other than the default, spaces and braces included for the command.
       static const std::map<std::string, std::string> texts = {
@@ -226,13 +228,29 @@ TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
       [&] { sceneFromDict(Dictionary::parse(text + "bogus 1;\n", "wctgvDict")); },
       "entry 'bogus': unknown entry; expected one of: FoamFile, length, velocity, density, pRef, "
       "mach, reynolds, viscousForm, initialState, cells, cellValue, solver, format, endTime, "
-      "writeInterval, courant, sph");
+      "writeInterval, courant, sph, external");
   std::string sph = text;
-  sph.insert(sph.rfind('}'), "    bogus 1;\n");
+  // Before the block's closing brace (its comments may hold braces: {state}).
+  sph.insert(sph.find("\n}", sph.find("\nsph\n{")) + 1, "    bogus 1;\n");
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(sph, "wctgvDict")); },
                           "entry 'bogus': unknown entry; expected one of: delta, diffusion, "
-                          "continuity, hOverDx, courant, shifting, pressureGradient, holdVolume, "
-                          "shiftStrength, shiftR, shiftN, densityBand");
+                          "continuity, hOverDx, courant, shifting, motion, filter, pressureGradient, "
+                          "deconvolution, holdVolume, shiftStrength, shiftR, shiftN, densityBand");
+  std::string external = text;
+  external.insert(external.find("\n}", external.find("\nexternal\n{")) + 1, "    comand \"x\";\n");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(external, "wctgvDict")); },
+                          "entry 'comand': unknown entry; expected one of: label, command, state, "
+                          "format, fields, dimensional");
+}
+
+TEST(SceneFields, TheExternalBlockIsOptionalAndChecked) {
+  std::string text = sceneDictText(Scene{});
+  text.erase(text.find("\n// Another code"));
+  EXPECT_EQ(sceneFromDict(Dictionary::parse(text, "wctgvDict")).external.label, "external");
+  const std::string bad = text + "\nexternal { label \"my code\"; state vti; }\n";
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(bad, "wctgvDict")); },
+                          "entry 'label': external.label: expected letters, digits, '-', '_' or "
+                          "'.', got 'my code'");
 }
 
 TEST(SceneFields, AnOptionalKeyMayBeAbsentAndTakesItsDefault) {

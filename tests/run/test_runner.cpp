@@ -8,6 +8,7 @@
 #include "core/fs.hpp"
 #include "foam/case_writer.hpp"
 #include "run/record.hpp"
+#include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
@@ -19,7 +20,7 @@ using wctgv::testing::expectError;
 using wctgv::testing::TempDir;
 
 TEST(Runners, EachIsFoundByItsNameAndHasItsOwnResults) {
-  EXPECT_EQ(runnerNames(), (std::vector<std::string>{"openfoam", "sph", "spectral"}));
+  EXPECT_EQ(runnerNames(), (std::vector<std::string>{"openfoam", "sph", "spectral", "external"}));
   std::set<std::string> dirs;
   for (const Runner* r : runners()) {
     EXPECT_EQ(&runner(r->name(), "--solver"), r);
@@ -41,7 +42,7 @@ TEST(Runners, EachIsFoundByItsNameAndHasItsOwnResults) {
 
 TEST(Runners, AnUnknownNameIsAUsageErrorListingTheKnownOnes) {
   expectError<UsageError>([] { runner("lbm", "--solver"); },
-                          "--solver: expected openfoam, sph or spectral, got 'lbm'");
+                          "--solver: expected openfoam, sph, spectral or external, got 'lbm'");
 }
 
 TEST(Runners, EachIgnoresTheOtherSolversKeys) {
@@ -53,6 +54,14 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   for (const char* k : {"courant", "cellValue", "solver", "format"})
     EXPECT_FALSE(sph.reads(k)) << k;
   EXPECT_TRUE(sph.reads("mach"));
+  // The external block is the external runner's alone, and it reads the physics.
+  const Runner& ext = runner("external", "x");
+  for (const Runner* r : {&of, &sph, &runner("spectral", "x")})
+    EXPECT_FALSE(r->reads("external.command")) << r->name();
+  EXPECT_TRUE(ext.reads("external.command"));
+  EXPECT_TRUE(ext.reads("mach"));
+  EXPECT_FALSE(ext.reads("sph.delta"));
+  EXPECT_FALSE(ext.reads("format"));
   RunOptions o;
   o.processes = 4;
   o.threads = 2;
@@ -91,7 +100,7 @@ TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
   ASSERT_TRUE(r.record.ok) << r.record.message;
   ASSERT_EQ(r.times.size(), 3u);
   EXPECT_TRUE(readRunRecord(sph.resultsDir(c)).has_value());
-  const std::string csv = readFile(sph.resultsDir(c) + "/errors.csv");
+  const metrics::ErrorTable during = metrics::readErrorTable(sph.resultsDir(c) + "/errors.csv");
   const Measured m = sph.measure(c, MeasureOptions{}, log);
   EXPECT_EQ(m.failures, 0);
   ASSERT_EQ(m.times.size(), r.times.size());
@@ -100,7 +109,19 @@ TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
     EXPECT_NEAR(m.times[i].U.l2, r.times[i].U.l2, 1e-12 * (1 + r.times[i].U.l2));
     EXPECT_NEAR(m.times[i].pCentreRelError, r.times[i].pCentreRelError, 1e-9);
   }
-  EXPECT_EQ(readFile(sph.resultsDir(c) + "/errors.csv").size(), csv.size());
+  // errors.csv written again from the files: every value of every row as the run wrote it.
+  const metrics::ErrorTable after = metrics::readErrorTable(sph.resultsDir(c) + "/errors.csv");
+  ASSERT_EQ(after.columns, during.columns);
+  ASSERT_EQ(after.rows.size(), r.times.size());
+  for (std::size_t i = 0; i < after.rows.size(); ++i)
+    for (std::size_t k = 0; k < after.columns.size(); ++k) {
+      const double a = during.rows[i][k], b = after.rows[i][k];
+      if (std::isnan(a)) {
+        EXPECT_TRUE(std::isnan(b)) << after.columns[k] << " row " << i;
+      } else {
+        EXPECT_NEAR(b, a, 1e-9 * (1 + std::abs(a))) << after.columns[k] << " row " << i;
+      }
+    }
 }
 
 TEST(SphRunner, MeasuredAgainstTheSpectralReferenceItWritesBesideTheAnalyticResults) {
@@ -146,6 +167,43 @@ TEST(SpectralRunner, ItsErrorsAgainstTheAnalyticSolutionAreTheModelError) {
   // Mach 0.1, Re 100, t = 0.2: 3.5e-4 relative (docs/reference.md), on 16^2 cell averages.
   EXPECT_NEAR(r.times[1].U.l2Rel, 3.5e-4, 0.3e-4);
   EXPECT_LT(r.times[0].U.l2Rel, 1e-14);
+}
+
+// How many times a log says the spectral equations were solved (reference: spectral, ... RK4 steps).
+int solves(const std::string& log) {
+  int n = 0;
+  for (std::size_t at = log.find(" RK4 steps"); at != std::string::npos;
+       at = log.find(" RK4 steps", at + 1))
+    ++n;
+  return n;
+}
+
+// At 64 cells the runner's own solution (no self-check) has the reference's 64 modes: the two are
+// cached apart, so that a run measured against the reference solves each once, and clear(),
+// which removes the runner's solution to time it again, keeps the reference.
+TEST(SpectralRunner, AtTheReferencesModesItsSolutionAndTheReferenceAreCachedApart) {
+  TempDir tmp;
+  Scene s;
+  s.cells = 64;
+  s.endTime = 0.01;
+  s.writeInterval = 0.01;
+  const std::string c = tmp / "c";
+  foam::writeCase(c, s, false);
+  const Runner& spectral = runner("spectral", "x");
+  RunOptions o;
+  o.against = metrics::Against::Spectral;
+  Quiet quiet;
+  std::ostringstream first, second;
+  ASSERT_TRUE(runCase(spectral, c, o, quiet, first).record.ok) << first.str();
+  EXPECT_EQ(solves(first.str()), 2) << first.str();
+  EXPECT_NE(first.str().find("self-check against"), std::string::npos) << first.str();
+  spectral.clear(c);
+  EXPECT_TRUE(fs::is_regular_file(referenceCachePath(c, s.solutionParameters())));
+  ASSERT_TRUE(runCase(spectral, c, o, quiet, second).record.ok) << second.str();
+  EXPECT_EQ(solves(second.str()), 1) << second.str();
+  EXPECT_NE(second.str().find(referenceCachePath(c, s.solutionParameters()) + " reused"),
+            std::string::npos)
+      << second.str();
 }
 
 // The benchmark's headline with no discretisation error: at Mach 0.1, inviscid, the classic

@@ -78,7 +78,7 @@ TEST(Spec, MistakesFailAtTheirLine) {
                           "entry 'cells': expected at least one value in ( )");
   expectError<InputError>(
       [] { parseSpec("solvers (openfoam lbm);", "f.dict"); },
-      "f.dict:1: entry 'solvers': expected openfoam, sph and/or spectral, got 'lbm'");
+      "f.dict:1: entry 'solvers': expected openfoam, sph, spectral and/or external, got 'lbm'");
   expectError<InputError>([] { parseSpec("figures (ke pie);", "f.dict"); },
                           "entry 'figures': unknown figure 'pie'; expected one of: ke, ");
   expectError<InputError>([] { parseSpec("processes 0;", "f.dict"); },
