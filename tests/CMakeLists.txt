@@ -33,6 +33,7 @@ add_executable(wctgv_tests
   reference/test_spectral.cpp
   run/test_reference_cache.cpp
   run/test_runner.cpp
+  study/test_builtin_docs.cpp
   study/test_spec.cpp
   study/test_study.cpp
 )
@@ -55,11 +56,18 @@ add_test(NAME cli.solution.centre
   COMMAND wctgv solution --x 0.5 --y 0.5 --t 0 --mach 0.1 --reynolds 100)
 set_tests_properties(cli.solution.centre PROPERTIES
   PASS_REGULAR_EXPRESSION "x,y,t,u,v,p,rho,omega\n0.5,0.5,0,[-0-9.e]+,[-0-9.e]+,0.500940789473684,1.00500940789474,")
-add_test(NAME cli.solution.bad_viscous COMMAND wctgv solution --viscous Q)
-set_tests_properties(cli.solution.bad_viscous PROPERTIES WILL_FAIL TRUE)
+# A bad flag: exit 2 (UsageError) and the one line naming it, not just any failure.
+add_test(NAME cli.solution.bad_viscous
+  COMMAND sh -c "\"$0\" solution --viscous Q 2>&1; echo \"exit $?\"" $<TARGET_FILE:wctgv>)
+set_tests_properties(cli.solution.bad_viscous PROPERTIES PASS_REGULAR_EXPRESSION
+  "^wctgv: error: --viscous: expected viscous form D, N or K, got 'Q'\nexit 2\n$")
 add_test(NAME cli.exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:wctgv>)
 
 # Verification cases (MFEM miniapp style): real solver runs with check flags.
+# Its part that runs OpenFOAM, under the label that `ctest -LE openfoam` leaves out.
+add_test(NAME cli.exit_codes.openfoam
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:wctgv> --openfoam)
+set_tests_properties(cli.exit_codes.openfoam PROPERTIES LABELS openfoam)
 add_test(NAME verification.sonicLiquidFoam.inviscid
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --require-order U_L2=1.8
           --require-order p_L2=1.8 -- --mach 0.1 --reynolds inf --end-time 0.2 --write-interval 0.2)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The executable as a script sees it: each failure kind has its exit code and a one-line message
-# on stderr, and a failed init leaves nothing behind. Usage: exit_codes.sh WCTGV
+# on stderr, and a failed init leaves nothing behind. Usage: exit_codes.sh WCTGV [--openfoam]
+# (--openfoam: only the part that runs OpenFOAM, which CTest labels openfoam)
 set -u
 wctgv=$1
+openfoam=${2:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 passed=0
@@ -23,6 +25,7 @@ expect() {
   fi
 }
 
+if [ "$openfoam" != --openfoam ]; then
 expect 2 "mach: expected a value in (0, 1), got 2" -- init "$tmp/a" --mach 2
 expect 2 "--solver: expected sonicLiquidFoam or rhoPimpleFoam, got 'pisoFoam'" -- init "$tmp/a" --solver pisoFoam
 expect 2 "cells: expected N in [4, 65536], got 2" -- init "$tmp/a" --cells 2
@@ -36,6 +39,7 @@ expect 4 "exists and is not empty; pass --force to replace it" -- init "$tmp/b" 
 touch "$tmp/file"
 expect 4 "cannot create directory" -- init "$tmp/file/case" --cells 8
 [ "$(ls -A "$tmp" | wc -l)" -eq 2 ] || { echo "FAIL: leftovers: $(ls -A "$tmp")"; failed=$((failed + 1)); }
+else
 
 # A relative CASE, as a user types it: the log and the solver both find the case.
 "$wctgv" init "$tmp/rel" --cells 8 --end-time 0.05 --write-interval 0.05 >/dev/null
@@ -47,6 +51,7 @@ else
   failed=$((failed + 1))
 fi
 rm -rf "$tmp/rel"
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

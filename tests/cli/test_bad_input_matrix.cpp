@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <regex>
+#include <sstream>
 
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
@@ -964,3 +965,18 @@ INSTANTIATE_TEST_SUITE_P(Shards, BadInputMatrix,
                          [](const auto& shard) { return shard.param; });
 
 }  // namespace
+// docs/hardening.md gives the table's size, of the table on SetUpTestSuite's ascii case.
+TEST(BadInputMatrixDocs, HardeningMdCountsEveryRow) {
+  TempDir tmp;
+  const auto r = runProcess({WCTGV_EXECUTABLE, "init", tmp / "ascii", "--cells", "6", "--format",
+                             "ascii", "--end-time", "0.2", "--write-interval", "0.1"},
+                            tmp.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string quoted = "`tests/cli/test_bad_input_matrix.cpp`): " +
+                             std::to_string(table(slurp(tmp / "ascii/system/wctgvDict")).size()) +
+                             " cases";
+  std::ifstream in(std::string(WCTGV_DOCS_DIR) + "/hardening.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find(quoted), std::string::npos) << "docs/hardening.md: " << quoted;
+}

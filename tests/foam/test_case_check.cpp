@@ -288,6 +288,27 @@ TEST(CaseCheck, ACaseWithoutWctgvDictGivesItsSceneFromItsFiles) {
       }
 }
 
+// A time step whose acoustic Courant number is outside the scene's range (a controlDict edited by
+// hand, deltaT 100 times init's) gives the default courant, so that the scene is still found and
+// the different step is the check's warning, as for a case with wctgvDict.
+TEST(CaseCheck, ACaseWithoutWctgvDictWithAStepOutsideTheCourantRangeGivesTheDefault) {
+  TempDir tmp;
+  const std::string dir = tmp / "c";
+  const Scene s = small();
+  writeCase(dir, s, false);
+  fs::remove(sceneDictPath(dir));
+  const std::string dt = number(100 * s.scales.toTime(s.timeStep()));
+  setEntry(dir + "/system/controlDict", "deltaT", dt);
+  const Scene r = sceneFromCaseFiles(CaseReader(dir));
+  EXPECT_EQ(r.courant, Scene{}.courant);
+  EXPECT_NEAR(r.scales.mach, s.scales.mach, 1e-12 * s.scales.mach);
+  const auto warnings = checkCase(CaseReader(dir), r, {"the case files", true});
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("entry 'deltaT': " + dt + ", but the scene (the case files) gives"),
+            std::string::npos)
+      << warnings[0];
+}
+
 TEST(CaseCheck, ACaseWithoutWctgvDictThatIsNoWcTgvIsAnError) {
   TempDir tmp;
   const std::string dir = tmp / "c";

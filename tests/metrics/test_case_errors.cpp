@@ -103,12 +103,17 @@ TEST(CaseErrors, VorticityAndCentrePressureConvergeAtSecondOrder) {
     h.push_back(1.0 / n);
     omega.push_back(e.omega.l2);
     centre.push_back(std::abs(e.pCentreRelError));
+    ke.push_back(std::abs(e.keRelError));
   }
   // Gauss gradient of exact point values: second order.
   EXPECT_NEAR(observedOrder(h, omega), 2.0, 0.05);
   // The centre value from a quadratic fit: better than second order.
   EXPECT_GT(observedOrder(h, centre), 2.5);
   EXPECT_LT(centre.back(), 1e-4);  // measured 3.5e-5 at 64 x 64
+  // The kinetic energy of centre values does not change with h: the midpoint rule sums the
+  // vortex's few harmonics exactly on these meshes (measured 2.769e-6 at each N; a wrong weight,
+  // density or velocity in its sum moves it by orders more).
+  for (double k : ke) EXPECT_NEAR(k, 2.769e-6, 1e-9);
 }
 
 TEST(CaseErrors, NaNIsANumericalErrorNamingCellAndField) {

@@ -3,16 +3,22 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
+#include "cli/init.hpp"
 #include "core/error.hpp"
+#include "foam/scene_dict.hpp"
 #include "scene/scene.hpp"
+#include "study/spec.hpp"
 #include "support/expect_error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace wctgv {
 namespace {
 
 using wctgv::testing::expectError;
+using wctgv::testing::TempDir;
 
 TEST(Range, SaysWhatItAccepts) {
   EXPECT_EQ(Range::closed(0, 1).text(), "a value in [0, 1]");
@@ -41,8 +47,27 @@ TEST(SceneFields, KeysAreUniqueAndEachHasADoc) {
 }
 
 TEST(SceneFields, OneDefaultFromEveryEntryPoint) {
-  // Scene{}, what `wctgv init` writes and the CLI's defaults are all the Scene's: Re 100.
-  EXPECT_EQ(Scene{}.scales.reynolds, 100.0);
+  // What `wctgv init` writes with its flags' defaults, and the scene of a study spec that sets
+  // nothing, are Scene{} in every key.
+  TempDir tmp;
+  cli::InitOptions o;
+  o.casePath = tmp / "c";
+  std::ostringstream out, err;
+  cli::runInit(o, out, err);
+  const Scene init = foam::readScene(o.casePath);
+  const Scene spec =
+      study::expand(study::parseSpec("name s;\nsolvers (openfoam);\nfigures (ke);\n", "s.dict"))
+          .at(0)
+          .scene;
+  for (const auto& f : sceneFields()) {
+    EXPECT_EQ(f.text(init), defaultText(f.key)) << "wctgv init: " << f.key;
+    EXPECT_EQ(f.text(spec), defaultText(f.key)) << "a study spec: " << f.key;
+  }
+  for (const auto& f : sphFields()) {
+    EXPECT_EQ(f.text(init.sph), defaultText("sph." + f.key)) << "wctgv init: sph." << f.key;
+    EXPECT_EQ(f.text(spec.sph), defaultText("sph." + f.key)) << "a study spec: sph." << f.key;
+  }
+  // The defaults the docs state.
   EXPECT_EQ(defaultText("reynolds"), "100");
   EXPECT_EQ(defaultText("initialState"), "wc");
   EXPECT_EQ(defaultText("sph.hOverDx"), "2.5");

@@ -275,7 +275,7 @@ TEST(Solver, TheStateIsSetOnlyBeforeTheFirstStep) {
 
 TEST(Solver, ADensityOutsideTheBandStopsWithTimeStepAndParticle) {
   Scene s = scene(16, 100);
-  s.sph.densityBand = 1;  // BREAK the initial state alone has |rho - 1| ~ 5e-3
+  s.sph.densityBand = 1e-4;  // the initial state alone has |rho - 1| ~ 5e-3
   Solver solver(s);
   const double u0 = solver.particles().u[3];
   expectError<NumericalError>([&] { solver.advance(0.1); }, "sph: t = ");

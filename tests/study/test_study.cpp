@@ -11,11 +11,13 @@
 #include "run/runner.hpp"
 #include "study/spec.hpp"
 #include "study/study.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace wctgv::study {
 namespace {
 
+using wctgv::testing::expectError;
 using wctgv::testing::TempDir;
 
 Spec specOf(const std::string& vary) {
@@ -86,6 +88,27 @@ TEST(Study, KeepMovesTheDroppedCasesAsideAndForceStartsOver) {
             2u);  // the same spec too
 }
 
+// The guard of `wctgv init`: a slip such as reynolds 0.001 plans millions of steps; the study
+// refuses it as init does, before any case is written, and --allow-long lets it through.
+TEST(Study, RefusesACaseOfMillionsOfStepsAsInitDoes) {
+  TempDir tmp;
+  const std::string dir = tmp / "s";
+  std::ostringstream out;
+  const Spec spec = parseSpec(
+      "name s;\nscene { cells 32; reynolds 0.001; }\nsolvers (openfoam);\nfigures (ke);\n", "s.dict");
+  // The viscous limit h^2 / (4 nu) = 1 / (1024 * 4000): 4096000 steps to t = 1.
+  expectError<UsageError>([&] { prepare(spec, dir, {}, out); },
+                          "the case would take 4096000 time steps (dt 2.44140625e-07 to t = 1), "
+                          "more than 1e6; check --reynolds, --courant and --end-time, or pass "
+                          "--allow-long");
+  EXPECT_FALSE(fs::exists(dir + "/cases/" + expand(spec).at(0).name));
+  StudyOptions o;
+  o.allowLong = true;
+  const auto cases = prepare(spec, dir, o, out);
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_TRUE(fs::exists(dir + "/cases/" + cases[0].name + "/system/controlDict"));
+}
+
 // A stand-in for `wctgv run-case ... --solver sph`: it writes the progress line run-case
 // writes into its log, waits, and ends without a record (so the pool counts it as failed).
 Job fakeSphJob(const std::string& casePath, double reached) {
@@ -109,12 +132,24 @@ TEST(StudyProgress, ShowsRunsDoneRunningLeftTheirSimulatedTimeAndAnEta) {
   const std::string p = progress.str();
   EXPECT_NE(p.find("study: 0 done, 1 running, 1 left; a sph t = 0.25/1"), std::string::npos) << p;
   EXPECT_NE(p.find("study: 1 done, 1 running, 0 left; b sph t = 0.5/1"), std::string::npos) << p;
-  // The ETA while b runs: its remaining time from its rate (t = 0.5 of 1 after its elapsed
-  // time), at most the 1.2 s it sleeps plus the time to start: a few seconds, not minutes.
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(p, m, std::regex("b sph t = 0.5/1; ETA ([0-9]+) s"))) << p;
-  EXPECT_LE(std::stoi(m[1]), 5) << p;
+  // While b runs an ETA is known (a has finished); its value, which depends on the wall clock,
+  // is secondsLeft's (the next test).
+  EXPECT_TRUE(std::regex_search(p, std::regex("b sph t = 0.5/1; ETA [0-9]+ s"))) << p;
   EXPECT_EQ(p.find("\r"), std::string::npos) << "not redrawn in a log";
+}
+
+TEST(StudyProgress, TheEtaIsTheRunningRunsRemainderAndTheMeanRunForEachLeft) {
+  // Nothing finished, nothing reached: nothing to estimate from.
+  EXPECT_FALSE(secondsLeft({{5, -1, 1}}, {}, 3, 2).has_value());
+  // The last run, half-way after 2 s: 2 s more.
+  EXPECT_DOUBLE_EQ(secondsLeft({{2, 0.5, 1}}, {}, 0, 1).value(), 2.0);
+  // It and 3 runs left of the 4 s mean of those finished, on 2 cores: (2 + 3 * 4) / 2.
+  EXPECT_DOUBLE_EQ(secondsLeft({{2, 0.5, 1}}, {3, 5}, 3, 2).value(), 7.0);
+  // Fewer runs than cores: spread over the 2 runs, not the 8 cores.
+  EXPECT_DOUBLE_EQ(secondsLeft({{2, 0.5, 1}}, {4}, 1, 8).value(), 3.0);
+  // None finished: the runs left take the running ones' projected totals (4 s and 8 s), and a
+  // run past its end time has nothing left.
+  EXPECT_DOUBLE_EQ(secondsLeft({{2, 0.5, 1}, {8, 1.5, 1}}, {}, 2, 4).value(), (2 + 2 * 6.0) / 4);
 }
 
 }  // namespace
