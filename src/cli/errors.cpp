@@ -153,6 +153,8 @@ void setupErrors(CLI::App& app) {
                   "... one dimensionless time per file, for files that carry none")
       ->delimiter(',');
   sub->add_option("--array", o->particleArray, "... a PySPH file's particle array (default: fluid)");
+  sub->add_option("--label", o->label, "... the code's name in summary.json and the output")
+      ->capture_default_str();
   sub->add_flag("--dimensional", o->dimensional,
                 "... positions, fields, masses and times in the scene's units (L, U0, rho0, p_ref)");
   sub->add_flag("--allow-count", o->allowCount,
@@ -183,6 +185,7 @@ void runParticleErrors(const ErrorsOptions& o, std::ostream& out) {
   po.dimensional = o.dimensional;
   po.allowCount = o.allowCount;
   po.against = metrics::parseAgainst(o.against, "--against");
+  po.solver = o.label;
   run::measureParticleFiles(path, o.particles, po, out);
 }
 
@@ -191,9 +194,9 @@ void runParticleErrors(const ErrorsOptions& o, std::ostream& out) {
 void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/) {
   if (!o.particles.empty()) return runParticleErrors(o, out);
   if (o.format != "auto" || !o.fields.empty() || !o.times.empty() || o.dimensional ||
-      o.allowCount || !o.particleArray.empty())
-    throw UsageError("--format, --fields, --times, --array, --dimensional and --allow-count go "
-                     "with --particles");
+      o.allowCount || !o.particleArray.empty() || o.label != "external")
+    throw UsageError("--format, --fields, --times, --array, --label, --dimensional and "
+                     "--allow-count go with --particles");
   // What can be checked before anything is measured is checked first, so that a bad flag or a
   // missing case leaves no errors.csv written for the cases before it.
   if (!o.requireOrder.empty() && o.cases.size() < 2)

@@ -27,7 +27,7 @@ struct ErrorsOptions {
          pRef = Scales{}.pRef;
   // Another code's particle output (docs/external.md): a directory, a .pvd, a glob or a file,
   // measured against the scene of the one CASE.
-  std::string particles, format = "auto", fields, particleArray;
+  std::string particles, format = "auto", fields, particleArray, label = "external";
   std::vector<double> times;  // one per file, dimensionless, for files without a time
   bool dimensional = false, allowCount = false;
 };
