@@ -33,6 +33,8 @@ add_executable(wctgv_tests
   reference/test_spectral.cpp
   run/test_reference_cache.cpp
   run/test_runner.cpp
+  run/test_particle_files.cpp
+  run/test_external_runner.cpp
   study/test_builtin_docs.cpp
   study/test_spec.cpp
   study/test_study.cpp
@@ -62,12 +64,12 @@ add_test(NAME cli.solution.bad_viscous
 set_tests_properties(cli.solution.bad_viscous PROPERTIES PASS_REGULAR_EXPRESSION
   "^wctgv: error: --viscous: expected viscous form D, N or K, got 'Q'\nexit 2\n$")
 add_test(NAME cli.exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:wctgv>)
-
-# Verification cases (MFEM miniapp style): real solver runs with check flags.
 # Its part that runs OpenFOAM, under the label that `ctest -LE openfoam` leaves out.
 add_test(NAME cli.exit_codes.openfoam
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:wctgv> --openfoam)
 set_tests_properties(cli.exit_codes.openfoam PROPERTIES LABELS openfoam)
+
+# Verification cases (MFEM miniapp style): real solver runs with check flags.
 add_test(NAME verification.sonicLiquidFoam.inviscid
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-convergence --require-order U_L2=1.8
           --require-order p_L2=1.8 -- --mach 0.1 --reynolds inf --end-time 0.2 --write-interval 0.2)
@@ -105,3 +107,12 @@ add_test(NAME study.report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/test_report.py
           ${PROJECT_SOURCE_DIR}/scripts/report.py $<TARGET_FILE:wctgv>)
 set_tests_properties(study.report PROPERTIES LABELS "study" TIMEOUT 300)
+
+# PySPH (Debian's python3-pysph), the first real external code, end to end: wctgv init and
+# export, PySPH's own EDAC-TVF scheme on the state, wctgv errors --particles on its .hdf5 output,
+# then the same measures recomputed by tests/external/independent_check.py (numpy and h5py, no
+# wctgv code) and compared to 1%. Exit 77, shown as skipped, where PySPH or h5py is missing. The
+# timeout covers PySPH's first run, which compiles its kernels into ~/.pysph (70 s cold, 24 s warm).
+add_test(NAME external.pysph
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external/pysph_end_to_end.sh $<TARGET_FILE:wctgv>)
+set_tests_properties(external.pysph PROPERTIES LABELS external SKIP_RETURN_CODE 77 TIMEOUT 300)

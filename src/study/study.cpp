@@ -63,7 +63,8 @@ std::vector<Param> paramsOf(const Scene& s) {
   };
   for (const auto& f : sceneFields())
     if (f.key != "solver") add(f.key, f, s);
-  for (const auto& f : sphFields()) add("sph." + f.key, f, s.sph);
+  for (const auto& block : sceneBlocks())
+    for (const auto& f : block.fields) add(block.name + "." + f.key, f, s);
   return p;
 }
 
@@ -96,6 +97,14 @@ std::vector<Run> readRuns(const std::vector<Case>& cases, const std::string& dir
   return runs;
 }
 
+// A value as RFC 4180 writes it: quoted when it holds a comma or a quote (an external command).
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 // results.csv: every run's every time, with its parameters.
 std::string resultsCsv(const std::vector<Run>& runs) {
   const auto paramKeys = paramsOf(Scene{});
@@ -110,7 +119,7 @@ std::string resultsCsv(const std::vector<Run>& runs) {
     std::string prefix = r.c->name + "," + r.solver + "," + r.status + "," +
                          shortestText(r.record.wallSeconds) + "," +
                          shortestText(r.record.cpuSeconds);
-    for (const auto& p : paramsOf(r.c->scene)) prefix += "," + p.text;
+    for (const auto& p : paramsOf(r.c->scene)) prefix += "," + csvField(p.text);
     for (std::size_t i = 0; i < r.errors.rows.size(); ++i) {
       csv += prefix;
       for (const auto& c : errorColumns) {
@@ -313,6 +322,7 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
   // Every case's scene is checked before anything is made: a value bad in one combination fails
   // with nothing written.
   std::vector<Case> cases = expand(spec);
+  for (const Case& c : cases) foam::requireFewSteps(c.scene, o.allowLong);
   const std::string specCopy = dir + "/study.dict";
   if (fs::exists(specCopy)) {
     if (o.force) {
@@ -322,7 +332,6 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
       writeFileAtomic(specCopy, spec.text);  // last: a stopped adoption is made again
     }
   } else if (fs::exists(dir) && !fs::is_empty(dir)) {
-  for (const Case& c : cases) foam::requireFewSteps(c.scene, o.allowLong);
     if (!o.force)
       throw UsageError(dir + ": exists and is not a study (no study.dict); --force replaces it");
     fs::remove_all(dir);
@@ -394,15 +403,6 @@ std::string duration(double seconds) {
 
 }  // namespace
 
-int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& out) {
-  const int cores = o.cores > 0 ? o.cores : machineCores();
-  std::map<pid_t, std::size_t> running;
-  std::map<std::size_t, Clock::time_point> started;
-  std::vector<double> walls;  // of the finished runs
-  int free = cores, failures = 0;
-  std::size_t next = 0, done = 0;
-  Clock::time_point shown = Clock::now();
-  bool drawn = false;
 std::optional<double> secondsLeft(const std::vector<RunProgress>& running,
                                   const std::vector<double>& finishedWalls, std::size_t left,
                                   int cores) {
@@ -424,6 +424,15 @@ std::optional<double> secondsLeft(const std::vector<RunProgress>& running,
   return (remaining + mean * l) / std::max(1.0, std::min(static_cast<double>(cores), inFlight));
 }
 
+int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& out) {
+  const int cores = o.cores > 0 ? o.cores : machineCores();
+  std::map<pid_t, std::size_t> running;
+  std::map<std::size_t, Clock::time_point> started;
+  std::vector<double> walls;  // of the finished runs
+  int free = cores, failures = 0;
+  std::size_t next = 0, done = 0;
+  Clock::time_point shown = Clock::now();
+  bool drawn = false;
   auto clearLine = [&] {
     if (drawn && o.redraw) *o.progress << "\r\033[K" << std::flush;
     drawn = false;

@@ -755,7 +755,7 @@ std::vector<Row> table(const std::string& dictText) {
   spec("vary word for a number", replaceFirst("cells (8 16)", "cells (8 many)"), kInput,
        {at + "3: entry 'cells': expected a number, got 'many'"});
   spec("solvers unknown", replaceFirst("(openfoam sph)", "(openfoam lbm)"), kInput,
-       {at + "4: entry 'solvers': expected openfoam, sph and/or spectral, got 'lbm'"});
+       {at + "4: entry 'solvers': expected openfoam, sph, spectral and/or external, got 'lbm'"});
   spec("solvers not a list", replaceFirst("(openfoam sph)", "openfoam"), kInput,
        {at + "4: entry 'solvers': expected a list ( ... )"});
   spec("figures unknown", replaceFirst("figures (ke)", "figures (pie)"), kInput,
@@ -799,7 +799,7 @@ std::vector<Row> table(const std::string& dictText) {
                   nullptr,
                   {"run-case", "{CASE}", "--solver", "lbm"},
                   kUsage,
-                  {"--solver: expected openfoam, sph or spectral, got 'lbm'"}});
+                  {"--solver: expected openfoam, sph, spectral or external, got 'lbm'"}});
   rows.push_back({"run-case: --against word",
                   "ascii",
                   "",
@@ -849,6 +849,39 @@ std::vector<Row> table(const std::string& dictText) {
                   {"report", "{CASE}"},
                   kIo,
                   {"{CASE}/summary.json: not found; run `wctgv study SPEC {CASE}` first"}});
+  // Another code's particle files (`wctgv errors --particles`), written into the 6 x 6 case.
+  auto lattice = [](int n, bool nanAt3) {
+    std::string t = "x,y,u,v,p\n";
+    for (int k = 0; k < n; ++k)
+      t += std::to_string((k % 6 + 0.5) / 6) + "," + std::to_string((k / 6 + 0.5) / 6) +
+           ",0,0," + (nanAt3 && k == 3 ? "nan" : "0") + "\n";
+    return t;
+  };
+  auto particles = [&](const std::string& name, const std::string& text,
+                       std::vector<std::string> flags, int code,
+                       std::vector<std::string> needles) {
+    std::vector<std::string> args = {"errors", "{CASE}", "--particles", "{CASE}/p.csv"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    rows.push_back({"particles: " + name, "ascii", "p.csv",
+                    [text](const std::string&) -> std::optional<std::string> { return text; },
+                    args, code, needles});
+  };
+  particles("no u", "x,y,v,p\n0.5,0.5,0,0\n", {"--times", "0", "--allow-count"}, kInput,
+            {"{CASE}/p.csv: no field for u"});
+  particles("NaN", lattice(36, true), {"--times", "0"}, kInput,
+            {"{CASE}/p.csv: field p, particle 3: NaN"});
+  particles("count", lattice(35, false), {"--times", "0"}, kInput,
+            {"{CASE}/p.csv: 35 particles, the scene's lattice has 36 (cells 6)"});
+  particles("no time", lattice(36, false), {}, kInput, {"{CASE}/p.csv: no time in the file"});
+  particles("time after the run", lattice(36, false), {"--times", "0.5"}, kInput,
+            {"{CASE}/p.csv: time 0.5 is outside the scene's run [0, 0.2]"});
+  particles("two times for one file", lattice(36, false), {"--times", "0,0.1"}, kUsage,
+            {"--times: 2 time(s) for 1 file(s) in {CASE}/p.csv"});
+  particles("unknown format", lattice(36, false), {"--format", "xyz"}, kUsage,
+            {"--format: expected"});
+  particles("--fields", lattice(36, false), {"--fields", "u"}, kUsage, {"--fields"});
+  particles("a header only", "x,y,u,v,p\n", {"--times", "0"}, kInput, {"{CASE}/p.csv"});
+
   return rows;
 }
 
@@ -868,6 +901,7 @@ std::string shardOf(const Row& row) {
   if (row.file.rfind("0/", 0) == 0) return "fields";
   if (row.file.rfind("constant/polyMesh", 0) == 0) return "polyMesh";
   if (row.fixture == "spec") return "study";
+  if (row.name.rfind("particles: ", 0) == 0) return "particles";
   return "flags";
 }
 
@@ -959,12 +993,6 @@ TEST_P(BadInputMatrix, EveryRowFailsCleanlyAndTouchesNothing) {
             << GetParam() << " shard, " << run << " run)\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Shards, BadInputMatrix,
-                         ::testing::Values("wctgvDict_errors", "wctgvDict_sph", "fields",
-                                           "polyMesh", "flags", "study"),
-                         [](const auto& shard) { return shard.param; });
-
-}  // namespace
 // docs/hardening.md gives the table's size, of the table on SetUpTestSuite's ascii case.
 TEST(BadInputMatrixDocs, HardeningMdCountsEveryRow) {
   TempDir tmp;
@@ -980,3 +1008,10 @@ TEST(BadInputMatrixDocs, HardeningMdCountsEveryRow) {
   text << in.rdbuf();
   EXPECT_NE(text.str().find(quoted), std::string::npos) << "docs/hardening.md: " << quoted;
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, BadInputMatrix,
+                         ::testing::Values("wctgvDict_errors", "wctgvDict_sph", "fields",
+                                           "polyMesh", "flags", "study", "particles"),
+                         [](const auto& shard) { return shard.param; });
+
+}  // namespace
