@@ -1,7 +1,9 @@
 #include "run/particle_files.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <ostream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
@@ -24,9 +26,8 @@ struct Loaded {
 };
 
 // One file as the measure takes it, every check against the scene made.
-Loaded load(const Scene& scene, const particles::Entry& entry, const ParticleFileOptions& o,
+Loaded load(const Scene& scene, const particles::Frame& frame, const ParticleFileOptions& o,
             std::size_t index, std::ostream& log) {
-  const particles::Frame frame = particles::readEntry(entry, o.particleArray);
   Loaded l;
   if (!o.times.empty()) {
     l.time = o.times[index];
@@ -71,11 +72,13 @@ Measured measureParticleFiles(const std::string& casePath, const std::string& pa
 
   // The spectral reference is solved at the measured times, so those are read first; the
   // analytic solution is evaluated anywhere, so each file is read once.
+  const std::size_t n = entries.size();
   std::vector<double> times;
-  std::vector<Loaded> kept;
   if (o.against == metrics::Against::Spectral) {
-    for (std::size_t k = 0; k < entries.size(); ++k)
-      times.push_back(load(r.scene, entries[k], o, k, log).time);
+    std::ostringstream quiet;  // its warnings are said when the file is measured
+    for (std::size_t k = 0; k < n; ++k)
+      times.push_back(
+          load(r.scene, particles::readEntry(entries[k], o.particleArray), o, k, quiet).time);
   }
   const auto exact = exactSolution(o.against, r.scene.solutionParameters(), [&] {
     std::vector<double> sorted = times;
@@ -83,18 +86,46 @@ Measured measureParticleFiles(const std::string& casePath, const std::string& pa
     return sorted;
   }(), casePath, log);
 
+  // The files in parallel, each measured on one thread (the neighbour sums of the vorticity are
+  // most of the cost); read one at a time, as Debian's HDF5 is not thread-safe. Failures and
+  // warnings are then said in the series' order, the first failure as it was thrown.
+  std::vector<metrics::TimeErrors> measured(n);
+  std::vector<std::string> warnings(n);
+  std::vector<std::exception_ptr> failed(n);
+#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
+  for (std::size_t k = 0; k < n; ++k) {
+    try {
+      particles::Frame frame;
+#pragma omp critical(wctgv_particle_read)
+      {
+        try {
+          frame = particles::readEntry(entries[k], o.particleArray);
+        } catch (...) {
+          failed[k] = std::current_exception();
+        }
+      }
+      if (failed[k]) continue;
+      std::ostringstream said;
+      const Loaded l = load(r.scene, frame, o, k, said);
+      warnings[k] = said.str();
+      // Named by its time as OpenFOAM names a time directory (12 digits): a series' file names
+      // need not differ (a .pvd of dir/particles.vtp), and a code's times carry its round-off.
+      measured[k] =
+          metrics::particleErrors(r.scene, *exact, l.samples, l.time, sph::timeName(l.time));
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  }
   std::vector<std::pair<double, std::string>> seen;  // time, file: two files of one time
-  for (std::size_t k = 0; k < entries.size(); ++k) {
-    const Loaded l = load(r.scene, entries[k], o, k, log);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (failed[k]) std::rethrow_exception(failed[k]);
+    log << warnings[k];
     for (const auto& [t, file] : seen)
-      if (sameTime(t, l.time))
-        throw InputError(entries[k].file + ": time " + shortestText(l.time) + " again (also " +
-                         file + "); one file a time");
-    seen.emplace_back(l.time, entries[k].file);
-    // Named by its time as OpenFOAM names a time directory (12 digits): a series' file names
-    // need not differ (a .pvd of dir/particles.vtp), and a code's times carry its round-off.
-    r.times.push_back(
-        metrics::particleErrors(r.scene, *exact, l.samples, l.time, sph::timeName(l.time)));
+      if (sameTime(t, measured[k].time))
+        throw InputError(entries[k].file + ": time " + shortestText(measured[k].time) +
+                         " again (also " + file + "); one file a time");
+    seen.emplace_back(measured[k].time, entries[k].file);
+    r.times.push_back(std::move(measured[k]));
   }
   std::sort(r.times.begin(), r.times.end(),
             [](const metrics::TimeErrors& a, const metrics::TimeErrors& b) { return a.time < b.time; });
