@@ -75,6 +75,8 @@ const std::vector<Field<SphParams>>& sphFields() {
       field::optional(field::number("filter", &P::filter,
                                     "velocity filter -beta U0 h (L_h/b - L_h/sqrt2/b1) u",
                                     Range::closed(0, 1))),
+      field::optional(field::onOff("deconvolveAdvection", &P::deconvolveAdvection,
+                                   "ALE velocity gradient of u - a lap u")),
       field::optional(field::choice(
           "pressureGradient", &P::pressureGradient, [](PressureGradient g) { return toString(g); },
           parsePressureGradient, "symmetric or consistent")),

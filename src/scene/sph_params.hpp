@@ -95,6 +95,11 @@ struct SphParams {
   // the particle scale. Eulerian particles need it: without it the centred advection's
   // particle-scale modes grow (~6 per unit time at 64^2) until the run stops at t ~ 6.
   double filter = 0.0;
+  // The ALE term's velocity gradient taken of u~ = u - a lap u, deconvolved like the pressure
+  // (four more passes a right-hand side): with Eulerian particles the renormalised gradient's
+  // O((kh)^2) smoothing error in u . grad u, against the deconvolved grad p, moves the pressure
+  // to another discrete balance (docs/sph.md, stability).
+  bool deconvolveAdvection = false;
   double shiftStrength = 16.0;
   double shiftR = 0.2;  // the tensile-instability term 1 + R (W / W(dx))^n
   double shiftN = 4.0;

@@ -470,7 +470,62 @@ void Solver::rates(const Particles& s, Rate& r) {
   } else {
     dispatch<false>(viscous_, d, s, r);
   }
+  if (shifting && scene_.sph.deconvolveAdvection) deconvolveAdvection(s, r);
   if (scene_.sph.holdVolume) holdVolume(s, r);
+}
+
+void Solver::fieldDerivatives(const Particles& s, const double* f, double* gx, double* gy,
+                              double* lap) {
+  if (engine_ == Engine::Vector) {
+    const kernels::Table& k = kernels::best();
+    const kernels::Fields fields{s.x.data(), s.y.data(),     s.u.data(),      s.v.data(),
+                                 f,          volume_.data(), pressure_.data()};
+    const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
+                                 static_cast<std::size_t>(list_.stride()), list_.images(),
+                                 list_.blocks().data(),
+                                 static_cast<int>(list_.blocks().size()) - 1};
+    const kernels::Scratch sc{sums_.data(), kernels::scratchStride(s.size())};
+    k.densityDerivatives(s.size(), fields, nb, pairKernel_, gx, gy, lap, nullptr, nullptr, sc);
+    return;
+  }
+  const double R2 = kernel_.radius() * kernel_.radius();
+  cells_.forEachParticle([&](std::size_t i) {
+    RenormalisationMatrix b;
+    double sx = 0, sy = 0, l = 0;
+    cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
+      const double w = kernel_.gradientOverR(std::sqrt(r2)) * volume_[j];
+      const double d = f[j] - f[i];
+      b.add(dx * w, dy * w, dx, dy);
+      sx += d * dx * w;
+      sy += d * dy * w;
+      l -= 2.0 * d * w;
+    });
+    if (gx) b.solve(sx, sy, gx[i], gy[i]);
+    if (lap) lap[i] = l;
+  });
+}
+
+void Solver::deconvolveAdvection(const Particles& s, Rate& r) {
+  // The same a as p~'s: on the lattice the renormalised gradient acts on a mode of wavenumber k
+  // as (1 - k^2 M4 / (6 b)) grad, and Brookshaw's Laplacian as -b k^2.
+  const std::size_t n = s.size();
+  const double a = deconvolution_ / (c0_ * c0_);
+  advection_.resize(9 * n);
+  double* gx = advection_.data();
+  double* gy = gx + n;
+  double* lap = gy + n;
+  double* tilde = lap + n;
+  double* tx = tilde + n;
+  double* ty = tx + n;
+  for (int c = 0; c < 2; ++c) {
+    const double* f = c == 0 ? s.u.data() : s.v.data();
+    double* rate = c == 0 ? r.u.data() : r.v.data();
+    fieldDerivatives(s, f, gx, gy, lap);
+    for (std::size_t i = 0; i < n; ++i) tilde[i] = f[i] - a * lap[i];
+    fieldDerivatives(s, tilde, tx, ty, nullptr);
+    for (std::size_t i = 0; i < n; ++i)
+      rate[i] += shiftU_[i] * (tx[i] - gx[i]) + shiftV_[i] * (ty[i] - gy[i]);
+  }
 }
 
 template <bool Shifting>

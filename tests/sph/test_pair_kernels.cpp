@@ -74,13 +74,15 @@ TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
   }
 }
 
-// Eulerian particles with the velocity filter, inviscid and viscous: the filter's weights are
-// folded into the viscous ones, the ALE velocity is -u at every stage, in both engines.
+// Eulerian particles with the velocity filter and the deconvolved advection, inviscid and
+// viscous: the filter's weights are folded into the viscous ones, the ALE velocity is -u at every
+// stage, the advection's extra passes are each engine's own, and the results agree.
 TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
   for (const double reynolds : {std::numeric_limits<double>::infinity(), 100.0}) {
     Scene s = sceneWith(reynolds, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
     s.sph.motion = ParticleMotion::Eulerian;
     s.sph.filter = 0.05;
+    s.sph.deconvolveAdvection = true;
     Solver vector(s, Engine::Vector), reference(s, Engine::Reference);
     vector.advance(0.05);
     reference.advance(0.05);
@@ -90,6 +92,12 @@ TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
     Solver plain(s);
     plain.advance(0.05);
     EXPECT_GT(difference(vector.particles(), plain.particles()), 1e-6) << "the filter acts";
+    s.sph.filter = 0.05;
+    s.sph.deconvolveAdvection = false;
+    Solver plainAdvection(s);
+    plainAdvection.advance(0.05);
+    EXPECT_GT(difference(vector.particles(), plainAdvection.particles()), 1e-8)
+        << "the deconvolution acts";
   }
 }
 

@@ -245,6 +245,7 @@ TEST(Solver, EulerianParticlesKeepTheMirrorSymmetryToRoundOff) {
   s.writeInterval = 0.5;
   s.sph.motion = ParticleMotion::Eulerian;
   s.sph.filter = 0.05;
+  s.sph.deconvolveAdvection = true;
   Solver solver(s);
   const std::vector<double> x0 = solver.particles().x, y0 = solver.particles().y;
   solver.advance(1.0);
