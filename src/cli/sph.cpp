@@ -79,11 +79,12 @@ void setupSph(CLI::App& app) {
 }
 
 void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
-  // Checked before --shifting or --diffusion rewrite wctgvDict: a refused case is left as it was.
-  run::checkCase(o.casePath, foam::readScene(o.casePath), foam::sceneDictPath(o.casePath), true,
-                 out);
   const metrics::Against against = metrics::parseAgainst(o.against, "--against");
   if (!o.shifting.empty() || !o.diffusion.empty()) {
+    // Checked before --shifting or --diffusion rewrite wctgvDict: a refused case is left as it
+    // was (runCase checks the rewritten one again).
+    run::checkCase(o.casePath, foam::readScene(o.casePath), foam::sceneDictPath(o.casePath), true,
+                   out);
     Scene scene = foam::readScene(o.casePath);
     if (!o.shifting.empty()) scene.sph.shifting = o.shifting == "on";
     if (!o.diffusion.empty())
@@ -93,13 +94,13 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   run::RunOptions ro;
   ro.threads = o.threads;
   ro.referenceEngine = o.engine == "reference";
-  ro.caseChecked = true;
   ro.against = against;
   ro.withErrors = o.withErrors;
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {
-    r = run::runner("sph", "sph").run(o.casePath, ro, progress, out);
+    // As `run-case --solver sph` runs it: checked, cleared, run, its record written last.
+    r = run::runCase(run::runner("sph", "sph"), o.casePath, ro, progress, out);
   } catch (...) {
     progress.end();
     throw;

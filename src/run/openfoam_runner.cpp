@@ -54,8 +54,7 @@ class OpenfoamRunner : public Runner {
       if (t.value != 0.0) fs::remove_all(casePath + "/" + t.name);
     for (const auto& e : fs::directory_iterator(casePath))
       if (e.path().filename().string().rfind("processor", 0) == 0) fs::remove_all(e.path());
-    fs::remove_all(resultsDir(casePath));
-    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
+    clearResults(casePath);
   }
 
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/fs.hpp"
 #include "metrics/case_errors.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/exact.hpp"
@@ -109,6 +110,11 @@ class Runner {
 
   // What an earlier, unfinished run left, gone.
   virtual void clear(const std::string& casePath) const = 0;
+  // Its errors files and record, against either solution: the part of clear() every runner has.
+  void clearResults(const std::string& casePath) const {
+    fs::remove_all(resultsDir(casePath));
+    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
+  }
   // Runs the solver on the case's scene, measures every written time and writes the errors
   // files, with what it does on `log`. A solver that fails or blows up gives record.ok = false;
   // an interrupted one (SIGINT) throws Interrupted.

@@ -50,8 +50,7 @@ class SpectralRunner : public Runner {
   // The results and this runner's own solution, so that a run solves (and is timed) again; the
   // 64-mode reference other runners are measured against stays.
   void clear(const std::string& casePath) const override {
-    fs::remove_all(resultsDir(casePath));
-    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
+    clearResults(casePath);
     const Scene scene = foam::readScene(casePath);
     fs::remove(referenceCachePath(casePath, scene.solutionParameters(), modes(scene), false));
   }

@@ -78,8 +78,7 @@ class SphRunner : public Runner {
 
   void clear(const std::string& casePath) const override {
     fs::remove_all(casePath + "/sph");
-    fs::remove_all(resultsDir(casePath));
-    fs::remove_all(resultsDir(casePath, metrics::Against::Spectral));
+    clearResults(casePath);
   }
 
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& observer,

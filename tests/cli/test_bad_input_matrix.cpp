@@ -857,14 +857,19 @@ std::vector<Row> table(const std::string& dictText) {
            ",0,0," + (nanAt3 && k == 3 ? "nan" : "0") + "\n";
     return t;
   };
+  auto particlesIn = [&](const std::string& file, const std::string& name,
+                         const std::string& text, std::vector<std::string> flags, int code,
+                         std::vector<std::string> needles) {
+    std::vector<std::string> args = {"errors", "{CASE}", "--particles", "{CASE}/" + file};
+    args.insert(args.end(), flags.begin(), flags.end());
+    rows.push_back({"particles: " + name, "ascii", file,
+                    [text](const std::string&) -> std::optional<std::string> { return text; },
+                    args, code, needles});
+  };
   auto particles = [&](const std::string& name, const std::string& text,
                        std::vector<std::string> flags, int code,
                        std::vector<std::string> needles) {
-    std::vector<std::string> args = {"errors", "{CASE}", "--particles", "{CASE}/p.csv"};
-    args.insert(args.end(), flags.begin(), flags.end());
-    rows.push_back({"particles: " + name, "ascii", "p.csv",
-                    [text](const std::string&) -> std::optional<std::string> { return text; },
-                    args, code, needles});
+    particlesIn("p.csv", name, text, std::move(flags), code, std::move(needles));
   };
   particles("no u", "x,y,v,p\n0.5,0.5,0,0\n", {"--times", "0", "--allow-count"}, kInput,
             {"{CASE}/p.csv: no field for u"});
@@ -881,6 +886,12 @@ std::vector<Row> table(const std::string& dictText) {
             {"--format: expected"});
   particles("--fields", lattice(36, false), {"--fields", "u"}, kUsage, {"--fields"});
   particles("a header only", "x,y,u,v,p\n", {"--times", "0"}, kInput, {"{CASE}/p.csv"});
+  particlesIn("p.vtp", "vtp: an unknown compressor",
+              "<VTKFile type=\"PolyData\" version=\"1.0\" compressor=\"vtkLZ4DataCompressor\">\n"
+              "</VTKFile>\n",
+              {}, kInput, {"{CASE}/p.vtp:1: compressor 'vtkLZ4DataCompressor' is not read"});
+  particlesIn("p.vtk", "legacy vtk: not a vtk header", "# vtk file\nt\nASCII\n", {}, kInput,
+              {"{CASE}/p.vtk:1: expected '# vtk DataFile Version x.y', found '# vtk file'"});
 
   return rows;
 }

@@ -384,7 +384,8 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
       << out.str();
   for (const char* f :
        {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
-        "postProcessing/wctgv-sph/errors.csv", "postProcessing/wctgv-sph/summary.json"})
+        "postProcessing/wctgv-sph/errors.csv", "postProcessing/wctgv-sph/summary.json",
+        "postProcessing/wctgv-sph/run"})
     EXPECT_TRUE(std::filesystem::exists(tmp / ("c/" + std::string(f)))) << f;
   const std::string csv = readFile(tmp / "c/postProcessing/wctgv-sph/errors.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
