@@ -161,7 +161,8 @@ Norms mirrorDefect(const Particles& p, int n, double dx) {
   double d = 0, norm = 0, x = 0, worst = -1, wx = 0, wy = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const auto a = static_cast<std::size_t>(j * n + i), b = static_cast<std::size_t>(j * n + n - 1 - i);
+      const auto a = static_cast<std::size_t>(j * n + i);
+      const auto b = static_cast<std::size_t>(j * n + n - 1 - i);
       const double du = p.u[a] + p.u[b], dv = p.v[a] - p.v[b];
       const double ex = periodic(p.x[a] + p.x[b] - 1.0), ey = periodic(p.y[a] - p.y[b]);
       d += du * du + dv * dv;
@@ -173,8 +174,8 @@ Norms mirrorDefect(const Particles& p, int n, double dx) {
       norm += p.u[a] * p.u[a] + p.v[a] * p.v[a];
       x += ex * ex + ey * ey;
     }
-  return {norm > 0 ? std::sqrt(d / norm) : std::sqrt(d / (n * n)),
-          std::sqrt(x / (n * n)) / dx, wx, wy};
+  return {norm > 0 ? std::sqrt(d / norm) : std::sqrt(d / (n * n)), std::sqrt(x / (n * n)) / dx, wx,
+          wy};
 }
 
 // The same defect of the velocity field: the particles' Shepard interpolation
@@ -203,7 +204,8 @@ double fieldDefect(const Particles& p, int n, double h) {
   double d = 0, norm = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const auto a = static_cast<std::size_t>(j * n + i), b = static_cast<std::size_t>(j * n + n - 1 - i);
+      const auto a = static_cast<std::size_t>(j * n + i);
+      const auto b = static_cast<std::size_t>(j * n + n - 1 - i);
       d += (u[a] + u[b]) * (u[a] + u[b]) + (v[a] - v[b]) * (v[a] - v[b]);
       norm += u[a] * u[a] + v[a] * v[a];
     }
@@ -212,8 +214,8 @@ double fieldDefect(const Particles& p, int n, double h) {
 
 // The kinetic energy sum m |u|^2 / 2 and the velocity's L2 error relative to the analytic one at
 // the particles' positions.
-void flowErrors(const Particles& p, const wctgv::analytic::Solution& exact, double t,
-                double& ke, double& uError) {
+void flowErrors(const Particles& p, const wctgv::analytic::Solution& exact, double t, double& ke,
+                double& uError) {
   const std::size_t n = p.size();
   std::vector<double> u(n), v(n);
   exact.evaluate(t, p.x.data(), p.y.data(), n, {u.data(), v.data(), nullptr, nullptr, nullptr});

@@ -480,10 +480,9 @@ void Solver::fieldDerivatives(const Particles& s, const double* f, double* gx, d
     const kernels::Table& k = kernels::best();
     const kernels::Fields fields{s.x.data(), s.y.data(),     s.u.data(),      s.v.data(),
                                  f,          volume_.data(), pressure_.data()};
-    const kernels::Neighbours nb{list_.count().data(), list_.ranges().data(),
-                                 static_cast<std::size_t>(list_.stride()), list_.images(),
-                                 list_.blocks().data(),
-                                 static_cast<int>(list_.blocks().size()) - 1};
+    const kernels::Neighbours nb{
+        list_.count().data(), list_.ranges().data(), static_cast<std::size_t>(list_.stride()),
+        list_.images(),       list_.blocks().data(), static_cast<int>(list_.blocks().size()) - 1};
     const kernels::Scratch sc{sums_.data(), kernels::scratchStride(s.size())};
     k.densityDerivatives(s.size(), fields, nb, pairKernel_, gx, gy, lap, nullptr, nullptr, sc);
     return;

@@ -382,10 +382,9 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
   cli::runSph(o, out, err);
   EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2.5, delta 0.1 (antuono)"), std::string::npos)
       << out.str();
-  for (const char* f :
-       {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
-        "postProcessing/wctgv-sph/errors.csv", "postProcessing/wctgv-sph/summary.json",
-        "postProcessing/wctgv-sph/run"})
+  for (const char* f : {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
+                        "postProcessing/wctgv-sph/errors.csv",
+                        "postProcessing/wctgv-sph/summary.json", "postProcessing/wctgv-sph/run"})
     EXPECT_TRUE(std::filesystem::exists(tmp / ("c/" + std::string(f)))) << f;
   const std::string csv = readFile(tmp / "c/postProcessing/wctgv-sph/errors.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
