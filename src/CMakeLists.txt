@@ -24,6 +24,7 @@ add_library(wctgv_core
   metrics/norm_table.cpp
   metrics/norms.cpp
   metrics/particle_errors.cpp
+  metrics/particle_vorticity.cpp
   particles/csv_reader.cpp
   particles/fields.cpp
   particles/format.cpp
@@ -53,7 +54,6 @@ add_library(wctgv_core
   sph/pair_kernels_avx512.cpp
   sph/pair_kernels_avx2.cpp
   sph/pair_kernels_generic.cpp
-  sph/operators.cpp
   sph/output.cpp
   sph/solver.cpp
   study/builtin.cpp

@@ -25,6 +25,7 @@ add_executable(wctgv_tests
   fuzz/fuzz_entry.cpp
   fuzz/test_fuzz_replay.cpp
   metrics/test_case_errors.cpp
+  metrics/test_particle_vorticity.cpp
   particles/test_writers.cpp
   particles/test_readers.cpp
   sph/test_pair_kernels.cpp

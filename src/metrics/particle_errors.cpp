@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "metrics/particle_vorticity.hpp"
 #include "sph/kernel.hpp"
-#include "sph/operators.hpp"
 
 namespace wctgv::metrics {
 
@@ -63,7 +63,7 @@ TimeErrors particleErrors(const Scene& scene, const Exact& exact, const Particle
   t.time = time;
   t.hasRho = true;
   const double h = scene.sph.hOverDx / scene.cells;
-  t.omega = errorNorms(sph::vorticity(P.x, P.y, P.u, P.v, P.volume, h), eomega, P.volume, 1);
+  t.omega = errorNorms(particleVorticity(P.x, P.y, P.u, P.v, scene.cellSize()), eomega, P.volume, 1);
   t.hasOmega = true;
   // p at the centre: the exact value plus the Shepard interpolation of the particles' errors
   // over the kernel support. Interpolating p itself would smooth the pressure peak there by

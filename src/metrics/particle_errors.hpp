@@ -29,7 +29,7 @@ ParticleSamples particleSamples(const Scene& scene, const particles::Resolved& f
                                 bool dimensional, std::size_t& wrapped);
 
 // Every metric of one time: the norms weighted by the volumes, the kinetic energy, the
-// vorticity from the renormalised SPH curl (smoothing length the scene's sph.hOverDx dx), and
+// vorticity from a cubic least-squares fit (particle_vorticity.hpp), and
 // the centre pressure. `exact` gives the solution measured against.
 TimeErrors particleErrors(const Scene& scene, const Exact& exact, const ParticleSamples& particles,
                           double time, const std::string& timeName);

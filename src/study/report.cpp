@@ -18,11 +18,11 @@
 #include "metrics/case_errors.hpp"
 #include "metrics/exact.hpp"
 #include "metrics/fv_mesh.hpp"
+#include "metrics/particle_vorticity.hpp"
 #include "run/record.hpp"
 #include "run/runner.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
-#include "sph/operators.hpp"
 #include "sph/output.hpp"
 #include "study/spec.hpp"
 
@@ -84,7 +84,7 @@ bool openfoamFields(const std::string& path, const Scene& scene, double t, const
 }
 
 // The particle solver's p and omega on the grid: exact point value + the Shepard interpolation
-// of the particles' errors (the vorticity by the renormalised SPH curl, as the metrics take it).
+// of the particles' errors (the vorticity by the least-squares fit, as the metrics take it).
 bool sphFields(const std::string& path, const Scene& scene, double t, const Grid& g,
                std::vector<double>& p, std::vector<double>& omega) {
   const std::string file = path + "/sph/" + sph::timeName(scene.scales.toTime(t)) + "/particles";
@@ -100,7 +100,7 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Grid
   sph::CellList cells(kernel.radius());
   cells.build(q.x, q.y);
   for (std::size_t i = 0; i < n; ++i) volume[i] = q.m[i] / q.rho[i];
-  const auto curl = sph::vorticity(q.x, q.y, q.u, q.v, volume, kernel.h());
+  const auto curl = metrics::particleVorticity(q.x, q.y, q.u, q.v, scene.cellSize());
   std::vector<double> errP(n), errW(n);
   for (std::size_t i = 0; i < n; ++i) {
     errW[i] = curl[i] - ew[i];
