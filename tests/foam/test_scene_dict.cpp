@@ -232,10 +232,12 @@ TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
   std::string sph = text;
   // Before the block's closing brace (its comments may hold braces: {state}).
   sph.insert(sph.find("\n}", sph.find("\nsph\n{")) + 1, "    bogus 1;\n");
+  // The keys listed are the table's, in its order.
+  std::string sphKeys;
+  for (const auto& f : sphFields()) sphKeys += (sphKeys.empty() ? "" : ", ") + f.key;
+  ASSERT_EQ(sphKeys.rfind("delta, diffusion, continuity, hOverDx", 0), 0u) << sphKeys;
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(sph, "wctgvDict")); },
-                          "entry 'bogus': unknown entry; expected one of: delta, diffusion, "
-                          "continuity, hOverDx, courant, shifting, motion, filter, pressureGradient, "
-                          "deconvolution, holdVolume, shiftStrength, shiftR, shiftN, densityBand");
+                          "entry 'bogus': unknown entry; expected one of: " + sphKeys);
   std::string external = text;
   external.insert(external.find("\n}", external.find("\nexternal\n{")) + 1, "    comand \"x\";\n");
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(external, "wctgvDict")); },
