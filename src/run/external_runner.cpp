@@ -118,12 +118,14 @@ class ExternalRunner : public Runner {
   std::string resultsName() const override { return "wctgv-external"; }
   // The physics and its own block; not the other solvers' numerics.
   bool reads(const std::string& key) const override {
-    if (key.rfind("external.", 0) == 0) return true;
-    const Field<Scene>* f = findField(sceneFields(), key);
-    return f && !f->foamOnly;
+    return key.rfind("external.", 0) == 0 || physicsKey(key);
   }
-  // A spec names it: it runs nothing until external.command is set.
-  bool byDefault() const override { return false; }
+  std::string unconfigured(const Scene& scene) const override {
+    if (!scene.external.command.empty()) return "";
+    return "external.command: empty: set it to the command that runs your code, e.g. \"python3 "
+           "{examples}/pysph/wctgv_pysph.py --state {state} --output {output} ...\" "
+           "(docs/external.md)";
+  }
   int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
   std::vector<std::string> flags(const RunOptions& o) const override {
     return {"--threads", std::to_string(o.threads)};
@@ -138,11 +140,8 @@ class ExternalRunner : public Runner {
                 std::ostream& log) const override {
     RunResult result{foam::readScene(casePath), {}, {}};
     const Scene& scene = result.scene;
-    if (scene.external.command.empty())
-      badEntry(casePath, "command",
-               "empty: set it to the command that runs your code, e.g. \"python3 "
-               "{examples}/pysph/wctgv_pysph.py --state {state} --output {output} ...\" "
-               "(docs/external.md)");
+    if (const std::string missing = unconfigured(scene); !missing.empty())
+      throw InputError(foam::sceneDictPath(casePath) + ": " + missing);
     const ParticleFileOptions measuring = measureOptions(casePath, scene, o.against);
     if (!o.caseChecked) checkCase(casePath, scene, foam::sceneDictPath(casePath), true, log);
     const Paths p = pathsOf(casePath, scene);

@@ -25,23 +25,32 @@ struct Loaded {
   double time = 0;  // dimensionless
 };
 
+// A file's dimensionless time (--times, else its own), checked to lie in the scene's run.
+double timeOf(const Scene& scene, const particles::Frame& frame, const ParticleFileOptions& o,
+              std::size_t index) {
+  const bool given = !o.times.empty();
+  if (!given && !frame.time)
+    throw InputError(frame.source +
+                     ": no time in the file (none of TimeValue, a .pvd timestep, PySPH's "
+                     "solver data); give each file's time with --times");
+  const double t = given ? o.times[index]
+                   : o.dimensional ? scene.scales.fromTime(*frame.time)
+                                   : *frame.time;
+  if (!(t >= 0 && (t <= scene.endTime || sameTime(t, scene.endTime))))
+    throw InputError(frame.source + ": time " + shortestText(t) +
+                     " is outside the scene's run [0, " + shortestText(scene.endTime) +
+                     "] (dimensionless" +
+                     (o.dimensional && !given ? ", from the file's " + shortestText(*frame.time) + " s"
+                                              : "") +
+                     ")");
+  return t;
+}
+
 // One file as the measure takes it, every check against the scene made.
 Loaded load(const Scene& scene, const particles::Frame& frame, const ParticleFileOptions& o,
             std::size_t index, std::ostream& log) {
   Loaded l;
-  if (!o.times.empty()) {
-    l.time = o.times[index];
-  } else if (frame.time) {
-    l.time = o.dimensional ? scene.scales.fromTime(*frame.time) : *frame.time;
-  } else {
-    throw InputError(frame.source +
-                     ": no time in the file (none of TimeValue, a .pvd timestep, PySPH's "
-                     "solver data); give each file's time with --times");
-  }
-  if (!(l.time >= 0 && (l.time <= scene.endTime || sameTime(l.time, scene.endTime))))
-    throw InputError(frame.source + ": time " + shortestText(l.time) +
-                     " is outside the scene's run [0, " + shortestText(scene.endTime) +
-                     "] (dimensionless" + (o.dimensional ? ", from the file's " + shortestText(*frame.time) + " s" : "") + ")");
+  l.time = timeOf(scene, frame, o, index);
   const particles::Resolved fields = particles::resolveFields(frame, o.fields);
   const std::size_t expected = static_cast<std::size_t>(scene.cells) * scene.cells;
   if (fields.x.size() != expected && !o.allowCount)
@@ -53,7 +62,8 @@ Loaded load(const Scene& scene, const particles::Frame& frame, const ParticleFil
   l.samples = metrics::particleSamples(scene, fields, o.dimensional, wrapped);
   if (wrapped > 0)
     log << "wctgv: warning: " << frame.source << ": " << wrapped
-        << " particle(s) outside the domain [0, " << formatNumber(o.dimensional ? scene.scales.length : 1.0)
+        << " particle(s) outside the domain [0, "
+        << formatNumber(o.dimensional ? scene.scales.length : 1.0)
         << ")^2, wrapped onto the torus\n";
   return l;
 }
@@ -75,10 +85,8 @@ Measured measureParticleFiles(const std::string& casePath, const std::string& pa
   const std::size_t n = entries.size();
   std::vector<double> times;
   if (o.against == metrics::Against::Spectral) {
-    std::ostringstream quiet;  // its warnings are said when the file is measured
     for (std::size_t k = 0; k < n; ++k)
-      times.push_back(
-          load(r.scene, particles::readEntry(entries[k], o.particleArray), o, k, quiet).time);
+      times.push_back(timeOf(r.scene, particles::readEntry(entries[k], o.particleArray), o, k));
   }
   const auto exact = exactSolution(o.against, r.scene.solutionParameters(), [&] {
     std::vector<double> sorted = times;

@@ -102,8 +102,10 @@ class Runner {
   // False for a wctgvDict key ("sph.delta", "format") the solver ignores: a study varying it
   // runs this solver once.
   virtual bool reads(const std::string& key) const = 0;
-  // Whether a spec without `solvers` runs it: false for a solver the scene must configure first.
-  virtual bool byDefault() const { return true; }
+  // Empty when the scene says all the solver needs; else what is missing, one line ("external
+  // .command: empty: ..."). A spec without `solvers` runs the configured ones; one naming an
+  // unconfigured solver is refused at its `solvers` line.
+  virtual std::string unconfigured(const Scene&) const { return ""; }
   // The cores a run takes and its `wctgv run-case` flags.
   virtual int slots(const RunOptions& options) const = 0;
   virtual std::vector<std::string> flags(const RunOptions& options) const = 0;

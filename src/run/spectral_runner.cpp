@@ -41,8 +41,7 @@ class SpectralRunner : public Runner {
   std::string resultsName() const override { return "wctgv-reference-errors"; }
   // The physics and the sampling on the cells; not the numerics of the other solvers.
   bool reads(const std::string& key) const override {
-    const Field<Scene>* f = findField(sceneFields(), key);
-    return key == "cellValue" || (f && !f->foamOnly);
+    return key == "cellValue" || physicsKey(key);
   }
   int slots(const RunOptions&) const override { return 1; }
   std::vector<std::string> flags(const RunOptions&) const override { return {}; }

@@ -67,9 +67,7 @@ class SphRunner : public Runner {
   std::string solverName(const Scene&) const override { return "sph"; }
   std::string resultsName() const override { return "wctgv-sph"; }
   bool reads(const std::string& key) const override {
-    if (key.rfind("sph.", 0) == 0) return true;
-    const Field<Scene>* f = findField(sceneFields(), key);
-    return f && !f->foamOnly;
+    return key.rfind("sph.", 0) == 0 || physicsKey(key);
   }
   int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
   std::vector<std::string> flags(const RunOptions& o) const override {

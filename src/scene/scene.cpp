@@ -90,13 +90,24 @@ const std::vector<SceneBlock>& sceneBlocks() {
   return blocks;
 }
 
-std::pair<const SceneBlock*, const Field<Scene>*> blockField(const std::string& key) {
+const SceneBlock* blockOf(const std::string& key) {
   const auto dot = key.find('.');
-  if (dot == std::string::npos) return {nullptr, nullptr};
+  if (dot == std::string::npos) return nullptr;
   for (const auto& b : sceneBlocks())
-    if (key.compare(0, dot, b.name) == 0 && dot == b.name.size())
-      if (const auto* f = findField(b.fields, key.substr(dot + 1))) return {&b, f};
-  return {nullptr, nullptr};
+    if (key.compare(0, dot, b.name) == 0 && dot == b.name.size()) return &b;
+  return nullptr;
+}
+
+std::pair<const SceneBlock*, const Field<Scene>*> blockField(const std::string& key) {
+  const SceneBlock* b = blockOf(key);
+  if (!b) return {nullptr, nullptr};
+  const auto* f = findField(b->fields, key.substr(b->name.size() + 1));
+  return f ? std::pair{b, f} : std::pair<const SceneBlock*, const Field<Scene>*>{nullptr, nullptr};
+}
+
+bool physicsKey(const std::string& key) {
+  const Field<Scene>* f = findField(sceneFields(), key);
+  return f && !f->foamOnly;
 }
 
 const Field<Scene>* sceneField(const std::string& key) {

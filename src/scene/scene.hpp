@@ -65,9 +65,14 @@ struct SceneBlock {
   std::function<void(const Scene&)> validate;  // InvalidParameter naming the key inside it
 };
 const std::vector<SceneBlock>& sceneBlocks();
+// The block a key "sph.delta" is in, by its prefix (nullptr for a top-level key or no such block).
+const SceneBlock* blockOf(const std::string& key);
 // The block of a key "sph.delta" and its field; {nullptr, nullptr} for a top-level key or an
 // unknown block or key.
 std::pair<const SceneBlock*, const Field<Scene>*> blockField(const std::string& key);
+// Whether a top-level key is read by the physics alone (not foamOnly): what every solver that
+// is not OpenFOAM reads of the top level.
+bool physicsKey(const std::string& key);
 // Any parameter by its key, a top-level one or <block>.<key>; nullptr when there is none.
 const Field<Scene>* sceneField(const std::string& key);
 // The keys whose values differ between two scenes (sph.<key> for the SPH ones), each as

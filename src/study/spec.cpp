@@ -15,14 +15,6 @@ namespace {
 using foam::Dictionary;
 using foam::Token;
 
-// The wctgvDict block of a spec key ("sph" for sph.delta), "" for a top-level key.
-std::string blockOf(const std::string& key) {
-  const auto dot = key.find('.');
-  if (dot == std::string::npos) return "";
-  for (const auto& b : sceneBlocks())
-    if (key.compare(0, dot, b.name) == 0 && dot == b.name.size()) return b.name;
-  return "";
-}
 
 std::vector<std::string> keysOf(const Dictionary& d) {
   std::vector<std::string> keys;
@@ -86,7 +78,7 @@ Spec parseSpec(std::string_view text, const std::string& file) {
   if (d.find("scene")) {
     const Dictionary& given = d.subDict("scene");
     for (const auto& e : given.entries()) {
-      if (e.dict && !blockOf(e.key + ".").empty()) {
+      if (e.dict && blockOf(e.key + ".")) {
         Dictionary& sub = s.scene.subDictToChange(e.key);
         for (const auto& se : e.dict->entries()) sub.set(se);
       } else {
@@ -99,8 +91,7 @@ Spec parseSpec(std::string_view text, const std::string& file) {
   if (d.find("vary")) {
     const Dictionary& vary = d.subDict("vary");
     for (const auto& e : vary.entries()) {
-      const std::string block = blockOf(e.key);
-      const bool known = block.empty()
+      const bool known = !blockOf(e.key)
                              ? std::count(topKeys.begin(), topKeys.end(), e.key) > 0
                              : blockField(e.key).second != nullptr;
       if (!known)
@@ -122,14 +113,16 @@ Spec parseSpec(std::string_view text, const std::string& file) {
       }
       if (std::count(s.solvers.begin(), s.solvers.end(), t.text) == 0) s.solvers.push_back(t.text);
     }
-  } else {
-    for (const run::Runner* r : run::runners())
-      if (r->byDefault()) s.solvers.push_back(r->name());
   }
-  if (std::count(s.solvers.begin(), s.solvers.end(), "external") > 0 &&
-      s.scene.subDict("external").word("command").empty())
-    throw InputError(foam::where(d, d.require("solvers")) +
-                     "external needs scene { external { command \"...\"; } } (docs/external.md)");
+  const Scene base = foam::sceneFromDict(s.scene);
+  if (!d.find("solvers")) {
+    for (const run::Runner* r : run::runners())
+      if (r->unconfigured(base).empty()) s.solvers.push_back(r->name());
+  }
+  for (const std::string& name : s.solvers)
+    if (const std::string missing = run::runner(name, "solvers").unconfigured(base);
+        !missing.empty())
+      throw InputError(foam::where(d, d.require("solvers")) + name + ": " + missing);
   if (d.find("against")) {
     try {
       s.against = metrics::parseAgainst(d.word("against"), "against");
@@ -178,10 +171,9 @@ std::vector<Case> expand(const Spec& spec) {
       Dictionary::Entry e;
       e.line = axis.line;
       e.value = {value};
-      const std::string block = blockOf(axis.key);
-      if (!block.empty()) {
-        e.key = axis.key.substr(block.size() + 1);
-        d.subDictToChange(block).set(e);
+      if (const SceneBlock* block = blockOf(axis.key)) {
+        e.key = axis.key.substr(block->name.size() + 1);
+        d.subDictToChange(block->name).set(e);
       } else {
         e.key = axis.key;
         d.set(e);

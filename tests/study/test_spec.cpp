@@ -103,6 +103,17 @@ TEST(Spec, AgainstNamesTheSolutionEveryRunIsMeasuredAgainst) {
                           "'exact'");
 }
 
+TEST(Spec, TheExternalSolverRunsWhereTheSceneGivesItsCommand) {
+  // Without `solvers`: every solver the scene configures; external only with a command.
+  EXPECT_EQ(parseSpec("name a;", "a.dict").solvers,
+            (std::vector<std::string>{"openfoam", "sph", "spectral"}));
+  EXPECT_EQ(parseSpec("name b;\nscene { external { command \"true\"; } }\n", "b.dict").solvers,
+            (std::vector<std::string>{"openfoam", "sph", "spectral", "external"}));
+  expectError<InputError>([] { parseSpec("name c;\nsolvers (sph external);\n", "c.dict"); },
+                          "c.dict:2: entry 'solvers': external: external.command: empty: set it "
+                          "to the command that runs your code");
+}
+
 TEST(Spec, EveryBuiltInParsesAndExpands) {
   std::set<std::string> names(builtinNames().begin(), builtinNames().end());
   for (const char* n :
