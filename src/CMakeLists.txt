@@ -6,6 +6,7 @@ add_library(wctgv_core
   foam/case_check.cpp
   foam/case_reader.cpp
   foam/case_writer.cpp
+  foam/centre_probes.cpp
   foam/dictionary.cpp
   foam/field_reader.cpp
   foam/field_writer.cpp
@@ -17,6 +18,8 @@ add_library(wctgv_core
   foam/output_file.cpp
   foam/scene_dict.cpp
   metrics/case_errors.cpp
+  metrics/centre_history.cpp
+  metrics/centre_spectrum.cpp
   metrics/convergence.cpp
   metrics/error_table.cpp
   metrics/exact.cpp

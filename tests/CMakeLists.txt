@@ -17,6 +17,7 @@ add_executable(wctgv_tests
   foam/test_case_check.cpp
   foam/test_case_reader.cpp
   foam/test_case_writer.cpp
+  foam/test_centre_probes.cpp
   foam/test_dictionary.cpp
   foam/test_field_reader.cpp
   foam/test_mesh.cpp
@@ -25,6 +26,7 @@ add_executable(wctgv_tests
   fuzz/fuzz_entry.cpp
   fuzz/test_fuzz_replay.cpp
   metrics/test_case_errors.cpp
+  metrics/test_centre_history.cpp
   metrics/test_particle_vorticity.cpp
   particles/test_writers.cpp
   particles/test_readers.cpp

@@ -8,9 +8,11 @@
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
+#include "foam/centre_probes.hpp"
 #include "foam/field_writer.hpp"
 #include "foam/format.hpp"
 #include "foam/mesh.hpp"
+#include "foam/mesh_geometry.hpp"
 #include "foam/scene_dict.hpp"
 
 namespace wctgv::foam {
@@ -155,8 +157,13 @@ void writeCase(const std::string& casePath, const Scene& scene, bool force, bool
   fs::create_directories(dir + "/constant/polyMesh");
   fs::create_directories(dir + "/0");
   throwIfInterrupted(casePath);
-  writePolyMesh(dir + "/constant/polyMesh", periodicSquare(scene.cells, scene.scales.length),
-                scene.format);
+  const PolyMesh mesh = periodicSquare(scene.cells, scene.scales.length);
+  writePolyMesh(dir + "/constant/polyMesh", mesh, scene.format);
+  // Appended rather than templated: a template of one's own (WCTGV_FOAMCASE_DIR) gets them too,
+  // and the case check, which compares controlDict with the template, leaves them out.
+  const std::string control = dir + "/system/controlDict";
+  writeFileAtomic(control,
+                  readFile(control) + centreFunctions(computeGeometry(mesh), scene.scales.length));
   throwIfInterrupted(casePath);
   for (const VolField& f : initialFields(scene)) writeVolField(dir + "/0", "0", f, scene.format);
   writeFileAtomic(sceneDictPath(dir), sceneDictText(scene));

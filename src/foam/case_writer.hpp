@@ -1,6 +1,7 @@
 // A complete OpenFOAM case of the WC-TGV from a Scene: the template of foamCase/<solver>/ with
 // the scene's values substituted, the periodic mesh in constant/polyMesh, the initial fields in
-// 0/, the scene itself in system/wctgvDict, and the empty CASE.foam that ParaView opens. The
+// 0/, the scene itself in system/wctgvDict, the centre-pressure function objects appended to
+// system/controlDict (foam/centre_probes.hpp), and the empty CASE.foam that ParaView opens. The
 // case is built in a temporary sibling directory and renamed into place, so a failure leaves
 // nothing behind and a user's case is never half replaced.
 //

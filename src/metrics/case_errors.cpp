@@ -6,6 +6,7 @@
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
+#include "foam/centre_probes.hpp"
 
 namespace wctgv::metrics {
 namespace {
@@ -21,25 +22,44 @@ void requireFinite(const std::vector<double>& v, int components, const std::stri
                            time);
 }
 
-// p at (0.5, 0.5) from the 16 nearest cells: a least-squares quadratic about the point. Cell
-// averages are first-order deconvolved, p_point = p_average - (h^2/24) lap p, so neither the
-// interpolation nor the averaging leaves an O(h^2) bias that would read as acoustic noise.
-double centreValue(const FvMesh& fv, const std::vector<double>& p, double length, double h) {
+}  // namespace
+
+CentreStencil centreStencil(const Scene& scene, const FvMesh& fv) {
+  CentreStencil st;
   const auto& g = fv.geometry().cellCentres;
-  const auto cells = fv.nearestCells(0.5 * length, 0.5 * length, 16);
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(cells.size()), 6);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(cells.size()));
-  for (std::size_t r = 0; r < cells.size(); ++r) {
-    const auto i = static_cast<Eigen::Index>(r);
-    const double dx = g[3 * cells[r]] / length - 0.5, dy = g[3 * cells[r] + 1] / length - 0.5;
+  const double length = scene.scales.length;
+  st.cells = foam::centreCells(fv.geometry(), length);
+  for (std::size_t c : st.cells) {
+    st.x.push_back(g[3 * c] / length);
+    st.y.push_back(g[3 * c + 1] / length);
+  }
+  st.averages =
+      scene.cellValue == CellValue::Average &&
+      fv.cells() == static_cast<std::size_t>(scene.cells) * static_cast<std::size_t>(scene.cells);
+  return st;
+}
+
+double centreValue(const Scene& scene, const CentreStencil& st, const std::vector<double>& p) {
+  const auto n = static_cast<Eigen::Index>(st.cells.size());
+  Eigen::MatrixXd A(n, 6);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    const double dx = st.x[r] - 0.5, dy = st.y[r] - 0.5;
     A.row(i) << 1.0, dx, dy, dx * dx, dx * dy, dy * dy;
-    b(i) = p[cells[r]];
+    b(i) = p[r];
   }
   const Eigen::VectorXd q = A.colPivHouseholderQr().solve(b);
+  const double h = st.averages ? scene.cellSize() : 0.0;
   return q(0) - h * h / 24.0 * (2.0 * q(3) + 2.0 * q(5));
 }
 
-}  // namespace
+double centreExact(const Scene& scene, const CentreStencil& st, const Exact& exact, double t) {
+  const double width = st.averages ? scene.cellSize() : 0.0;
+  std::vector<double> p(st.cells.size());
+  exact.evaluate(t, st.x.data(), st.y.data(), p.size(), width, width, {nullptr, nullptr, p.data()});
+  return centreValue(scene, st, p);
+}
 
 TimeErrors compare(const Samples& num, const Samples& ex, const std::vector<double>& volumes,
                    double keExact) {
@@ -149,8 +169,10 @@ TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& fv, 
   t.omega = errorNorms(c.omega, c.exactOmega, volumes, 1);
   t.hasOmega = true;
 
-  t.pCentre =
-      centreValue(fv, c.numeric.p, scene.scales.length, c.averages ? scene.cellSize() : 0.0);
+  const CentreStencil stencil = centreStencil(scene, fv);
+  std::vector<double> atStencil;
+  for (std::size_t cell : stencil.cells) atStencil.push_back(c.numeric.p[cell]);
+  t.pCentre = centreValue(scene, stencil, atStencil);
   t.pCentreExact = exact.centrePressure(time);
   t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
   return t;

@@ -65,6 +65,24 @@ struct CellSamples {
 CellSamples cellSamples(const Scene& scene, const Exact& exact, const FvMesh& mesh,
                         const FieldSet& fields, double time);
 
+// The mesh's centre value: p at (0.5, 0.5) from the 16 cells nearest it (foam::centreCells), a
+// least-squares quadratic about the point. Cell averages (the scene's cellValue average on its
+// N x N lattice) are first-order deconvolved, p_point = p_average - (h^2/24) lap p, so that
+// neither the interpolation nor the averaging leaves an O(h^2) bias that would read as acoustic
+// noise. The same operator takes the written fields, OpenFOAM's probes of those cells
+// (centre_history.hpp) and the exact cell values, so that the error compares like with like.
+struct CentreStencil {
+  std::vector<std::size_t> cells;
+  std::vector<double> x, y;  // the cells' centres, dimensionless
+  bool averages = false;     // the cells hold averages: deconvolved, the exact values averaged
+};
+CentreStencil centreStencil(const Scene& scene, const FvMesh& mesh);
+// `values` at the stencil's cells, in its order.
+double centreValue(const Scene& scene, const CentreStencil& stencil,
+                   const std::vector<double>& values);
+// The exact p at time t through the same operator.
+double centreExact(const Scene& scene, const CentreStencil& stencil, const Exact& exact, double t);
+
 // The mesh solver's time. NumericalError naming `where`, the field, cell and component when a
 // field holds NaN or Inf.
 TimeErrors timeErrors(const Scene& scene, const Exact& exact, const FvMesh& mesh,

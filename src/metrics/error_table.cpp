@@ -10,6 +10,7 @@
 #include "core/fs.hpp"
 #include "core/json.hpp"
 #include "foam/format.hpp"
+#include "metrics/centre_spectrum.hpp"
 #include "metrics/norm_table.hpp"
 
 namespace wctgv::metrics {
@@ -47,7 +48,8 @@ std::string errorsCsv(const std::vector<TimeErrors>& times) {
 }
 
 std::string summaryJson(const std::string& casePath, const std::string& solver, const Scene& scene,
-                        const std::vector<TimeErrors>& times, double noise, const Exact& exact) {
+                        const std::vector<TimeErrors>& times, const Exact& exact,
+                        const CentreHistory* history) {
   const auto& sc = scene.scales;
   json::Json s;
   s["case"] = casePath;
@@ -61,8 +63,34 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
   s["against"] = toString(exact.kind());
   if (exact.kind() == Against::Spectral) s["referenceSelfCheck"] = json::number(exact.selfCheck());
   s["times"] = times.size();
-  s["acousticNoise"] = json::number(noise);
-  s["acousticNoiseMeanFree"] = json::number(acousticNoise(scene, times, true));
+  const double sampled = acousticNoise(scene, times),
+               sampledFree = acousticNoise(scene, times, true);
+  if (history) {
+    s["acousticNoise"] = json::number(historyNoise(scene, exact, *history));
+    s["acousticNoiseMeanFree"] = json::number(historyNoise(scene, exact, *history, true));
+  } else {
+    s["acousticNoise"] = json::number(sampled);
+    s["acousticNoiseMeanFree"] = json::number(sampledFree);
+  }
+  s["acousticNoiseSampled"] = json::number(sampled);
+  s["acousticNoiseSampledMeanFree"] = json::number(sampledFree);
+  s["acousticNoiseFrom"] = history ? "history" : "writes";
+  if (history) {
+    std::vector<double> t, e;
+    for (const CentreRow& r : *history) {
+      t.push_back(r.time);
+      e.push_back(centreError(scene, exact, r, false));
+    }
+    json::Json peaks = json::Json::array(), modes = json::Json::array();
+    for (const SpectralPeak& p : spectrumPeaks(t, e))
+      peaks.push_back(
+          {{"frequency", json::number(p.frequency)}, {"amplitude", json::number(p.amplitude)}});
+    for (const AcousticMode& m : acousticModes(scene.scales.mach))
+      modes.push_back({{"k", json::number(m.k)},
+                       {"frequency", json::number(m.frequency)},
+                       {"atCentre", m.atCentre}});
+    s["centreSpectrum"] = {{"peaks", peaks}, {"acousticModes", modes}};
+  }
   const auto cols = errorColumns();
   auto object = [&](const std::vector<double>& row) {
     json::Json o = json::Json::object();
@@ -151,14 +179,20 @@ std::string resultsName(const std::string& name, Against against) {
 
 std::string writeErrorFiles(const std::string& casePath, const std::string& name,
                             const std::string& solver, const Scene& scene,
-                            const std::vector<TimeErrors>& times, const Exact& exact) {
+                            const std::vector<TimeErrors>& times, const Exact& exact,
+                            const CentreHistory* history) {
   const std::string dir = casePath + "/postProcessing/" + resultsName(name, exact.kind());
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw IoError(dir + ": cannot create: " + ec.message());
   writeFileAtomic(dir + "/errors.csv", errorsCsv(times));
+  // A stale history would contradict the summary's acousticNoiseFrom.
+  if (history)
+    writeFileAtomic(dir + "/centre.csv", centreCsv(*history));
+  else
+    std::filesystem::remove(dir + "/centre.csv", ec);
   writeFileAtomic(dir + "/summary.json",
-                  summaryJson(casePath, solver, scene, times, acousticNoise(scene, times), exact));
+                  summaryJson(casePath, solver, scene, times, exact, history));
   return dir;
 }
 

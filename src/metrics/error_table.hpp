@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "metrics/case_errors.hpp"
+#include "metrics/centre_history.hpp"
 #include "metrics/exact.hpp"
 #include "scene/scene.hpp"
 
@@ -16,9 +17,13 @@ std::vector<std::string> errorColumns();
 std::vector<double> errorRow(const TimeErrors& t);
 
 std::string errorsCsv(const std::vector<TimeErrors>& times);
+// The acoustic noise, total and mean-free (acousticNoise, acousticNoiseMeanFree), is the time-RMS
+// of `history` when there is one (acousticNoiseFrom "history", with its centreSpectrum), else of
+// the written times (acousticNoiseFrom "writes"); the written times' are acousticNoiseSampled and
+// acousticNoiseSampledMeanFree either way.
 std::string summaryJson(const std::string& casePath, const std::string& solver, const Scene& scene,
-                        const std::vector<TimeErrors>& times, double acousticNoise,
-                        const Exact& exact);
+                        const std::vector<TimeErrors>& times, const Exact& exact,
+                        const CentreHistory* history = nullptr);
 
 // An errors.csv read back: its header and its rows of numbers ("nan" included).
 struct ErrorTable {
@@ -43,10 +48,12 @@ std::vector<double> measuredTimes(const std::string& csvPath);
 // spectral reference, so that the two measurements of one run stand side by side.
 std::string resultsName(const std::string& name, Against against);
 
-// Writes both files atomically under CASE/postProcessing/resultsName(name, exact)/ and returns
-// that directory.
+// Writes both files atomically under CASE/postProcessing/resultsName(name, exact)/, with
+// centre.csv when there is a history (an earlier centre.csv removed when there is none), and
+// returns that directory.
 std::string writeErrorFiles(const std::string& casePath, const std::string& name,
                             const std::string& solver, const Scene& scene,
-                            const std::vector<TimeErrors>& times, const Exact& exact);
+                            const std::vector<TimeErrors>& times, const Exact& exact,
+                            const CentreHistory* history = nullptr);
 
 }  // namespace wctgv::metrics

@@ -46,6 +46,11 @@ const reference::Snapshot& SpectralExact::at(double t) const {
                    " (it was computed for the case's write times)");
 }
 
+double SpectralExact::meanPressure(const reference::Snapshot& s) {
+  return s.q[static_cast<std::size_t>(s.kmax) * static_cast<std::size_t>(s.kmax + 1)].real() /
+         s.eps;
+}
+
 void SpectralExact::evaluate(double t, const double* x, const double* y, std::size_t n, double dx,
                              double dy, const analytic::FieldArrays& out) const {
   at(t).evaluate(x, y, n, out, dx, dy);

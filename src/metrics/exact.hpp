@@ -29,6 +29,8 @@ class Exact {
                         double dy, const analytic::FieldArrays& out) const = 0;
   virtual double kineticEnergy(double t) const = 0;  // per unit mass
   virtual double centrePressure(double t) const = 0;
+  // The domain mean of p: the mean-free noise's reference.
+  virtual double meanPressure(double t) const = 0;
 };
 
 class AnalyticExact : public Exact {
@@ -40,6 +42,9 @@ class AnalyticExact : public Exact {
                 const analytic::FieldArrays& out) const override;
   double kineticEnergy(double t) const override { return solution_.kineticEnergy(t); }
   double centrePressure(double t) const override { return solution_.centrePressure(t); }
+  // Every term of p is a product of cosines of nonzero multiples of 2 pi x or 2 pi y (P0, P2,
+  // P3, P4; the classic state's F^2 P0 too): each integrates to zero over the unit square.
+  double meanPressure(double) const override { return 0.0; }
 
  private:
   analytic::Solution solution_;
@@ -55,7 +60,10 @@ class SpectralExact : public Exact {
                 const analytic::FieldArrays& out) const override;
   double kineticEnergy(double t) const override { return at(t).kineticEnergy(); }
   double centrePressure(double t) const override { return at(t).centrePressure(); }
+  double meanPressure(double t) const override { return meanPressure(at(t)); }
   const reference::Snapshot& at(double t) const;
+  // The k = 0 mode of q = rho - 1, over eps: the mean of p = q / eps.
+  static double meanPressure(const reference::Snapshot& s);
 
  private:
   reference::Run run_;

@@ -1,6 +1,5 @@
 #include "metrics/fv_mesh.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -74,19 +73,6 @@ std::vector<double> FvMesh::vorticity(const std::vector<double>& uv) const {
   }
   for (std::size_t c = 0; c < cells(); ++c) omega[c] /= geometry_.cellVolumes[c];
   return omega;
-}
-
-std::vector<std::size_t> FvMesh::nearestCells(double x, double y, std::size_t k) const {
-  std::vector<std::pair<double, std::size_t>> d(cells());
-  for (std::size_t c = 0; c < cells(); ++c) {
-    const double dx = geometry_.cellCentres[3 * c] - x, dy = geometry_.cellCentres[3 * c + 1] - y;
-    d[c] = {dx * dx + dy * dy, c};
-  }
-  k = std::min(k, d.size());
-  std::partial_sort(d.begin(), d.begin() + static_cast<long>(k), d.end());
-  std::vector<std::size_t> out(k);
-  for (std::size_t i = 0; i < k; ++i) out[i] = d[i].second;
-  return out;
 }
 
 }  // namespace wctgv::metrics

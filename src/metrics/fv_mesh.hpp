@@ -25,9 +25,6 @@ class FvMesh {
   // Empty faces carry no flux; faces of non-coupled patches take the cell value.
   std::vector<double> vorticity(const std::vector<double>& uv) const;
 
-  // The k cells whose centres are nearest to (x, y), nearest first, ignoring z.
-  std::vector<std::size_t> nearestCells(double x, double y, std::size_t k) const;
-
  private:
   const foam::PolyMesh& mesh_;
   foam::MeshGeometry geometry_;

@@ -62,24 +62,36 @@ TimeErrors particleErrors(const Scene& scene, const Exact& exact, const Particle
   t.timeName = timeName;
   t.time = time;
   t.hasRho = true;
-  const double h = scene.sph.hOverDx / scene.cells;
   t.omega = errorNorms(particleVorticity(P.x, P.y, P.u, P.v, scene.cellSize()), eomega, P.volume, 1);
   t.hasOmega = true;
-  // p at the centre: the exact value plus the Shepard interpolation of the particles' errors
-  // over the kernel support. Interpolating p itself would smooth the pressure peak there by
-  // O((kh)^2) (-3.5% at 50^2, already at t = 0) and read as noise; the error field has no peak.
-  const sph::WendlandC2 kernel(h);
-  double sumW = 0, sumEW = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = std::hypot(P.x[i] - 0.5, P.y[i] - 0.5);
-    const double w = kernel.value(r) * P.volume[i];
-    sumW += w;
-    sumEW += w * (P.p[i] - ex.p[i]);
-  }
   t.pCentreExact = exact.centrePressure(time);
-  t.pCentre = t.pCentreExact + sumEW / sumW;
+  t.pCentre = particleCentrePressure(scene, exact, P, time);
   t.pCentreRelError = (t.pCentre - t.pCentreExact) / t.pCentreExact;
   return t;
+}
+
+double particleCentrePressure(const Scene& scene, const Exact& exact, const ParticleSamples& P,
+                              double time) {
+  // Interpolating p itself would smooth the pressure peak there by O((kh)^2) (-3.5% at 50^2,
+  // already at t = 0) and read as noise; the error field has no peak.
+  const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
+  std::vector<double> x, y, w, p;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double wk = kernel.value(std::hypot(P.x[i] - 0.5, P.y[i] - 0.5));
+    if (wk == 0.0) continue;  // outside the support
+    x.push_back(P.x[i]);
+    y.push_back(P.y[i]);
+    w.push_back(wk * P.volume[i]);
+    p.push_back(P.p[i]);
+  }
+  std::vector<double> ex(x.size());
+  exact.evaluate(time, x.data(), y.data(), x.size(), 0.0, 0.0, {nullptr, nullptr, ex.data()});
+  double sumW = 0, sumEW = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sumW += w[i];
+    sumEW += w[i] * (p[i] - ex[i]);
+  }
+  return exact.centrePressure(time) + sumEW / sumW;
 }
 
 std::string particleTable(const std::vector<TimeErrors>& times) {

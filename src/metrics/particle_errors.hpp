@@ -34,6 +34,12 @@ ParticleSamples particleSamples(const Scene& scene, const particles::Resolved& f
 TimeErrors particleErrors(const Scene& scene, const Exact& exact, const ParticleSamples& particles,
                           double time, const std::string& timeName);
 
+// p at the centre (0.5, 0.5): the exact value plus the Shepard interpolation of the particles'
+// errors over the Wendland kernel's support (h = scene.sph.hOverDx dx). The exact field is
+// evaluated at the particles of the support alone, so that it is cheap at every time step.
+double particleCentrePressure(const Scene& scene, const Exact& exact,
+                              const ParticleSamples& particles, double time);
+
 // The table `wctgv sph` and `wctgv errors --particles` print: a line per time, its main norms.
 std::string particleTable(const std::vector<TimeErrors>& times);
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
@@ -147,12 +148,20 @@ TEST(ErrorTable, CsvHasOneColumnPerValueAndJsonTheLatestRow) {
   EXPECT_EQ(row.rfind("0.25,0,0.0015,", 0), 0u) << row;
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
   EXPECT_NE(row.find("nan"), std::string::npos) << "rho norms are nan without a rho field";
+  const Scene s8 = scene(8, CellValue::Average);
+  t.pCentre = 0.3;
+  t.pCentreExact = 0.2;
   const std::string json =
-      summaryJson("c", "sonicLiquidFoam", scene(8, CellValue::Average), {t}, 0.5,
-                  AnalyticExact(scene(8, CellValue::Average).solutionParameters()));
+      summaryJson("c", "sonicLiquidFoam", s8, {t}, AnalyticExact(s8.solutionParameters()));
   EXPECT_NE(json.find("\"U_L2\": 0.0015"), std::string::npos) << json;
   EXPECT_NE(json.find("\"rho_L2\": null"), std::string::npos);
-  EXPECT_NE(json.find("\"acousticNoise\": 0.5"), std::string::npos);
+  // No history: the noise is the written times', and says so.
+  const double F = analytic::Solution(s8.solutionParameters()).decay(0.25);
+  const auto j = nlohmann::json::parse(json);
+  EXPECT_DOUBLE_EQ(j["acousticNoise"].get<double>(), 0.1 / (0.5 * F * F));
+  EXPECT_EQ(j["acousticNoiseSampled"], j["acousticNoise"]);
+  EXPECT_EQ(j["acousticNoiseFrom"], "writes");
+  EXPECT_FALSE(j.contains("centreSpectrum"));
 }
 
 TEST(Convergence, ObservedOrderIsTheLeastSquaresSlope) {
