@@ -186,7 +186,7 @@ void runParticleErrors(const ErrorsOptions& o, std::ostream& out) {
   po.allowCount = o.allowCount;
   po.against = metrics::parseAgainst(o.against, "--against");
   po.solver = o.label;
-  run::measureParticleFiles(path, o.particles, po, out);
+  out << metrics::timesTable(run::measureParticleFiles(path, o.particles, po, out).times);
 }
 
 }  // namespace
@@ -225,6 +225,7 @@ void runErrors(const ErrorsOptions& o, std::ostream& out, std::ostream& /*err*/)
   for (const std::string& path : o.cases) {
     results.push_back(openfoam.measure(path, mo, out));
     const run::Measured& r = results.back();
+    out << metrics::timesTable(r.times);
     failures += r.failures;
     if (!firstCode && r.firstCode) {
       firstCode = r.firstCode;

@@ -7,9 +7,11 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/common.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
+#include "metrics/norm_table.hpp"
 #include "foam/scene_dict.hpp"
 #include "run/runner.hpp"
 
@@ -62,15 +64,11 @@ void setupSph(CLI::App& app) {
   sub->add_option("--diffusion", o->diffusion,
                   "density diffusion, written into the case's wctgvDict (sph.diffusion)")
       ->check(CLI::IsMember({"none", "molteniColagrossi", "antuono"}));
-  sub->add_option("--engine", o->engine,
-                  "vector (default) or reference: the scalar engine, for comparisons")
-      ->check(CLI::IsMember({"vector", "reference"}));
   sub->add_option("--against", o->against,
                   "measure against analytic (the first-order solution) or spectral (the full "
                   "equations; errors in CASE/postProcessing/wctgv-sph-spectral/)")
       ->capture_default_str();
-  sub->add_flag("--with-errors", o->withErrors,
-                "particles.vtp also carries the exact solution and the errors (for ParaView)");
+  addSettings(*sub, run::runner("sph", "sph"), o->settings);
   // Ctrl-C stops after the current step with what was written so far complete and measured.
   sub->callback([o]() {
     installInterruptHandlers();
@@ -93,9 +91,8 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   }
   run::RunOptions ro;
   ro.threads = o.threads;
-  ro.referenceEngine = o.engine == "reference";
   ro.against = against;
-  ro.withErrors = o.withErrors;
+  ro.settings = o.settings;
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {
@@ -106,6 +103,7 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
     throw;
   }
   progress.end();
+  out << metrics::timesTable(r.times);
   if (!r.record.ok) throw NumericalError(r.record.message, r.record.failedAt);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <string>
 
 namespace CLI {
@@ -15,11 +16,11 @@ struct SphOptions {
   std::string casePath;
   int threads = 0;          // 0: OpenMP's default
   bool progress = false;    // force the progress line even when stderr is not a terminal
-  bool withErrors = false;  // exact and error arrays in particles.vtp
   // The settings users change most, written into the case's wctgvDict before the run so that
   // the case stays the record of what ran; empty: as the case has it.
   std::string shifting, diffusion;
-  std::string engine = "vector";
+  // The runner's own settings (engine, with-errors: run::Setting), by name.
+  std::map<std::string, std::string> settings;
   std::string against = "analytic";  // or spectral
 };
 

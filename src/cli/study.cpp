@@ -3,14 +3,17 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
 
+#include "cli/common.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
+#include "metrics/norm_table.hpp"
 #include "run/runner.hpp"
 #include "study/builtin.hpp"
 #include "study/spec.hpp"
@@ -134,12 +137,12 @@ void setupRunCase(CLI::App& app) {
       "check of docs/cases.md; CASE may be relative)");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init` or a study")->required();
   sub->add_option("--solver", o->solver,
-                  "openfoam (the scene's solver), sph or spectral (the reference)")
+                  "openfoam (the scene's solver), sph, spectral (the reference) or external "
+                  "(the scene's external block)")
       ->required();
-  sub->add_option("--processes", o->processes, "MPI ranks of an OpenFOAM run")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--threads", o->threads, "OpenMP threads of an SPH run")
+  // Each solver's own settings, as its runner declares them (its name in the help).
+  for (const run::Runner* r : run::runners()) addSettings(*sub, *r, o->settings);
+  sub->add_option("--threads", o->threads, "OpenMP threads of an in-process solver (sph)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--against", o->against, "measure against analytic or spectral")
@@ -153,11 +156,19 @@ void setupRunCase(CLI::App& app) {
 void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   const run::Runner& runner = run::runner(o.solver, "--solver");
   run::RunOptions ro;
-  ro.processes = o.processes;
   ro.threads = o.threads;
   ro.against = metrics::parseAgainst(o.against, "--against");
+  for (const auto& [name, value] : o.settings) {
+    const auto own = runner.settings();
+    if (std::none_of(own.begin(), own.end(), [&](const run::Setting& s) { return s.name == name; }))
+      throw UsageError("--" + name + ": not a setting of --solver " + o.solver);
+    ro.settings[name] = value;
+    runner.setting(ro, name);  // a value the setting does not take fails here, before the run
+  }
   ProgressLog progress(out);
-  const auto r = run::runCase(runner, o.casePath, ro, progress, out).record;
+  const run::RunResult result = run::runCase(runner, o.casePath, ro, progress, out);
+  const run::RunRecord& r = result.record;
+  out << metrics::timesTable(result.times);
   out << o.casePath << " " << o.solver << ": " << (r.ok ? "ok" : "failed: " + r.message) << ", "
       << fourDigits(r.wallSeconds) << " s wall, " << fourDigits(r.cpuSeconds) << " s CPU -> "
       << runner.resultsDir(o.casePath, ro.against) << "/run\n";

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <string>
 
 namespace CLI {
@@ -25,8 +26,10 @@ struct StudyOptions {
 
 struct RunCaseOptions {
   std::string casePath, solver;
-  int processes = 1, threads = 1;
+  int threads = 1;
   std::string against = "analytic";
+  // The solvers' own settings given (run::Setting), by name: only the chosen solver's may be.
+  std::map<std::string, std::string> settings;
 };
 
 void setupStudy(CLI::App& app);

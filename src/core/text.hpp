@@ -60,6 +60,14 @@ inline std::string scientificText(double value) {
 
 // The Levenshtein distance: how many one-character insertions, deletions and substitutions turn
 // `a` into `b`.
+// "a", "a or b", "a, b or c": the alternatives a message offers.
+inline std::string alternatives(const std::vector<std::string>& words) {
+  std::string s;
+  for (std::size_t i = 0; i < words.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  return s;
+}
+
 inline std::size_t editDistance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;

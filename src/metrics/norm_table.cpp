@@ -1,6 +1,9 @@
 #include "metrics/norm_table.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/text.hpp"
 
 namespace wctgv::metrics {
 namespace {
@@ -82,6 +85,10 @@ std::vector<Column> makeColumns() {
   for (const char* n : {"U_L2", "p_L2", "pMeanFree_L2", "omega_L2", "ke_relerr"})
     for (Column& col : c)
       if (col.name == n) col.studyOrder = true;
+  for (const char* n : {"U_L2", "p_L2", "pMeanFree_L2", "rho_L2", "omega_L2", "ke_relerr",
+                        "pCentre_relerr"})
+    for (Column& col : c)
+      if (col.name == n) col.table = true;
   return c;
 }
 
@@ -110,6 +117,34 @@ std::vector<const Column*> studyOrderColumns() {
   for (const Column& c : columns())
     if (c.studyOrder) v.push_back(&c);
   return v;
+}
+
+std::string timesTable(const std::vector<TimeErrors>& times) {
+  std::vector<const Column*> shown;
+  for (const Column& c : columns())
+    if (c.table) shown.push_back(&c);
+  auto pad = [](std::string text, std::size_t width) {
+    if (text.size() < width) text.resize(width, ' ');
+    return text + ' ';
+  };
+  // Wide enough for the name and for -1.234e-05.
+  auto width = [](const Column* c) { return std::max<std::size_t>(c->name.size(), 10); };
+  auto ended = [](std::string line) {
+    line.erase(line.find_last_not_of(' ') + 1);
+    return line + '\n';
+  };
+  std::string header = "  " + pad("time", 11);
+  for (const Column* c : shown) header += pad(c->name, width(c));
+  std::string out = ended(header);
+  for (const TimeErrors& t : times) {
+    std::string line = "  " + pad(t.timeName, 11);
+    for (const Column* c : shown) {
+      const double v = c->value(t);
+      line += pad(std::isfinite(v) ? scientificText(v) : std::string("-"), width(c));
+    }
+    out += ended(line);
+  }
+  return out;
 }
 
 }  // namespace wctgv::metrics

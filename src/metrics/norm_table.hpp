@@ -22,6 +22,7 @@ struct Column {
   // --require-order may check it.
   bool convergence = false;
   bool studyOrder = false;  // a study's summary.json gives its observed order
+  bool table = false;       // a column of the per-time table the commands print (timesTable)
 };
 
 // In errors.csv order, time first.
@@ -30,5 +31,9 @@ const std::vector<Column>& columns();
 const Column* findColumn(const std::string& name);
 std::vector<const Column*> convergenceColumns();
 std::vector<const Column*> studyOrderColumns();
+
+// The times measured as the commands print them: the time's name and the table columns, "-"
+// where the solver gave no such field; one line a time under a header, each indented two spaces.
+std::string timesTable(const std::vector<TimeErrors>& times);
 
 }  // namespace wctgv::metrics

@@ -143,10 +143,8 @@ class ExternalRunner : public Runner {
     if (const std::string missing = unconfigured(scene); !missing.empty())
       throw InputError(foam::sceneDictPath(casePath) + ": " + missing);
     const ParticleFileOptions measuring = measureOptions(casePath, scene, o.against);
-    if (!o.caseChecked) checkCase(casePath, scene, foam::sceneDictPath(casePath), true, log);
     const Paths p = pathsOf(casePath, scene);
     const std::string command = commandLine(casePath, scene, p, o.threads);
-    clear(casePath);
     fs::create_directories(p.output);
     particles::ExportOptions exported;
     exported.dimensional = scene.external.dimensional;

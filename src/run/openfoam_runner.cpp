@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <iomanip>
 #include <ostream>
 #include <sstream>
 
@@ -19,7 +18,10 @@
 #include "foam/case_reader.hpp"
 #include "foam/format.hpp"
 #include "foam/scene_dict.hpp"
+#include "metrics/case_errors.hpp"
 #include "metrics/error_table.hpp"
+#include "metrics/exact.hpp"
+#include "metrics/fv_mesh.hpp"
 #include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "run/stopwatch.hpp"
@@ -36,6 +38,36 @@ void writeDecomposeParDict(const std::string& casePath, int processes) {
   writeFileAtomic(casePath + "/system/decomposeParDict", text);
 }
 
+// The mesh solver's p and omega on the grid: exact point value + (cell value - exact cell value).
+bool openfoamFields(const std::string& path, const Scene& scene, double t, const ContourGrid& g,
+                    std::vector<double>& p, std::vector<double>& omega) {
+  const foam::CaseReader reader(path);
+  const auto& s = scene.scales;
+  const auto times = reader.times();
+  const auto it = std::find_if(times.begin(), times.end(), [&](const foam::TimeDir& d) {
+    return sameTime(s.fromTime(d.value), t);
+  });
+  if (it == times.end()) return false;
+  const metrics::FvMesh fv(reader.mesh());
+  const std::size_t n = fv.cells();
+  if (n != g.x.size()) return false;
+  const metrics::CellSamples c = metrics::cellSamples(
+      scene, metrics::AnalyticExact(scene.solutionParameters()), fv,
+      {reader.field(*it, "U").values, reader.field(*it, "p").values, {}}, t);
+  p.assign(n, std::nan(""));
+  omega.assign(n, std::nan(""));
+  const auto& centres = fv.geometry().cellCentres;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = s.fromLength(centres[3 * k]), y = s.fromLength(centres[3 * k + 1]);
+    const int i = std::clamp(static_cast<int>(x * g.n), 0, g.n - 1);
+    const int j = std::clamp(static_cast<int>(y * g.n), 0, g.n - 1);
+    const auto at = static_cast<std::size_t>(j * g.n + i);
+    p[at] = g.p[at] + c.numeric.p[k] - c.exact.p[k];
+    omega[at] = g.omega[at] + c.omega[k] - c.exactOmega[k];
+  }
+  return true;
+}
+
 class OpenfoamRunner : public Runner {
  public:
   std::string name() const override { return "openfoam"; }
@@ -43,9 +75,16 @@ class OpenfoamRunner : public Runner {
   std::string resultsName() const override { return "wctgv"; }
   // The top-level keys alone: the blocks (sph, external) are other solvers'.
   bool reads(const std::string& key) const override { return findField(sceneFields(), key); }
-  int slots(const RunOptions& o) const override { return o.processes; }
-  std::vector<std::string> flags(const RunOptions& o) const override {
-    return {"--processes", std::to_string(o.processes)};
+  std::vector<Setting> settings() const override {
+    return {{"processes", Setting::Kind::Count, "1",
+             "MPI ranks of an OpenFOAM run (decomposePar, mpirun -np)", {}}};
+  }
+  int slots(const RunOptions& o) const override { return processes(o); }
+  // The solver's own log says its time.
+  double reachedTime(const std::string& casePath, const std::string&) const override {
+    const Scene scene = foam::readScene(casePath);
+    const auto t = foam::lastLoggedTime(casePath + "/log." + solverName(scene));
+    return t ? scene.scales.fromTime(*t) : -1;
   }
 
   // Written times but 0, processor directories, the results.
@@ -60,21 +99,20 @@ class OpenfoamRunner : public Runner {
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,
                 std::ostream& log) const override {
     const Scene scene = foam::readScene(casePath);
-    if (!o.caseChecked) checkCase(casePath, scene, foam::sceneDictPath(casePath), true, log);
-    clear(casePath);
     // Debian's OpenFOAM binaries find their etc/ through it.
     setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
     const std::string solver = toString(scene.solver);
     std::vector<std::string> argv = {solver};
-    if (o.processes > 1) {
-      writeDecomposeParDict(casePath, o.processes);
+    const int ranks = processes(o);
+    if (ranks > 1) {
+      writeDecomposeParDict(casePath, ranks);
       const int status =
           process::run({"decomposePar", "-force"}, casePath + "/log.decomposePar", casePath);
       if (process::interrupted(status)) throw Interrupted(casePath + ": decomposePar interrupted");
       if (!process::succeeded(status))
         throw ExternalError(casePath + ": decomposePar " + process::describe(status) +
                             " (log: " + casePath + "/log.decomposePar)");
-      argv = {"mpirun", "-np", std::to_string(o.processes), "-x", "WM_PROJECT_DIR"};
+      argv = {"mpirun", "-np", std::to_string(ranks), "-x", "WM_PROJECT_DIR"};
       if (geteuid() == 0) argv.insert(argv.begin() + 1, "--allow-run-as-root");
       argv.insert(argv.begin() + 1, "--oversubscribe");
       argv.push_back(solver);
@@ -82,7 +120,7 @@ class OpenfoamRunner : public Runner {
     }
     const std::string logPath = casePath + "/log." + solver;
     log << "run-case: " << solver
-        << (o.processes > 1 ? " on " + std::to_string(o.processes) + " ranks" : "") << ", log "
+        << (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "") << ", log "
         << logPath << std::endl;
     RunResult result{scene, {}, {}};
     RunRecord& r = result.record;
@@ -207,20 +245,16 @@ class OpenfoamRunner : public Runner {
                 : " (with " + std::to_string(all.size() - r.times.size()) +
                       " earlier time(s) measured again)")
         << "\n";
-    out << "  time        U_L2        p_L2        pMeanFree_L2 rho_L2      omega_L2    ke_relerr   "
-           "pCentre_relerr\n";
-    auto cell = [](double v) {  // 10 wide: the columns line up with the header
-      std::string s = scientificText(v);
-      if (s.size() < 10) s.resize(10, ' ');
-      return s;
-    };
-    for (const auto& t : r.times)
-      out << "  " << std::left << std::setw(11) << t.timeName << ' ' << cell(t.U.l2) << "  "
-          << cell(t.p.l2) << "  " << cell(t.pMeanFree.l2) << "   "
-          << (t.hasRho ? cell(t.rho.l2) : std::string("-         ")) << "  " << cell(t.omega.l2)
-          << "  " << cell(t.keRelError) << "  " << scientificText(t.pCentreRelError) << '\n';
     return r;
   }
+  bool contourFields(const std::string& casePath, const Scene& scene, double t,
+                     const ContourGrid& grid, std::vector<double>& p,
+                     std::vector<double>& omega) const override {
+    return openfoamFields(casePath, scene, t, grid, p, omega);
+  }
+
+ private:
+  int processes(const RunOptions& o) const { return std::stoi(setting(o, "processes")); }
 };
 
 }  // namespace

@@ -142,8 +142,7 @@ Measured measureParticleFiles(const std::string& casePath, const std::string& pa
   log << casePath << ": " << o.solver << ", " << r.times.size() << " times from " << path
       << ", acoustic noise " << fourDigits(metrics::acousticNoise(r.scene, r.times))
       << " (mean-free " << fourDigits(metrics::acousticNoise(r.scene, r.times, true)) << ") -> "
-      << dir << "/errors.csv\n"
-      << metrics::particleTable(r.times);
+      << dir << "/errors.csv\n";
   return r;
 }
 

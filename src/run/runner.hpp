@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,18 +22,25 @@
 
 namespace wctgv::run {
 
+// One of a solver's own run-time settings (OpenFOAM's MPI ranks, the particle solver's engine):
+// `wctgv run-case` offers each runner's as the flag --NAME, a study passes them on, and each
+// runner reads its own (Runner::setting), so no other layer knows which solver has which.
+struct Setting {
+  enum class Kind { Count, Choice, Switch };  // a positive whole number, one of `choices`, a flag
+  std::string name;                           // the flag without its dashes
+  Kind kind = Kind::Count;
+  std::string value;  // the default ("false" for a switch)
+  std::string help;
+  std::vector<std::string> choices;
+};
+
 struct RunOptions {
-  int processes = 1;  // MPI ranks of a run that spawns the solver (decomposePar, mpirun -np)
-  int threads = 0;    // OpenMP threads of an in-process solver; 0: OpenMP's default
-  // The particle solver's engine (results equal to round-off): the vectorised default or the
-  // scalar reference that the tests and the benchmark compare it against.
-  bool referenceEngine = false;
-  // Set by runCase, which checks the case before it clears anything: run() checks it otherwise.
-  bool caseChecked = false;
+  int threads = 0;  // OpenMP threads of an in-process solver (or {threads} of a command); 0: all
   // What the run is measured against (its errors files: Runner::resultsDir(CASE, against)).
   metrics::Against against = metrics::Against::Analytic;
-  // The particle solver's particles.vtp also carries the exact solution and the errors.
-  bool withErrors = false;
+  // Runners' settings by name, as given; one a runner does not have is not its business, and one
+  // it has but is not here takes its default.
+  std::map<std::string, std::string> settings;
 };
 
 // Told about the progress of a solver that steps in this process, between its steps.
@@ -79,6 +87,13 @@ struct Measured {
   }
 };
 
+// The report's contour grid: the scene's N x N cell centres, with the exact p and omega there
+// (dimensionless point values) at one time.
+struct ContourGrid {
+  int n = 0;
+  std::vector<double> x, y, p, omega;
+};
+
 struct RunResult {
   Scene scene;
   RunRecord record;
@@ -106,9 +121,18 @@ class Runner {
   // .command: empty: ..."). A spec without `solvers` runs the configured ones; one naming an
   // unconfigured solver is refused at its `solvers` line.
   virtual std::string unconfigured(const Scene&) const { return ""; }
-  // The cores a run takes and its `wctgv run-case` flags.
+  // Its own settings, each a `wctgv run-case` flag.
+  virtual std::vector<Setting> settings() const { return {}; }
+  // The value of its setting `name` in `options`, else the default; UsageError "--NAME: expected
+  // ..." for a value the setting does not take.
+  std::string setting(const RunOptions& options, const std::string& name) const;
+  // The cores a run takes and its `wctgv run-case` flags (its settings given in `options` among
+  // them).
   virtual int slots(const RunOptions& options) const = 0;
-  virtual std::vector<std::string> flags(const RunOptions& options) const = 0;
+  virtual std::vector<std::string> flags(const RunOptions& options) const;
+  // How far a running job has got (dimensionless time), from the case and the job's own log (the
+  // run-case output); -1 when it cannot tell yet.
+  virtual double reachedTime(const std::string& casePath, const std::string& jobLog) const;
 
   // What an earlier, unfinished run left, gone.
   virtual void clear(const std::string& casePath) const = 0;
@@ -119,10 +143,19 @@ class Runner {
   }
   // Runs the solver on the case's scene, measures every written time and writes the errors
   // files, with what it does on `log`. A solver that fails or blows up gives record.ok = false;
-  // an interrupted one (SIGINT) throws Interrupted.
+  // an interrupted one (SIGINT) throws Interrupted. Called by runCase alone, once it has checked
+  // the case and cleared what an earlier run left.
   virtual RunResult run(const std::string& casePath, const RunOptions& options, Observer& observer,
                         std::ostream& log) const = 0;
-  // Measures what a run wrote, printing a line and a table on `log`.
+  // Its p and omega on `grid` at time `t`, as the report's contours draw them: the exact point
+  // value plus its own error where it has its unknowns. False when it wrote no fields of that
+  // time, or has none to draw.
+  virtual bool contourFields(const std::string& /*casePath*/, const Scene& /*scene*/, double /*t*/,
+                             const ContourGrid& /*grid*/, std::vector<double>& /*p*/,
+                             std::vector<double>& /*omega*/) const {
+    return false;
+  }
+  // Measures what a run wrote, printing a line on `log`.
   virtual Measured measure(const std::string& casePath, const MeasureOptions& options,
                            std::ostream& log) const = 0;
 };

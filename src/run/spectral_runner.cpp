@@ -44,7 +44,6 @@ class SpectralRunner : public Runner {
     return key == "cellValue" || physicsKey(key);
   }
   int slots(const RunOptions&) const override { return 1; }
-  std::vector<std::string> flags(const RunOptions&) const override { return {}; }
 
   // The results and this runner's own solution, so that a run solves (and is timed) again; the
   // 64-mode reference other runners are measured against stays.
@@ -57,8 +56,6 @@ class SpectralRunner : public Runner {
   RunResult run(const std::string& casePath, const RunOptions& o, Observer& /*observer*/,
                 std::ostream& log) const override {
     RunResult result{foam::readScene(casePath), {}, {}};
-    // The spectral solution starts from the scene, but is measured on the case's mesh.
-    if (!o.caseChecked) checkCase(casePath, result.scene, foam::sceneDictPath(casePath), true, log);
     const Stopwatch clock(RUSAGE_SELF);
     solved(casePath, result.scene, log);
     result.record.wallSeconds = clock.wall();

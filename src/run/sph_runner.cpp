@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <ostream>
 
+#include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/interrupt.hpp"
@@ -16,9 +17,12 @@
 #include "foam/scene_dict.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/particle_errors.hpp"
+#include "metrics/particle_vorticity.hpp"
 #include "run/reference.hpp"
 #include "run/runner.hpp"
 #include "run/stopwatch.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
 #include "sph/output.hpp"
 #include "sph/solver.hpp"
 
@@ -61,6 +65,47 @@ void removeEarlierRun(const std::string& sphDir) {
   }
 }
 
+// The particle solver's p and omega on the grid: exact point value + the Shepard interpolation
+// of the particles' errors (the vorticity by the least-squares fit, as the metrics take it).
+bool sphFields(const std::string& path, const Scene& scene, double t, const ContourGrid& g,
+               std::vector<double>& p, std::vector<double>& omega) {
+  const std::string file = path + "/sph/" + sph::timeName(scene.scales.toTime(t)) + "/particles";
+  if (!fs::exists(file)) return false;
+  double time = 0;
+  const sph::Particles q = sph::readParticles(file, scene.scales, time);
+  const std::size_t n = q.size();
+  const analytic::Solution exact(scene.sphSolutionParameters());
+  std::vector<double> ep(n), ew(n), volume(n);
+  exact.evaluate(t, q.x.data(), q.y.data(), n, {nullptr, nullptr, ep.data(), nullptr, ew.data()});
+  const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
+  const double R2 = kernel.radius() * kernel.radius();
+  sph::CellList cells(kernel.radius());
+  cells.build(q.x, q.y);
+  for (std::size_t i = 0; i < n; ++i) volume[i] = q.m[i] / q.rho[i];
+  const auto curl = metrics::particleVorticity(q.x, q.y, q.u, q.v, scene.cellSize());
+  std::vector<double> errP(n), errW(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    errW[i] = curl[i] - ew[i];
+    errP[i] = scene.scales.pressureOfDensity(q.rho[i]) - ep[i];
+  }
+  p.assign(g.x.size(), std::nan(""));
+  omega.assign(g.x.size(), std::nan(""));
+  for (std::size_t k = 0; k < g.x.size(); ++k) {
+    double sw = 0, sp = 0, so = 0;
+    cells.forNear(g.x[k], g.y[k], q.x, q.y, R2, [&](std::size_t j, double, double, double r2) {
+      const double w = kernel.value(std::sqrt(r2)) * volume[j];
+      sw += w;
+      sp += w * errP[j];
+      so += w * errW[j];
+    });
+    if (sw > 0) {
+      p[k] = g.p[k] + sp / sw;
+      omega[k] = g.omega[k] + so / sw;
+    }
+  }
+  return true;
+}
+
 class SphRunner : public Runner {
  public:
   std::string name() const override { return "sph"; }
@@ -69,9 +114,20 @@ class SphRunner : public Runner {
   bool reads(const std::string& key) const override {
     return key.rfind("sph.", 0) == 0 || physicsKey(key);
   }
+  std::vector<Setting> settings() const override {
+    return {{"engine", Setting::Kind::Choice, "vector",
+             "the particle solver's engine: vector, or reference (the scalar one the tests and the "
+             "benchmark compare it against; results equal to round-off)",
+             {"vector", "reference"}},
+            {"with-errors", Setting::Kind::Switch, "false",
+             "particles.vtp also carries the exact solution and the errors (for ParaView)",
+             {}}};
+  }
   int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
   std::vector<std::string> flags(const RunOptions& o) const override {
-    return {"--threads", std::to_string(o.threads)};
+    auto f = Runner::flags(o);
+    f.insert(f.begin(), {"--threads", std::to_string(o.threads)});
+    return f;
   }
 
   void clear(const std::string& casePath) const override {
@@ -85,12 +141,12 @@ class SphRunner : public Runner {
     const Scene& scene = result.scene;
     // The particles start from the scene, not from the case's files, but a case whose files
     // contradict its scene is not one case: the particle run is refused as the mesh run is.
-    if (!o.caseChecked) checkCase(casePath, scene, foam::sceneDictPath(casePath), true, out);
     RunRecord& r = result.record;
     std::vector<metrics::TimeErrors>& times = result.times;
     const Stopwatch clock(RUSAGE_SELF);
     if (o.threads > 0) omp_set_num_threads(o.threads);
-    sph::Solver solver(scene, o.referenceEngine ? sph::Engine::Reference : sph::Engine::Vector);
+    sph::Solver solver(scene, setting(o, "engine") == "reference" ? sph::Engine::Reference
+                                                                 : sph::Engine::Vector);
     const auto& s = scene.scales;
     const std::string outDir = casePath + "/sph/";
     const std::vector<double> writeTimes = scene.writeTimes();
@@ -99,7 +155,8 @@ class SphRunner : public Runner {
 
     // The ParaView arrays are the analytic solution's (sph/ knows no other).
     const analytic::Solution analyticSolution(scene.sphSolutionParameters());
-    const analytic::Solution* withErrors = o.withErrors ? &analyticSolution : nullptr;
+    const analytic::Solution* withErrors =
+        setting(o, "with-errors") == "true" ? &analyticSolution : nullptr;
     std::vector<std::pair<double, std::string>> series;  // particles.pvd
     auto record = [&](double t) {
       const std::string name = sph::timeName(s.toTime(t));
@@ -153,11 +210,15 @@ class SphRunner : public Runner {
         << toString(scene.sph.diffusion) << "), " << solver.steps() << " steps of dt "
         << fourDigits(solver.timeStep()) << " in " << fourDigits(seconds) << " s ("
         << fourDigits(pairs / seconds) << " pair interactions/s), acoustic noise "
-        << fourDigits(r.acousticNoise) << "\n";
-    out << metrics::particleTable(times);
-    out << "  -> " << resultsDir(casePath, o.against) << "/errors.csv, particles in " << outDir
-        << "\n";
+        << fourDigits(r.acousticNoise) << " -> " << resultsDir(casePath, o.against)
+        << "/errors.csv, particles in " << outDir << "\n";
     return result;
+  }
+
+  bool contourFields(const std::string& casePath, const Scene& scene, double t,
+                     const ContourGrid& grid, std::vector<double>& p,
+                     std::vector<double>& omega) const override {
+    return sphFields(casePath, scene, t, grid, p, omega);
   }
 
   // The particles files a run wrote, measured again.
@@ -188,7 +249,6 @@ class SphRunner : public Runner {
       metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times, *exact);
     out << casePath << ": sph, " << r.times.size() << " times -> "
         << resultsDir(casePath, o.against) << "/errors.csv\n";
-    out << metrics::particleTable(r.times);
     return r;
   }
 };

@@ -359,7 +359,7 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
   const std::string exe =
       o.executable.empty() ? fs::read_symlink("/proc/self/exe").string() : o.executable;
   run::RunOptions ro;
-  ro.processes = spec.processes;
+  ro.settings["processes"] = std::to_string(spec.processes);
   ro.threads = o.sphThreads;
   ro.against = spec.against;
   std::vector<Job> jobs;
@@ -374,8 +374,7 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
         argv.push_back("--against");
         argv.push_back(metrics::toString(c.against));
       }
-      jobs.push_back({path, runner, c.against, runner->slots(ro), std::move(argv), c.scene.endTime,
-                      c.scene.scales.toTime(1.0)});
+      jobs.push_back({path, runner, c.against, runner->slots(ro), std::move(argv), c.scene.endTime});
     }
   }
   return jobs;
@@ -385,14 +384,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+std::string jobLog(const Job& j) { return j.casePath + "/log.run-" + j.runner->name(); }
+
 // The simulated (dimensionless) time a running job has reached, -1 when not known yet.
-double reachedTime(const Job& j) {
-  if (j.runner->name() == "sph")
-    return lastNumberAfter(j.casePath + "/log.run-sph", "progress t = ").value_or(-1);
-  const Scene scene = foam::readScene(j.casePath);
-  const auto t = foam::lastLoggedTime(j.casePath + "/log." + j.runner->solverName(scene));
-  return t ? *t / j.timeScale : -1;
-}
+double reachedTime(const Job& j) { return j.runner->reachedTime(j.casePath, jobLog(j)); }
 
 std::string duration(double seconds) {
   const long s = std::lround(seconds);
@@ -474,7 +469,7 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
     // A job wider than the machine runs alone rather than never.
     while (next < jobs.size() && (std::min(jobs[next].slots, cores) <= free)) {
       const Job& j = jobs[next];
-      running[process::spawn(j.argv, j.casePath + "/log.run-" + j.runner->name())] = next;
+      running[process::spawn(j.argv, jobLog(j))] = next;
       started[next] = Clock::now();
       free -= std::min(j.slots, cores);
       ++next;
@@ -504,8 +499,8 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
                             : std::nullopt;
     if (!record) {
       ++failures;
-      out << "no result, run-case " << process::describe(status) << " (log: " << j.casePath
-          << "/log.run-" << j.runner->name() << ")\n";
+      out << "no result, run-case " << process::describe(status) << " (log: " << jobLog(j)
+          << ")\n";
     } else if (record->ok) {
       out << "ok in " << fourDigits(record->wallSeconds) << " s\n";
     } else {

@@ -28,7 +28,6 @@ struct Job {
   int slots = 1;                                          // cores it occupies
   std::vector<std::string> argv;                          // `wctgv run-case ...`
   double endTime = 0;                                     // the scene's, dimensionless
-  double timeScale = 1;         // dimensional seconds per unit of dimensionless time
   std::string command() const;  // argv as one shell-quoted line
 };
 

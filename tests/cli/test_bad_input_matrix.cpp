@@ -835,6 +835,20 @@ std::vector<Row> table(const std::string& dictText) {
                   {"run-case", "{CASE}", "--solver", "openfoam", "--processes", "0"},
                   kUsage,
                   {"--processes"}});
+  rows.push_back({"run-case: another solver's setting",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"run-case", "{CASE}", "--solver", "openfoam", "--engine", "reference"},
+                  kUsage,
+                  {"--engine: not a setting of --solver openfoam"}});
+  rows.push_back({"run-case: --engine fast",
+                  "ascii",
+                  "",
+                  nullptr,
+                  {"run-case", "{CASE}", "--solver", "sph", "--engine", "fast"},
+                  kUsage,
+                  {"--engine", "fast"}});
   rows.push_back({"run-case: missing case",
                   "",
                   "",

@@ -62,13 +62,25 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_TRUE(ext.reads("mach"));
   EXPECT_FALSE(ext.reads("sph.delta"));
   EXPECT_FALSE(ext.reads("format"));
+  // Each runner reads its own settings and passes only those on.
   RunOptions o;
-  o.processes = 4;
   o.threads = 2;
+  EXPECT_EQ(of.slots(o), 1);
+  EXPECT_EQ(of.flags(o), std::vector<std::string>{});
+  o.settings = {{"processes", "4"}, {"engine", "reference"}, {"with-errors", "true"}};
   EXPECT_EQ(of.slots(o), 4);
   EXPECT_EQ(sph.slots(o), 2);
   EXPECT_EQ(of.flags(o), (std::vector<std::string>{"--processes", "4"}));
-  EXPECT_EQ(sph.flags(o), (std::vector<std::string>{"--threads", "2"}));
+  EXPECT_EQ(sph.flags(o),
+            (std::vector<std::string>{"--threads", "2", "--engine", "reference", "--with-errors"}));
+  EXPECT_EQ(sph.setting(o, "engine"), "reference");
+  EXPECT_EQ(sph.setting(RunOptions{}, "engine"), "vector");
+  o.settings = {{"processes", "0"}, {"engine", "fast"}, {"with-errors", "yes"}};
+  expectError<UsageError>([&] { of.slots(o); }, "--processes: expected a positive whole number, got '0'");
+  expectError<UsageError>([&] { sph.setting(o, "engine"); },
+                          "--engine: expected vector or reference, got 'fast'");
+  expectError<UsageError>([&] { sph.setting(o, "with-errors"); },
+                          "--with-errors: expected true or false, got 'yes'");
   const Runner& spectral = runner("spectral", "x");
   for (const char* k : {"courant", "solver", "format", "sph.delta"})
     EXPECT_FALSE(spectral.reads(k)) << k;

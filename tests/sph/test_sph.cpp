@@ -397,7 +397,7 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
             std::string::npos)
       << pvd;
   EXPECT_EQ(readFile(tmp / "c/sph/0.02/particles.vtp").find("p_error"), std::string::npos);
-  o.withErrors = true;
+  o.settings["with-errors"] = "true";
   cli::runSph(o, out, err);
   EXPECT_NE(readFile(tmp / "c/sph/0.02/particles.vtp").find("Name=\"p_error\""), std::string::npos);
 }
@@ -412,7 +412,7 @@ TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
   o.casePath = tmp / "c";
   o.shifting = "off";
   o.diffusion = "molteniColagrossi";
-  o.engine = "reference";
+  o.settings["engine"] = "reference";
   std::ostringstream out, err;
   cli::runSph(o, out, err);
   EXPECT_NE(out.str().find("delta 0.1 (molteniColagrossi)"), std::string::npos) << out.str();

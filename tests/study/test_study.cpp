@@ -115,9 +115,8 @@ Job fakeSphJob(const std::string& casePath, double reached) {
   std::filesystem::create_directories(casePath);
   std::ostringstream script;
   script << "echo 'progress t = " << reached << "'; sleep 1.2";
-  return {casePath, &run::runner("sph", "test"),     metrics::Against::Analytic,
-          1,        {"/bin/sh", "-c", script.str()}, 1.0,
-          1.0};
+  return {casePath, &run::runner("sph", "test"), metrics::Against::Analytic, 1,
+          {"/bin/sh", "-c", script.str()}, 1.0};
 }
 
 TEST(StudyProgress, ShowsRunsDoneRunningLeftTheirSimulatedTimeAndAnEta) {
