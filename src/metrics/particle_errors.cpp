@@ -94,15 +94,4 @@ double particleCentrePressure(const Scene& scene, const Exact& exact, const Part
   return exact.centrePressure(time) + sumEW / sumW;
 }
 
-std::string particleTable(const std::vector<TimeErrors>& times) {
-  std::string out = "  time        U_L2        p_L2        ke_relerr   pCentre_relerr\n";
-  for (const auto& t : times) {
-    char line[160];
-    std::snprintf(line, sizeof line, "  %-11s %-10.3e  %-10.3e  %-10.3e  %.3e\n",
-                  t.timeName.c_str(), t.U.l2, t.p.l2, t.keRelError, t.pCentreRelError);
-    out += line;
-  }
-  return out;
-}
-
 }  // namespace wctgv::metrics

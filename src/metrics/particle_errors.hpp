@@ -40,7 +40,4 @@ TimeErrors particleErrors(const Scene& scene, const Exact& exact, const Particle
 double particleCentrePressure(const Scene& scene, const Exact& exact,
                               const ParticleSamples& particles, double time);
 
-// The table `wctgv sph` and `wctgv errors --particles` print: a line per time, its main norms.
-std::string particleTable(const std::vector<TimeErrors>& times);
-
 }  // namespace wctgv::metrics
