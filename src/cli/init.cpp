@@ -73,7 +73,7 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
     err << "wctgv: warning: --mach " << o.mach
         << " is above 0.3: the expansion in Ma^2 is no longer accurate there\n";
 
-  const long steps = scene.plannedSteps();
+  const long steps = foam::plannedSteps(scene);
   const auto start = std::chrono::steady_clock::now();
   foam::writeCase(o.casePath, scene, o.force, o.allowLong);
   const double seconds =
@@ -81,7 +81,7 @@ void runInit(const InitOptions& o, std::ostream& out, std::ostream& err) {
   out << "wrote " << o.casePath << ": " << scene.cells << "x" << scene.cells << " cells, "
       << toString(scene.solver) << ", " << analytic::toString(scene.initialState) << " state, Ma "
       << formatNumber(scene.scales.mach) << ", Re " << o.reynolds << ", dt "
-      << fourDigits(scene.timeStep()) << " (dimensionless), " << steps << " steps, "
+      << fourDigits(foam::timeStep(scene)) << " (dimensionless), " << steps << " steps, "
       << toString(scene.format) << ", " << fourDigits(seconds) << " s\n"
       << "next: wctgv run-case " << o.casePath << " --solver openfoam (or --solver sph), then "
       << "wctgv errors " << o.casePath << "\n";

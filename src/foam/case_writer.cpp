@@ -1,5 +1,7 @@
 #include "foam/case_writer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -34,7 +36,7 @@ std::map<std::string, std::string> templateValues(const Scene& scene) {
   const double psi = s.compressibility();
   return {
       {"END_TIME", number(s.toTime(scene.endTime))},
-      {"DELTA_T", number(s.toTime(scene.timeStep()))},
+      {"DELTA_T", number(s.toTime(timeStep(scene)))},
       {"WRITE_INTERVAL", number(s.toTime(scene.writeInterval))},
       {"WRITE_FORMAT", toString(scene.format)},
       {"WRITE_PRECISION", "17"},
@@ -139,11 +141,22 @@ std::string foamFileName(const std::string& casePath) {
   return p.filename().string() + ".foam";
 }
 
+double timeStep(const Scene& scene) {
+  const double dx = scene.cellSize();
+  const auto& s = scene.scales;
+  double dt = scene.courant * dx / (1.0 / s.mach + 1.0);
+  if (!s.isInviscid()) dt = std::min(dt, 0.25 * dx * dx / s.nu());
+  const double steps = std::ceil(scene.writeInterval / dt - 1e-9);
+  return scene.writeInterval / steps;
+}
+
+long plannedSteps(const Scene& scene) { return std::lround(scene.endTime / timeStep(scene)); }
+
 void requireFewSteps(const Scene& scene, bool allowLong) {
-  const long steps = scene.plannedSteps();
+  const long steps = plannedSteps(scene);
   if (steps > kMaxSteps && !allowLong)
     throw UsageError("the case would take " + std::to_string(steps) + " time steps (dt " +
-                     formatNumber(scene.timeStep()) + " to t = " + formatNumber(scene.endTime) +
+                     formatNumber(timeStep(scene)) + " to t = " + formatNumber(scene.endTime) +
                      "), more than 1e6; check --reynolds, --courant and --end-time, or pass "
                      "--allow-long");
 }

@@ -44,6 +44,13 @@ std::vector<VolField> initialFields(const Scene& scene);
 // ParaView's OpenFOAM reader (File > Open CASE/CASE.foam).
 std::string foamFileName(const std::string& casePath);
 
+// The case's time step (controlDict's deltaT), dimensionless: the acoustic limit courant dx /
+// (c0 + U0) and the viscous limit dx^2 / (4 nu), shortened so that a whole number of steps fills
+// each write interval.
+double timeStep(const Scene& scene);
+// The steps of timeStep() to endTime: what the OpenFOAM run will take.
+long plannedSteps(const Scene& scene);
+
 // Above this many time steps a case is refused unless asked for (`--allow-long`): 1e6 steps of a
 // 64^2 case are hours, and a slip such as reynolds 0.001 plans millions.
 constexpr long kMaxSteps = 1000000;

@@ -7,6 +7,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "sph/solution.hpp"
 
 namespace wctgv::particles {
 namespace {
@@ -92,7 +93,7 @@ Frame latticeState(const Scene& scene, const ExportOptions& o) {
       f.y[k] = wrap(f.y[k] + oy);
     }
   }
-  const analytic::Solution exact(scene.sphSolutionParameters());
+  const analytic::Solution exact(sph::solutionParameters(scene));
   exact.evaluate(0.0, f.x.data(), f.y.data(), count,
                  {f.u.data(), f.v.data(), f.p.data(), f.rho.data(), nullptr});
   const double h = scene.sph.hOverDx / scene.cells;  // the solver's kernel_.h()

@@ -4,7 +4,7 @@
 // Particles (latticeState): the built-in SPH's own start, bit for bit (sph::Solver's lattice at
 // the cell centres (i + 1/2) dx, the analytic fields there, m = rho dx^2, h = hOverDx / N, the
 // solver's smoothing length). Their fields are the solution of viscous form D (nu lap u, the
-// built-in SPH's term, Scene::sphSolutionParameters) whatever the scene's mesh solver: particle
+// built-in SPH's term, sph::solutionParameters) whatever the scene's mesh solver: particle
 // codes are measured against it. volume = mass / rho, the V_j = m_j / rho_j an SPH code sums with
 // (dx^2 to an ulp; exactly what a reader gets dividing the two columns).
 // Perturbed (ExportOptions::perturb = F > 0): each particle moved by a vector of components

@@ -25,6 +25,7 @@
 #include "sph/kernel.hpp"
 #include "sph/output.hpp"
 #include "sph/solver.hpp"
+#include "sph/solution.hpp"
 
 namespace wctgv::run {
 namespace {
@@ -74,7 +75,7 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Cont
   double time = 0;
   const sph::Particles q = sph::readParticles(file, scene.scales, time);
   const std::size_t n = q.size();
-  const analytic::Solution exact(scene.sphSolutionParameters());
+  const analytic::Solution exact(sph::solutionParameters(scene));
   std::vector<double> ep(n), ew(n), volume(n);
   exact.evaluate(t, q.x.data(), q.y.data(), n, {nullptr, nullptr, ep.data(), nullptr, ew.data()});
   const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
@@ -151,10 +152,10 @@ class SphRunner : public Runner {
     const std::string outDir = casePath + "/sph/";
     const std::vector<double> writeTimes = scene.writeTimes();
     const auto exact =
-        exactSolution(o.against, scene.sphSolutionParameters(), writeTimes, casePath, out);
+        exactSolution(o.against, sph::solutionParameters(scene), writeTimes, casePath, out);
 
     // The ParaView arrays are the analytic solution's (sph/ knows no other).
-    const analytic::Solution analyticSolution(scene.sphSolutionParameters());
+    const analytic::Solution analyticSolution(sph::solutionParameters(scene));
     const analytic::Solution* withErrors =
         setting(o, "with-errors") == "true" ? &analyticSolution : nullptr;
     std::vector<std::pair<double, std::string>> series;  // particles.pvd
@@ -234,7 +235,7 @@ class SphRunner : public Runner {
     std::vector<double> times;
     for (const auto& t : selected) times.push_back(r.scene.scales.fromTime(t.value));
     const auto exact =
-        exactSolution(o.against, r.scene.sphSolutionParameters(), times, casePath, out);
+        exactSolution(o.against, sph::solutionParameters(r.scene), times, casePath, out);
     for (const auto& t : selected) {
       try {
         double time = 0;

@@ -125,28 +125,12 @@ analytic::Parameters Scene::solutionParameters() const {
   return analytic::Parameters{scales.eps(), scales.nu(), viscousForm, initialState};
 }
 
-analytic::Parameters Scene::sphSolutionParameters() const {
-  return analytic::Parameters{scales.eps(), scales.nu(), analytic::ViscousForm::D, initialState};
-}
-
 std::vector<double> Scene::writeTimes() const {
   std::vector<double> times{0.0};
   const long writes = std::lround(endTime / writeInterval);
   for (long k = 1; k <= writes; ++k)
     times.push_back(std::min(endTime, static_cast<double>(k) * writeInterval));
   return times;
-}
-
-double Scene::timeStep() const {
-  const double dx = cellSize();
-  double dt = courant * dx / (1.0 / scales.mach + 1.0);
-  if (!scales.isInviscid()) dt = std::min(dt, 0.25 * dx * dx / scales.nu());
-  const double steps = std::ceil(writeInterval / dt - 1e-9);
-  return writeInterval / steps;
-}
-
-long Scene::plannedSteps() const {
-  return std::lround(endTime / timeStep());
 }
 
 std::vector<std::string> differingKeys(const Scene& a, const Scene& b) {

@@ -39,15 +39,7 @@ struct Scene {
   void validate() const;
 
   analytic::Parameters solutionParameters() const;
-  // The same solution with the SPH solver's viscous term, nu lap u (form D), whatever the
-  // OpenFOAM solver of the scene.
-  analytic::Parameters sphSolutionParameters() const;
-  // The dimensionless time step: the acoustic limit courant dx / (c0 + U0) and the viscous limit
-  // dx^2 / (4 nu), shortened so that a whole number of steps fills each write interval.
-  double timeStep() const;
   double cellSize() const { return 1.0 / cells; }  // dimensionless
-  // The steps of timeStep() to endTime: what the OpenFOAM run will take.
-  long plannedSteps() const;
 
   // 0 and every write interval up to endTime (the last one shortened to end there), dimensionless.
   std::vector<double> writeTimes() const;

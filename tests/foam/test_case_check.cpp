@@ -177,7 +177,7 @@ TEST(CaseCheck, ADifferentTimeStepIsAWarningNotAnError) {
   const Scene s = small();
   writeCase(dir, s, false);
   setEntry(dir + "/system/controlDict", "deltaT", "1e-5");
-  const std::string expected = number(s.scales.toTime(s.timeStep()));
+  const std::string expected = number(s.scales.toTime(foam::timeStep(s)));
   EXPECT_EQ(check(dir), std::vector<std::string>{dir +
                                                  "/system/controlDict:32: entry 'deltaT': "
                                                  "1e-5, but the scene (" +
@@ -297,7 +297,7 @@ TEST(CaseCheck, ACaseWithoutWctgvDictWithAStepOutsideTheCourantRangeGivesTheDefa
   const Scene s = small();
   writeCase(dir, s, false);
   fs::remove(sceneDictPath(dir));
-  const std::string dt = number(100 * s.scales.toTime(s.timeStep()));
+  const std::string dt = number(100 * s.scales.toTime(foam::timeStep(s)));
   setEntry(dir + "/system/controlDict", "deltaT", dt);
   const Scene r = sceneFromCaseFiles(CaseReader(dir));
   EXPECT_EQ(r.courant, Scene{}.courant);

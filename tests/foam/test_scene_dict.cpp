@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "foam/case_writer.hpp"
 #include "foam/scene_dict.hpp"
 #include "support/expect_error.hpp"
 
@@ -61,7 +62,7 @@ TEST(SceneDict, RoundTripIsExact) {
   EXPECT_EQ(a.endTime, b.endTime);
   EXPECT_EQ(a.writeInterval, b.writeInterval);
   EXPECT_EQ(a.courant, b.courant);
-  EXPECT_EQ(a.timeStep(), b.timeStep());
+  EXPECT_EQ(foam::timeStep(a), foam::timeStep(b));
   EXPECT_EQ(a.sph.delta, b.sph.delta);
   EXPECT_EQ(a.sph.diffusion, b.sph.diffusion);
   EXPECT_EQ(a.sph.continuity, b.sph.continuity);
@@ -138,13 +139,13 @@ TEST(Scene, TimeStepFillsWriteIntervalsAndHonoursBothLimits) {
   s.scales.reynolds = 100;
   s.courant = 0.5;
   s.writeInterval = 0.1;
-  const double dt = s.timeStep();
+  const double dt = foam::timeStep(s);
   EXPECT_LE(dt, 0.5 / 32 / 11.0 * (1 + 1e-12));
   const double steps = s.writeInterval / dt;
   EXPECT_NEAR(steps, std::round(steps), 1e-9);
   // A viscous-dominated scene: dx^2 / (4 nu) binds.
   s.scales.reynolds = 0.01;
-  EXPECT_LE(s.timeStep(), 0.25 / (32.0 * 32.0) * 0.01 * (1 + 1e-12));
+  EXPECT_LE(foam::timeStep(s), 0.25 / (32.0 * 32.0) * 0.01 * (1 + 1e-12));
 }
 
 // Another valid value of the field: what a round trip must carry.

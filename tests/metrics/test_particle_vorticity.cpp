@@ -9,6 +9,7 @@
 #include "metrics/norms.hpp"
 #include "metrics/particle_vorticity.hpp"
 #include "scene/scene.hpp"
+#include "sph/solution.hpp"
 
 namespace wctgv::metrics {
 namespace {
@@ -19,7 +20,7 @@ double relativeError(int n, double perturb) {
   Scene s;
   s.cells = n;
   s.scales.reynolds = 100;
-  const analytic::Solution exact(s.sphSolutionParameters());
+  const analytic::Solution exact(sph::solutionParameters(s));
   const std::size_t count = static_cast<std::size_t>(n) * n;
   std::vector<double> x(count), y(count), u(count), v(count), w(count), volume(count, 1.0 / static_cast<double>(count));
   std::mt19937_64 rng(7);

@@ -22,6 +22,7 @@
 #include "sph/solver.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
+#include "sph/solution.hpp"
 
 namespace wctgv::particles {
 namespace {
@@ -95,7 +96,7 @@ TEST(InitialState, LatticeIsTheSphSolversStartToTheBit) {
 TEST(InitialState, LatticeValuesAreTheAnalyticSolution) {
   const Scene scene = smallScene();
   const Frame f = latticeState(scene, {});
-  const analytic::Solution exact(scene.sphSolutionParameters());
+  const analytic::Solution exact(sph::solutionParameters(scene));
   for (std::size_t i = 0; i < f.count; ++i) {
     const auto e = exact.at(values(f, "x")[i], values(f, "y")[i], 0.0);
     EXPECT_NEAR(values(f, "u")[i], e.u, 1e-15) << i;
@@ -146,7 +147,7 @@ TEST(InitialState, PerturbedWithinFdxDeterministicPerSeed) {
   const Frame a = latticeState(scene, o), b = latticeState(scene, o);
   o.seed = 8;
   const Frame c = latticeState(scene, o);
-  const analytic::Solution exact(scene.sphSolutionParameters());
+  const analytic::Solution exact(sph::solutionParameters(scene));
   double largest = 0.0;
   std::size_t differ = 0;
   for (std::size_t i = 0; i < a.count; ++i) {
