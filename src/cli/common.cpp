@@ -40,7 +40,8 @@ void addSettings(CLI::App& sub, const run::Runner& runner,
     const std::string name = s.name, flag = "--" + s.name;
     if (sub.get_option_no_throw(flag)) continue;
     if (s.kind == run::Setting::Kind::Switch) {
-      sub.add_flag_callback(flag, [&into, name] { into[name] = "true"; }, s.help);
+      sub.add_flag_callback(
+          flag, [&into, name] { into[name] = "true"; }, s.help);
       continue;
     }
     CLI::Option* opt = sub.add_option_function<std::string>(

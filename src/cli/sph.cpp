@@ -11,8 +11,8 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
-#include "metrics/norm_table.hpp"
 #include "foam/scene_dict.hpp"
+#include "metrics/norm_table.hpp"
 #include "run/runner.hpp"
 
 namespace wctgv::cli {

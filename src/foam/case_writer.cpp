@@ -150,7 +150,9 @@ double timeStep(const Scene& scene) {
   return scene.writeInterval / steps;
 }
 
-long plannedSteps(const Scene& scene) { return std::lround(scene.endTime / timeStep(scene)); }
+long plannedSteps(const Scene& scene) {
+  return std::lround(scene.endTime / timeStep(scene));
+}
 
 void requireFewSteps(const Scene& scene, bool allowLong) {
   const long steps = plannedSteps(scene);

@@ -85,8 +85,8 @@ std::vector<Column> makeColumns() {
   for (const char* n : {"U_L2", "p_L2", "pMeanFree_L2", "omega_L2", "ke_relerr"})
     for (Column& col : c)
       if (col.name == n) col.studyOrder = true;
-  for (const char* n : {"U_L2", "p_L2", "pMeanFree_L2", "rho_L2", "omega_L2", "ke_relerr",
-                        "pCentre_relerr"})
+  for (const char* n :
+       {"U_L2", "p_L2", "pMeanFree_L2", "rho_L2", "omega_L2", "ke_relerr", "pCentre_relerr"})
     for (Column& col : c)
       if (col.name == n) col.table = true;
   return c;

@@ -37,7 +37,8 @@ const Runner& runner(const std::string& name, const std::string& what) {
 
 std::string Runner::setting(const RunOptions& options, const std::string& name) const {
   const auto all = settings();
-  const auto it = std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.name == name; });
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.name == name; });
   assert(it != all.end() && "a runner reads only its own settings");
   const auto given = options.settings.find(name);
   if (given == options.settings.end()) return it->value;

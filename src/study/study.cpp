@@ -374,7 +374,8 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
         argv.push_back("--against");
         argv.push_back(metrics::toString(c.against));
       }
-      jobs.push_back({path, runner, c.against, runner->slots(ro), std::move(argv), c.scene.endTime});
+      jobs.push_back(
+          {path, runner, c.against, runner->slots(ro), std::move(argv), c.scene.endTime});
     }
   }
   return jobs;
@@ -384,10 +385,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string jobLog(const Job& j) { return j.casePath + "/log.run-" + j.runner->name(); }
+std::string jobLog(const Job& j) {
+  return j.casePath + "/log.run-" + j.runner->name();
+}
 
 // The simulated (dimensionless) time a running job has reached, -1 when not known yet.
-double reachedTime(const Job& j) { return j.runner->reachedTime(j.casePath, jobLog(j)); }
+double reachedTime(const Job& j) {
+  return j.runner->reachedTime(j.casePath, jobLog(j));
+}
 
 std::string duration(double seconds) {
   const long s = std::lround(seconds);
@@ -499,8 +504,7 @@ int runJobs(const std::vector<Job>& jobs, const StudyOptions& o, std::ostream& o
                             : std::nullopt;
     if (!record) {
       ++failures;
-      out << "no result, run-case " << process::describe(status) << " (log: " << jobLog(j)
-          << ")\n";
+      out << "no result, run-case " << process::describe(status) << " (log: " << jobLog(j) << ")\n";
     } else if (record->ok) {
       out << "ok in " << fourDigits(record->wallSeconds) << " s\n";
     } else {

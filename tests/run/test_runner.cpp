@@ -76,7 +76,8 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_EQ(sph.setting(o, "engine"), "reference");
   EXPECT_EQ(sph.setting(RunOptions{}, "engine"), "vector");
   o.settings = {{"processes", "0"}, {"engine", "fast"}, {"with-errors", "yes"}};
-  expectError<UsageError>([&] { of.slots(o); }, "--processes: expected a positive whole number, got '0'");
+  expectError<UsageError>([&] { of.slots(o); },
+                          "--processes: expected a positive whole number, got '0'");
   expectError<UsageError>([&] { sph.setting(o, "engine"); },
                           "--engine: expected vector or reference, got 'fast'");
   expectError<UsageError>([&] { sph.setting(o, "with-errors"); },
@@ -181,7 +182,8 @@ TEST(SpectralRunner, ItsErrorsAgainstTheAnalyticSolutionAreTheModelError) {
   EXPECT_LT(r.times[0].U.l2Rel, 1e-14);
 }
 
-// How many times a log says the spectral equations were solved (reference: spectral, ... RK4 steps).
+// How many times a log says the spectral equations were solved (reference: spectral, ... RK4
+// steps).
 int solves(const std::string& log) {
   int n = 0;
   for (std::size_t at = log.find(" RK4 steps"); at != std::string::npos;
