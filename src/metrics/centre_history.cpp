@@ -1,5 +1,6 @@
 #include "metrics/centre_history.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -90,6 +91,34 @@ CentreRow particleRow(const Scene& scene, const Exact& exact, const ParticleSamp
   }
   return {time, particleCentrePressure(scene, exact, P, time), mean / total,
           exact.centrePressure(time)};
+}
+
+CentreHistory referenceHistory(const analytic::Parameters& parameters,
+                               const reference::Options& options, const std::vector<double>& times,
+                               const Exact& exact) {
+  reference::Solver solver(parameters, options);
+  CentreHistory h;
+  auto sample = [&] {
+    const reference::Snapshot s = solver.snapshot();
+    h.push_back(
+        {s.time, s.centrePressure(), SpectralExact::meanPressure(s), exact.centrePressure(s.time)});
+  };
+  sample();
+  for (double t : times) {
+    const double span = t - solver.time();
+    if (span <= 0.0) continue;
+    // reference::Solver::advance's own division of the span, one step a call.
+    const long count =
+        std::max(1L, static_cast<long>(std::ceil(span / solver.maxTimeStep() - 1e-9)));
+    const double start = solver.time(), dt = span / static_cast<double>(count);
+    for (long k = 1; k < count; ++k) {
+      solver.advance(start + dt * static_cast<double>(k));
+      sample();
+    }
+    solver.advance(t);
+    sample();
+  }
+  return h;
 }
 
 CentreRow meshRow(const Scene& scene, const Exact& exact, const CentreStencil& st,

@@ -17,6 +17,7 @@
 #include "metrics/case_errors.hpp"
 #include "metrics/exact.hpp"
 #include "metrics/particle_errors.hpp"
+#include "reference/spectral.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::metrics {
@@ -43,6 +44,14 @@ double historyNoise(const Scene& scene, const Exact& exact, const CentreHistory&
 // centre value (the operator is exact on the exact field).
 CentreRow particleRow(const Scene& scene, const Exact& exact, const ParticleSamples& particles,
                       double time);
+
+// The spectral solution's rows: its own state stepped to each of `times` (ascending from 0) as
+// reference::solve steps it (the span between two times in equal steps of at most its largest),
+// the point value at the centre and the k = 0 mode at every step; the exact centre value as the
+// operator's (a point value too).
+CentreHistory referenceHistory(const analytic::Parameters& parameters,
+                               const reference::Options& options, const std::vector<double>& times,
+                               const Exact& exact);
 
 // A mesh solver's rows from OpenFOAM's function objects (foam/centre_probes.hpp), after
 // `initial` (t = 0, from 0/, which the function objects do not write). InputError naming the

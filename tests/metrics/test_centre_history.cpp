@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -208,6 +209,31 @@ TEST(CentreHistory, ParticleRowsAreTheWrittenTimesMeasure) {
   EXPECT_EQ(r.pCentreExact, e.pCentreExact);
   // cos 2 pi x at 0.5 is -1, smoothed over the kernel (h = 1.3/32 or so) by a few percent.
   EXPECT_NEAR(r.pCentre - r.pCentreExact, -1e-3, 5e-5);
+}
+
+// The spectral solution stepped as reference::solve steps it: at the written times its rows are
+// the snapshots' centre values, and its mean stays the initial state's 0 (mass is conserved).
+TEST(CentreHistory, TheReferencesHistoryIsItsStateAtEveryStep) {
+  Scene s = scene(16);
+  s.initialState = analytic::InitialState::Classic;
+  reference::Options options;
+  options.modes = 16;
+  const std::vector<double> times{0.0, 0.01, 0.02};
+  const reference::Run run = reference::solve(s.solutionParameters(), times, options, false);
+  const AnalyticExact exact(s.solutionParameters());
+  const CentreHistory h = referenceHistory(s.solutionParameters(), options, times, exact);
+  ASSERT_EQ(h.size(), static_cast<std::size_t>(run.steps) + 1);
+  EXPECT_GT(run.steps, 10);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const auto it =
+        std::find_if(h.begin(), h.end(), [&](const CentreRow& r) { return r.time == times[k]; });
+    ASSERT_NE(it, h.end()) << times[k];
+    EXPECT_NEAR(it->pCentre, run.snapshots[k].centrePressure(), 1e-13);
+    EXPECT_EQ(it->pCentreExact, exact.centrePressure(times[k]));
+  }
+  for (const CentreRow& r : h) EXPECT_LT(std::abs(r.pMean), 1e-12) << r.time;
+  // The classic start rings at once: the centre moves off the exact value within the span.
+  EXPECT_GT(std::abs(h.back().pCentre - h.back().pCentreExact), 1e-4);
 }
 
 // summary.json with a history: the noise from it, the written times' beside it, the spectrum.
