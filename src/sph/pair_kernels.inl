@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "sph/pair_kernels.hpp"
+#include "sph/rate_finish.hpp"
 #include "sph/renormalisation.hpp"
 
 namespace wctgv::sph::kernels::WCTGV_KERNEL_ISA {
@@ -272,53 +274,45 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
         keep(RBYY, byy);
       }
     });
+    auto finish = [&](auto renormalised) {
 #pragma omp for schedule(static)
-    for (long li = 0; li < count; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      const double ui = u[i], vi = v[i], rhoi = rho[i];
-      VelocityGradient g;
-      g.gux = sums.take(GUX, i);
-      g.guy = sums.take(GUY, i);
-      g.gvx = sums.take(GVX, i);
-      g.gvy = sums.take(GVY, i);
-      if constexpr (GivenB) {
-        g.b = RenormalisationMatrix{t.b[3 * i], t.b[3 * i + 1], t.b[3 * i + 1], t.b[3 * i + 2]};
-      } else {
-        const double bXX = sums.take(RBXX, i), bXY = sums.take(RBXY, i);
-        g.b = RenormalisationMatrix{bXX, bXY, bXY, sums.take(RBYY, i)};
-      }
-      const double div = t.renormalised ? g.divergence() : g.gux + g.gvy;
-      const double dif = Diffusion != DensityDiffusion::None ? sums.take(DIFF, i) : 0.0;
-      double drhodt = -rhoi * div + t.diffusionCoefficient * dif;
-      double fx = sums.take(AX, i), fy = sums.take(AY, i);
-      if (t.consistent) g.b.solve(fx, fy, fx, fy);
-      const double vx = Viscous ? sums.take(VX, i) : 0.0, vy = Viscous ? sums.take(VY, i) : 0.0;
-      double dudt = (fx + t.K * vx) / rhoi, dvdt = (fy + t.K * vy) / rhoi;
-      double xdot = ui, ydot = vi;
-      if constexpr (Shifting) {
-        const double su = t.shiftU[i], sv = t.shiftV[i];
-        double hx, hy;
-        g.b.solve(g.gux, g.guy, hx, hy);
-        dudt += su * hx + sv * hy;
-        g.b.solve(g.gvx, g.gvy, hx, hy);
-        dvdt += su * hx + sv * hy;
-        if constexpr (antuono) {
-          hx = gX[i];
-          hy = gY[i];
+      for (long li = 0; li < count; ++li) {
+        const auto i = static_cast<std::size_t>(li);
+        RateSums r;
+        r.g.gux = sums.take(GUX, i);
+        r.g.guy = sums.take(GUY, i);
+        r.g.gvx = sums.take(GVX, i);
+        r.g.gvy = sums.take(GVY, i);
+        if constexpr (GivenB) {
+          r.g.b = RenormalisationMatrix{t.b[3 * i], t.b[3 * i + 1], t.b[3 * i + 1], t.b[3 * i + 2]};
         } else {
-          const double grX = sums.take(GRX, i);
-          g.b.solve(grX, sums.take(GRY, i), hx, hy);
+          const double bXX = sums.take(RBXX, i), bXY = sums.take(RBXY, i);
+          r.g.b = RenormalisationMatrix{bXX, bXY, bXY, sums.take(RBYY, i)};
         }
-        drhodt += su * hx + sv * hy;
-        xdot += su;
-        ydot += sv;
+        r.ax = sums.take(AX, i);
+        r.ay = sums.take(AY, i);
+        if constexpr (Viscous) {
+          r.vx = sums.take(VX, i);
+          r.vy = sums.take(VY, i);
+        }
+        if constexpr (Diffusion != DensityDiffusion::None) r.diff = sums.take(DIFF, i);
+        if constexpr (ownGradient) {
+          r.grx = sums.take(GRX, i);
+          r.gry = sums.take(GRY, i);
+        }
+        const ParticleRate q = finishRates<decltype(renormalised)::value>(
+            r, t, i, u[i], v[i], rho[i], antuono ? gX : nullptr, antuono ? gY : nullptr);
+        out.rho[i] = q.rho;
+        out.u[i] = q.u;
+        out.v[i] = q.v;
+        out.x[i] = q.x;
+        out.y[i] = q.y;
       }
-      out.rho[i] = drhodt;
-      out.u[i] = dudt;
-      out.v[i] = dvdt;
-      out.x[i] = xdot;
-      out.y[i] = ydot;
-    }
+    };
+    if (t.renormalised)
+      finish(std::true_type{});
+    else
+      finish(std::false_type{});
   }
 }
 

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "sph/pair_kernels.hpp"
+#include "sph/rate_finish.hpp"
 #include "sph/renormalisation.hpp"
 
 namespace wctgv::sph {
@@ -175,15 +176,9 @@ void Solver::shiftingVelocity(const Particles& s) {
 }
 
 template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
-void Solver::pairLoop(const Particles& s, Rate& r) {
+void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) {
   const double R2 = kernel_.radius() * kernel_.radius();
-  const double K = viscousFactor_;  // Morris: nu lap u = -2 nu sum (u_j - u_i) (1/r) dW/dr V_j
   const double invH = 1.0 / kernel_.h();
-  const double diffusion = scene_.sph.delta * kernel_.h() * c0_;
-  const bool renormalised = scene_.sph.continuity == Continuity::Renormalised;
-  const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
-  // The pressure sum is of p_i + p_j (symmetric) or p_j - p_i (consistent).
-  const double ownPressure = consistent ? -1.0 : 1.0;
   std::vector<std::uint64_t>& pairs = pairsPerParticle_;
   // Per-particle volume and pressure once per evaluation, not once per pair: the division and
   // the state equation leave the inner loop.
@@ -191,9 +186,8 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
   const double* P = pressure_.data();
   cells_.forEachParticle([&](std::size_t i) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
-    const double pi = ownPressure * P[i];
-    double ax = 0, ay = 0, vx = 0, vy = 0, diff = 0, grx = 0, gry = 0;
-    VelocityGradient gradient;  // sum u_ji (x) grad W V_j and B
+    const double pi = t.ownPressure * P[i];
+    RateSums sums;
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
@@ -201,55 +195,36 @@ void Solver::pairLoop(const Particles& s, Rate& r) {
       const double f = kernel_.gradientOverR(dist) * V[j];
       const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
       const double du = s.u[j] - ui, dv = s.v[j] - vi;
-      gradient.add(du, dv, gx, gy, dx, dy);
+      sums.g.add(du, dv, gx, gy, dx, dy);
       if constexpr (Shifting) {
-        grx += (s.rho[j] - rhoi) * gx;
-        gry += (s.rho[j] - rhoi) * gy;
+        sums.grx += (s.rho[j] - rhoi) * gx;
+        sums.gry += (s.rho[j] - rhoi) * gy;
       }
       const double pij = pi + P[j];
-      ax -= pij * gx;
-      ay -= pij * gy;
+      sums.ax -= pij * gx;
+      sums.ay -= pij * gy;
       if constexpr (Viscous) {
-        const double q = dist * invH, t = 1.0 - 0.5 * q, t1 = std::max(0.0, 1.0 - M_SQRT1_2 * q);
-        const double kv = (viscousWide_ * t * t * t + viscousNarrow_ * t1 * t1 * t1) * V[j];
-        vx += du * kv;
-        vy += dv * kv;
+        const double q = dist * invH, tw = 1.0 - 0.5 * q, t1 = std::max(0.0, 1.0 - M_SQRT1_2 * q);
+        const double kv = (viscousWide_ * tw * tw * tw + viscousNarrow_ * t1 * t1 * t1) * V[j];
+        sums.vx += du * kv;
+        sums.vy += dv * kv;
       }
       if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
-        diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
+        sums.diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
       } else if constexpr (Diffusion == DensityDiffusion::Antuono) {
-        diff -= 2.0 * (s.rho[j] - rhoi) * f + (gradRhoX_[i] + gradRhoX_[j]) * gx +
-                (gradRhoY_[i] + gradRhoY_[j]) * gy;
+        sums.diff -= 2.0 * (s.rho[j] - rhoi) * f + (gradRhoX_[i] + gradRhoX_[j]) * gx +
+                     (gradRhoY_[i] + gradRhoY_[j]) * gy;
       }
     });
     pairs[i] = count;
-    const double div = renormalised ? gradient.divergence() : gradient.gux + gradient.gvy;
-    double drho = -rhoi * div + diffusion * diff;
-    if (consistent) {
-      // -B^-1 sum (p~_j - p~_i) grad W V_j: exact for linear p on any particle distribution.
-      gradient.b.solve(ax, ay, ax, ay);
-    }
-    double dudt = (ax + K * vx) / rhoi, dvdt = (ay + K * vy) / rhoi;
-    double xdot = ui, ydot = vi;
-    if constexpr (Shifting) {
-      // The particle moves with u + du; each field f it carries changes by du . grad f on top
-      // of its Lagrangian rate (the ALE terms), with renormalised gradients.
-      const double su = shiftU_[i], sv = shiftV_[i];
-      double fx, fy;
-      gradient.b.solve(gradient.gux, gradient.guy, fx, fy);
-      dudt += su * fx + sv * fy;
-      gradient.b.solve(gradient.gvx, gradient.gvy, fx, fy);
-      dvdt += su * fx + sv * fy;
-      gradient.b.solve(grx, gry, fx, fy);
-      drho += su * fx + sv * fy;
-      xdot += su;
-      ydot += sv;
-    }
-    r.rho[i] = drho;
-    r.u[i] = dudt;
-    r.v[i] = dvdt;
-    r.x[i] = xdot;
-    r.y[i] = ydot;
+    const ParticleRate q = t.renormalised
+                               ? finishRates<true>(sums, t, i, ui, vi, rhoi, nullptr, nullptr)
+                               : finishRates<false>(sums, t, i, ui, vi, rhoi, nullptr, nullptr);
+    r.rho[i] = q.rho;
+    r.u[i] = q.u;
+    r.v[i] = q.v;
+    r.x[i] = q.x;
+    r.y[i] = q.y;
   });
   for (std::uint64_t c : pairs) pairs_ += c;
 }
@@ -347,9 +322,92 @@ const char* Solver::instructionSet() const {
   return kernels::best().isa;
 }
 
+kernels::RateTerms Solver::rateTerms() const {
+  const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
+  return kernels::RateTerms{viscous_,
+                            scene_.sph.shifting || eulerian(),
+                            scene_.sph.continuity == Continuity::Renormalised,
+                            consistent,
+                            diffusion(),
+                            viscousFactor_,
+                            viscousWide_,
+                            viscousNarrow_,
+                            scene_.sph.delta * kernel_.h() * c0_,
+                            consistent ? -1.0 : 1.0,
+                            gradRhoX_.data(),
+                            gradRhoY_.data(),
+                            renormalisation_.empty() ? nullptr : renormalisation_.data(),
+                            shiftU_.data(),
+                            shiftV_.data()};
+}
+
+DensityDiffusion Solver::diffusion() const {
+  return scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
+}
+
+bool Solver::eulerian() const {
+  return scene_.sph.motion == ParticleMotion::Eulerian;
+}
+
+bool Solver::shiftsNow(const Particles& s) const {
+  // The shifting velocity is taken at the start of each step and held over its stages; the
+  // Eulerian one, -u, at every stage (stageFields), so that the particles do not move at all.
+  return scene_.sph.shifting && !eulerian() && &s == &p_;
+}
+
+void Solver::stageFields(const Particles& s) {
+  const double c2 = c0_ * c0_;
+  const auto n = static_cast<long>(s.size());
+  const bool fixed = eulerian();
+#pragma omp parallel for schedule(static)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    volume_[i] = s.m[i] / s.rho[i];
+    pressure_[i] = c2 * (s.rho[i] - 1.0);
+    if (fixed) {
+      shiftU_[i] = -s.u[i];
+      shiftV_[i] = -s.v[i];
+    }
+  }
+}
+
+void Solver::deconvolvePressure() {
+  if (deconvolution_ <= 0) return;
+  const auto n = static_cast<long>(pressure_.size());
+#pragma omp parallel for schedule(static)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    pressure_[i] -= deconvolution_ * lapRho_[i];
+  }
+}
+
 void Solver::rates(const Particles& s, Rate& r) {
-  const bool vector = engine_ == Engine::Vector;
-  if (vector && list_.due(s.x, s.y)) {
+  if (engine_ == Engine::Vector)
+    vectorRates(s, r);
+  else
+    referenceRates(s, r);
+  if ((scene_.sph.shifting || eulerian()) && scene_.sph.deconvolveAdvection)
+    deconvolveAdvection(s, r);
+  if (scene_.sph.holdVolume) holdVolume(s, r);
+}
+
+void Solver::referenceRates(const Particles& s, Rate& r) {
+  cells_.build(s.x, s.y);
+  stageFields(s);
+  const DensityDiffusion d = diffusion();
+  if (d == DensityDiffusion::Antuono || deconvolution_ > 0) densityGradients(s);
+  deconvolvePressure();
+  if (shiftsNow(s)) shiftingVelocity(s);
+  // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
+  const kernels::RateTerms t = rateTerms();
+  if (t.shifting)
+    dispatch<true>(t, s, r);
+  else
+    dispatch<false>(t, s, r);
+}
+
+void Solver::vectorRates(const Particles& s, Rate& r) {
+  if (list_.due(s.x, s.y)) {
     // The vector engine's positions are wrapped into the square only here (the list's ranges
     // name each neighbour's periodic image until the next build): s's and, by the same whole
     // periods, the step's base p_'s, so that the later stages stay continuous with s.
@@ -370,44 +428,21 @@ void Solver::rates(const Particles& s, Rate& r) {
     // reorder() moves s with the rest.
     reorder(list_.sort(s.x, s.y));
     list_.build(s.x, s.y);
-  } else if (!vector) {
-    cells_.build(s.x, s.y);
   }
-  const double c2 = c0_ * c0_, h = kernel_.h();
-  const auto n = static_cast<long>(s.size());
-#pragma omp parallel for schedule(static)
-  for (long li = 0; li < n; ++li) {
-    const auto i = static_cast<std::size_t>(li);
-    volume_[i] = s.m[i] / s.rho[i];
-    pressure_[i] = c2 * (s.rho[i] - 1.0);
-  }
+  stageFields(s);
   const kernels::Table& k = kernels::best();
-  const std::size_t stride = kernels::scratchStride(s.size());
+  const std::size_t count = s.size();
+  const std::size_t stride = kernels::scratchStride(count);
   const std::size_t scratch = kernels::scratchSlots * stride;
-  if (vector && sums_.size() != scratch) sums_.assign(scratch, 0.0);
+  if (sums_.size() != scratch) sums_.assign(scratch, 0.0);
   const kernels::Scratch sc{sums_.data(), stride};
   const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
                           s.rho.data(), volume_.data(), pressure_.data()};
-  const kernels::Neighbours nb{
-      list_.count().data(), list_.ranges().data(), static_cast<std::size_t>(list_.stride()),
-      list_.images(),       list_.blocks().data(), static_cast<int>(list_.blocks().size()) - 1};
+  const kernels::Neighbours nb = neighbours();
   const kernels::Kernel& w = pairKernel_;
-  const DensityDiffusion d = scene_.sph.delta > 0 ? scene_.sph.diffusion : DensityDiffusion::None;
-  const auto count = s.size();
-  // The shifting velocity is taken at the start of each step and held over its stages; the
-  // Eulerian one, -u, at every stage, so that the particles do not move at all.
-  const bool eulerian = scene_.sph.motion == ParticleMotion::Eulerian;
-  const bool shifting = scene_.sph.shifting || eulerian;
-  const bool shiftNow = scene_.sph.shifting && !eulerian && &s == &p_;
-  if (eulerian) {
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < n; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      shiftU_[i] = -s.u[i];
-      shiftV_[i] = -s.v[i];
-    }
-  }
-  const kernels::Shifting shift{scene_.sph.shiftStrength * h,
+  const DensityDiffusion d = diffusion();
+  const bool shiftNow = shiftsNow(s);
+  const kernels::Shifting shift{scene_.sph.shiftStrength * kernel_.h(),
                                 scene_.sph.shiftR,
                                 scene_.sph.shiftN,
                                 kernel_.value(1.0 / scene_.cells),
@@ -416,62 +451,29 @@ void Solver::rates(const Particles& s, Rate& r) {
                                 shiftV_.data()};
   bool shifted = false;
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
-    if (vector) {
-      const bool grad = d == DensityDiffusion::Antuono;
-      renormalisation_.resize(3 * count);
-      k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
-                           grad ? gradRhoY_.data() : nullptr,
-                           deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
-                           shiftNow ? &shift : nullptr, sc);
-      shifted = shiftNow;
-    } else {
-      densityGradients(s);
-    }
+    const bool grad = d == DensityDiffusion::Antuono;
+    renormalisation_.resize(3 * count);
+    k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
+                         grad ? gradRhoY_.data() : nullptr,
+                         deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
+                         shiftNow ? &shift : nullptr, sc);
+    shifted = shiftNow;
   }
-  if (deconvolution_ > 0) {
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < n; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      pressure_[i] -= deconvolution_ * lapRho_[i];
-    }
-  }
-  if (shiftNow && !shifted) {
-    if (vector)
-      k.shiftingVelocity(count, f, nb, w, shift.C, shift.R, shift.e, shift.w0, shift.bound,
-                         shift.su, shift.sv);
-    else
-      shiftingVelocity(s);
-  }
-  if (vector) {
-    const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;
-    const kernels::RateTerms terms{viscous_,
-                                   shifting,
-                                   scene_.sph.continuity == Continuity::Renormalised,
-                                   consistent,
-                                   d,
-                                   viscousFactor_,
-                                   viscousWide_,
-                                   viscousNarrow_,
-                                   scene_.sph.delta * h * c0_,
-                                   consistent ? -1.0 : 1.0,
-                                   gradRhoX_.data(),
-                                   gradRhoY_.data(),
-                                   renormalisation_.empty() ? nullptr : renormalisation_.data(),
-                                   shiftU_.data(),
-                                   shiftV_.data()};
-    k.rates(count, f, nb, w, terms,
-            kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
-                           pairsPerParticle_.data()},
-            sc);
-    for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
-  } else if (shifting) {
-    // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
-    dispatch<true>(viscous_, d, s, r);
-  } else {
-    dispatch<false>(viscous_, d, s, r);
-  }
-  if (shifting && scene_.sph.deconvolveAdvection) deconvolveAdvection(s, r);
-  if (scene_.sph.holdVolume) holdVolume(s, r);
+  deconvolvePressure();
+  if (shiftNow && !shifted)
+    k.shiftingVelocity(count, f, nb, w, shift.C, shift.R, shift.e, shift.w0, shift.bound, shift.su,
+                       shift.sv);
+  k.rates(count, f, nb, w, rateTerms(),
+          kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
+                         pairsPerParticle_.data()},
+          sc);
+  for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
+}
+
+kernels::Neighbours Solver::neighbours() const {
+  return kernels::Neighbours{
+      list_.count().data(), list_.ranges().data(), static_cast<std::size_t>(list_.stride()),
+      list_.images(),       list_.blocks().data(), static_cast<int>(list_.blocks().size()) - 1};
 }
 
 void Solver::fieldDerivatives(const Particles& s, const double* f, double* gx, double* gy,
@@ -480,11 +482,9 @@ void Solver::fieldDerivatives(const Particles& s, const double* f, double* gx, d
     const kernels::Table& k = kernels::best();
     const kernels::Fields fields{s.x.data(), s.y.data(),     s.u.data(),      s.v.data(),
                                  f,          volume_.data(), pressure_.data()};
-    const kernels::Neighbours nb{
-        list_.count().data(), list_.ranges().data(), static_cast<std::size_t>(list_.stride()),
-        list_.images(),       list_.blocks().data(), static_cast<int>(list_.blocks().size()) - 1};
     const kernels::Scratch sc{sums_.data(), kernels::scratchStride(s.size())};
-    k.densityDerivatives(s.size(), fields, nb, pairKernel_, gx, gy, lap, nullptr, nullptr, sc);
+    k.densityDerivatives(s.size(), fields, neighbours(), pairKernel_, gx, gy, lap, nullptr, nullptr,
+                         sc);
     return;
   }
   const double R2 = kernel_.radius() * kernel_.radius();
@@ -528,16 +528,18 @@ void Solver::deconvolveAdvection(const Particles& s, Rate& r) {
 }
 
 template <bool Shifting>
-void Solver::dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r) {
+void Solver::dispatch(const kernels::RateTerms& t, const Particles& s, Rate& r) {
   using D = DensityDiffusion;
-  if (viscous) {
-    if (d == D::None) pairLoop<true, D::None, Shifting>(s, r);
-    if (d == D::MolteniColagrossi) pairLoop<true, D::MolteniColagrossi, Shifting>(s, r);
-    if (d == D::Antuono) pairLoop<true, D::Antuono, Shifting>(s, r);
+  if (t.viscous) {
+    if (t.diffusion == D::None) pairLoop<true, D::None, Shifting>(s, t, r);
+    if (t.diffusion == D::MolteniColagrossi)
+      pairLoop<true, D::MolteniColagrossi, Shifting>(s, t, r);
+    if (t.diffusion == D::Antuono) pairLoop<true, D::Antuono, Shifting>(s, t, r);
   } else {
-    if (d == D::None) pairLoop<false, D::None, Shifting>(s, r);
-    if (d == D::MolteniColagrossi) pairLoop<false, D::MolteniColagrossi, Shifting>(s, r);
-    if (d == D::Antuono) pairLoop<false, D::Antuono, Shifting>(s, r);
+    if (t.diffusion == D::None) pairLoop<false, D::None, Shifting>(s, t, r);
+    if (t.diffusion == D::MolteniColagrossi)
+      pairLoop<false, D::MolteniColagrossi, Shifting>(s, t, r);
+    if (t.diffusion == D::Antuono) pairLoop<false, D::Antuono, Shifting>(s, t, r);
   }
 }
 

@@ -87,11 +87,25 @@ class Solver {
   struct Rate {
     std::vector<double> x, y, u, v, rho;
   };
+  // The right-hand side at s: the engine's passes (vectorRates, referenceRates), then the
+  // terms both add alike.
   void rates(const Particles& s, Rate& r);
+  void vectorRates(const Particles& s, Rate& r);
+  void referenceRates(const Particles& s, Rate& r);
+  // What both engines do between their passes: the stage's m/rho and p (and the Eulerian
+  // du = -u), and p~ = p - a lap p once lap rho is known.
+  void stageFields(const Particles& s);
+  void deconvolvePressure();
+  kernels::RateTerms rateTerms() const;
+  kernels::Neighbours neighbours() const;  // the vector engine's list, for its kernels
+  DensityDiffusion diffusion() const;      // None where delta is 0
+  bool eulerian() const;
+  bool shiftsNow(const Particles& s) const;
+  // The reference engine's rates pass, one loop per combination of terms.
   template <bool Shifting>
-  void dispatch(bool viscous, DensityDiffusion d, const Particles& s, Rate& r);
+  void dispatch(const kernels::RateTerms& t, const Particles& s, Rate& r);
   template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
-  void pairLoop(const Particles& s, Rate& r);
+  void pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r);
   void holdVolume(const Particles& s, Rate& r) const;
   void densityGradients(const Particles& s);
   // The renormalised gradient and Brookshaw's Laplacian of the field f at the particles of s

@@ -1,0 +1,64 @@
+// The end of a rates pass, shared by both engines: from particle i's pair sums to its
+// drho/dt, du/dt, dv/dt and dx/dt (solver.hpp's equations). Each engine sums in its own order
+// (the reference pair by pair over the cell list, the vector one in lanes and half pairs) and
+// hands the sums here.
+#pragma once
+
+#include "sph/pair_kernels.hpp"
+#include "sph/renormalisation.hpp"
+
+namespace wctgv::sph {
+
+// Particle i's sums over its neighbours j, grad W = grad_i W_ij, V = V_j.
+struct RateSums {
+  VelocityGradient g;       // sum u_ji (x) grad W V and B
+  double ax = 0, ay = 0;    // -sum p_ij grad W V (p_ij: p_i + p_j or p_j - p_i)
+  double vx = 0, vy = 0;    // the viscous sums (with the filter's weights folded in)
+  double diff = 0;          // the density diffusion's sum
+  double grx = 0, gry = 0;  // sum rho_ji grad W V, the ALE term's (unless given)
+};
+
+struct ParticleRate {
+  double rho, u, v, x, y;
+};
+
+// gradRhoX, gradRhoY: the ALE term's <grad rho>_i already renormalised (Antuono's), or null:
+// then B^-1 (grx, gry). Renormalised: t.renormalised, a template parameter so that the vector
+// engine's finishing loop is one loop per value (as GCC unswitched it before). `static`: the vector
+// engine's copies are compiled for their own instruction sets (pair_kernels_*.cpp) and must not be
+// merged with the baseline one.
+template <bool Renormalised>
+static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTerms& t,
+                                       std::size_t i, double ui, double vi, double rhoi,
+                                       const double* gradRhoX, const double* gradRhoY) {
+  const VelocityGradient& g = s.g;
+  const double div = Renormalised ? g.divergence() : g.gux + g.gvy;
+  double drhodt = -rhoi * div + t.diffusionCoefficient * s.diff;
+  double fx = s.ax, fy = s.ay;
+  // -B^-1 sum (p~_j - p~_i) grad W V_j: exact for linear p on any particle distribution.
+  if (t.consistent) g.b.solve(fx, fy, fx, fy);
+  double dudt = (fx + t.K * s.vx) / rhoi, dvdt = (fy + t.K * s.vy) / rhoi;
+  double xdot = ui, ydot = vi;
+  if (t.shifting) {
+    // The particle moves with u + du; each field f it carries changes by du . grad f on top of
+    // its Lagrangian rate (the ALE terms), with renormalised gradients.
+    const double su = t.shiftU[i], sv = t.shiftV[i];
+    double hx, hy;
+    g.b.solve(g.gux, g.guy, hx, hy);
+    dudt += su * hx + sv * hy;
+    g.b.solve(g.gvx, g.gvy, hx, hy);
+    dvdt += su * hx + sv * hy;
+    if (gradRhoX) {
+      hx = gradRhoX[i];
+      hy = gradRhoY[i];
+    } else {
+      g.b.solve(s.grx, s.gry, hx, hy);
+    }
+    drhodt += su * hx + sv * hy;
+    xdot += su;
+    ydot += sv;
+  }
+  return {drhodt, dudt, dvdt, xdot, ydot};
+}
+
+}  // namespace wctgv::sph
