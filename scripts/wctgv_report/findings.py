@@ -32,6 +32,17 @@ def where_text(study, keys, values, solver=None):
                      for k, v in zip(keys, values) if k in mine)
 
 
+def noise_pair_values(c, w):
+    """(classic noise, wc noise, source, the written times' ratio) of a classic/wc pair: from
+    the per-step histories where both runs have one, else from the written times."""
+    (hc, _), (hw, _) = c.noise_history, w.noise_history
+    (sc, _), (sw, _) = c.noise_writes, w.noise_writes
+    sampled = sw / sc if finite(sc) and finite(sw) and sc > 0 else None
+    if finite(hc) and finite(hw):
+        return hc, hw, "history", sampled
+    return sc, sw, "writes", sampled
+
+
 def noise_findings(study):
     others, groups = noise_groups(study)
     rows = []
@@ -39,11 +50,14 @@ def noise_findings(study):
         solver, values = key[0], dict(zip(others, key[1:]))
         c = next((r for r in runs if r.p("initialState") == "classic" and r.ok), None)
         w = next((r for r in runs if r.p("initialState") == "wc" and r.ok), None)
-        if not (c and w and finite(c.noise) and finite(w.noise) and c.noise > 0):
+        if not (c and w):
             continue
-        rows.append((solver, values, c, w, w.noise / c.noise))
+        nc, nw, source, sampled = noise_pair_values(c, w)
+        if not (finite(nc) and finite(nw) and nc > 0):
+            continue
+        rows.append((solver, values, nc, nw, nw / nc, source, sampled))
     found = []
-    for solver, values, c, w, ratio in rows:
+    for solver, values, nc, nw, ratio, source, sampled in rows:
         ma, n = values.get("mach"), values.get("cells")
         re = values.get("reynolds")
         flow = "inviscid" if re is None else f"Re {fmt(re)}"
@@ -54,11 +68,16 @@ def noise_findings(study):
             at += f" ({extra})"
         if ratio < 1:
             verb = f"the weakly-compressible start cuts {solver}'s centre-pressure noise " \
-                   f"{g4(1 / ratio)}x ({g4(c.noise)} to {g4(w.noise)})"
+                   f"{g4(1 / ratio)}x ({g4(nc)} to {g4(nw)})"
         else:
             verb = f"the weakly-compressible start does not cut {solver}'s centre-pressure " \
-                   f"noise ({g4(c.noise)} classic, {g4(w.noise)} wc)"
-        sentence = f"{at} {verb}: ratio wc/classic {g4(ratio)}"
+                   f"noise ({g4(nc)} classic, {g4(nw)} wc)"
+        if source == "history":
+            how = "from the centre pressure at every time step" + (
+                f" (the written times alone give {g4(sampled)})" if sampled is not None else "")
+        else:
+            how = "from the written times alone (no per-step history)"
+        sentence = f"{at}, {verb}: ratio wc/classic {g4(ratio)} {how}"
         expected = ma if finite(ma) else None
         if expected is not None:
             sentence += (f"; the benchmark predicts about Ma = {g4(ma)} (classic O(Ma), "
@@ -74,8 +93,8 @@ def noise_findings(study):
         finer_text = "; ".join(f"on {cells_text(m)} it is {g4(q)}" for m, q in sorted(other))
         if ratio > TOO_COARSE:
             caveat = (f"{cells_text(n) if finite(n) else 'This resolution'} is too coarse to show "
-                      f"the headline: the wc start's noise ({g4(w.noise)}) is nearly the classic "
-                      f"start's ({g4(c.noise)}), both set by the discretisation error rather "
+                      f"the headline: the wc start's noise ({g4(nw)}) is nearly the classic "
+                      f"start's ({g4(nc)}), both set by the discretisation error rather "
                       "than by the initial state")
             caveat += f" ({finer_text})." if finer_text else "; refine the mesh to see the ratio fall."
         elif expected is not None and ratio > 1.5 * expected:
@@ -216,9 +235,18 @@ def work_precision_findings(study):
 FINDINGS = [noise_findings, order_findings, ke_findings, stability_findings,
             work_precision_findings]
 DEFINITIONS = {
-    "noise": "acoustic noise: the RMS over the written times of the centre-pressure error "
+    "noise": "acoustic noise: the time-RMS over [0, T] of the centre-pressure error "
              "(p_c - p_c,exact) / (F²/2), p_c the pressure at the domain's centre (0.5, 0.5) and "
-             "F²/2 the leading-order exact centre pressure (summary.json: acousticNoise).",
+             "F²/2 the leading-order exact centre pressure, from the run's centre pressure at "
+             "every time step (centre.csv, trapezoidal; summary.json: acousticNoise).",
+    "written-times noise": "the same RMS over the written times alone (acousticNoiseSampled), "
+                           "the measure of a run without a per-step history: at Mach 0.1 the "
+                           "loudest mode rings with period Ma/2 = 0.05, and writes every 0.02 "
+                           "sample it below its Nyquist rate.",
+    "acoustic modes": "the wavevectors k of the classic start's O(Ma) pressure error (2π (2,0), "
+                      "(2,2), (1,3), (4,0), (2,4)), each ringing at f = c0 |k| / 2π with "
+                      "c0 = 1/Ma; the spectrum is the amplitude spectrum of the centre error over "
+                      "F²/2 from the per-step history (summary.json: centreSpectrum).",
     "mean-free noise": "the same with each field's domain mean removed before the centre value "
                        "is compared (acousticNoiseMeanFree): a drifting mean pressure is a mass "
                        "or volume error, not sound.",
@@ -245,7 +273,9 @@ DEFINITIONS = {
                      "O(Ma²/Re) (docs/solution.md, Validity): errors cannot converge below it.",
 }
 # The figures' own measures, defined when the figure is shown.
-FIGURE_MEASURES = {"centrePressure": ["noise", "mean-free noise", "noise ratio"],
+FIGURE_MEASURES = {"centrePressure": ["noise", "written-times noise", "mean-free noise",
+                                      "noise ratio"],
+                   "centreSpectrum": ["acoustic modes"],
                    "ke": ["ke change"], "convergence": ["observed order"],
                    "workPrecision": ["work-precision"], "stability": ["stability", "U_L2rel"],
                    "contours": []}

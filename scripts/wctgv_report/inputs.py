@@ -39,6 +39,19 @@ class Run:
         self.params = params
         self.noise = d.get("acousticNoise")
         self.noise_mf = d.get("acousticNoiseMeanFree")
+        # The run's results files, relative to the study (summary.json): errors.csv, and
+        # centre.csv, the centre pressure at every time step (null where the run wrote none).
+        for key in ("errorsCsv", "centreCsv"):
+            if d.get(key) is not None and not isinstance(d[key], str):
+                raise InputError(path, f"{where}: expected \"{key}\" to be a path or null")
+        self.errors_csv, self.centre_csv = d.get("errorsCsv"), d.get("centreCsv")
+        # From the errors' summary.json beside errors.csv (read_errors_summary): the noise of
+        # the history and of the written times, and the history's spectrum.
+        self.noise_from = None        # "history" | "writes" | None (no errors summary)
+        self.noise_sampled = self.noise_sampled_mf = None
+        self._noise_history = (None, None)
+        self.spectrum = None          # {"peaks": [...], "acousticModes": [...]} or None
+        self.history = None           # centre.csv's columns as arrays, or None
         latest = d.get("latest")
         self.latest = latest if isinstance(latest, dict) else {}
         # The parameters the run's solver reads (the study asks its runner); None from a study
@@ -65,6 +78,19 @@ class Run:
         if s is not None and len(s):
             return float(s[-1])
         return None
+
+    @property
+    def noise_history(self):
+        """(total, mean-free) acoustic noise from the per-step history, or (None, None)."""
+        return self._noise_history
+
+    @property
+    def noise_writes(self):
+        """(total, mean-free) acoustic noise over the written times alone."""
+        if self.noise_sampled is not None or self.noise_from == "writes":
+            return self.noise_sampled, self.noise_sampled_mf
+        # A study from before the histories: its noise was the written times'.
+        return (self.noise, self.noise_mf) if self.noise_from is None else (None, None)
 
     def has_series(self, col):
         s = self.series.get(col)
@@ -114,6 +140,10 @@ class Study:
             else:
                 self.reads[r.solver] = self.reads.get(r.solver, set()) | r.reads
         self._read_results()
+        for r in self.runs:
+            read_errors_summary(self.dir, r)
+            if r.centre_csv is not None:
+                r.history = read_centre_csv(os.path.join(self.dir, r.centre_csv))
 
     def _read_results(self):
         path = os.path.join(self.dir, "results.csv")
@@ -182,6 +212,75 @@ class Study:
         return f"wctgv report {self.dir}"
 
 
+
+CENTRE_COLUMNS = ["time", "pCentre", "pMean", "pCentreExact"]
+
+
+def read_centre_csv(path):
+    """centre.csv (docs/usage.md): its four columns as arrays, a row per time step."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.reader(f))
+    except FileNotFoundError:
+        raise InputError(path, "expected the run's centre-pressure history named in the "
+                               "study's summary.json (centreCsv)")
+    except (UnicodeDecodeError, csv.Error) as e:
+        raise InputError(path, f"expected CSV ({e})")
+    if not rows or rows[0] != CENTRE_COLUMNS:
+        raise InputError(path, f"line 1: expected the header {','.join(CENTRE_COLUMNS)}, got "
+                               f"{','.join(rows[0]) if rows else 'an empty file'}")
+    values = []
+    for line, row in enumerate(rows[1:], 2):
+        if len(row) != len(CENTRE_COLUMNS):
+            raise InputError(path, f"line {line}: expected {len(CENTRE_COLUMNS)} values, got "
+                                   f"{len(row)}")
+        try:
+            values.append([float(v) for v in row])
+        except ValueError:
+            raise InputError(path, f"line {line}: expected numbers, got {','.join(row)!r}")
+    if len(values) < 2:
+        raise InputError(path, f"expected a row per time step, got {len(values)} row(s)")
+    table = np.array(values)
+    return {c: table[:, i] for i, c in enumerate(CENTRE_COLUMNS)}
+
+
+def read_errors_summary(study_dir, run):
+    """The errors' summary.json beside a run's errors.csv, where the run has one: the noise of
+    the written times (acousticNoiseSampled), where the noise is from (acousticNoiseFrom) and
+    the history's spectrum (centreSpectrum)."""
+    if not run.errors_csv:
+        return
+    path = os.path.join(study_dir, os.path.dirname(run.errors_csv), "summary.json")
+    if not os.path.exists(path):
+        return  # not run, or a study copied without its cases: the study's numbers only
+    try:
+        with open(path, encoding="utf-8") as f:
+            s = json.load(f)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(path, f"expected valid JSON ({e})")
+    if not isinstance(s, dict):
+        raise InputError(path, "expected a JSON object")
+    source = s.get("acousticNoiseFrom")
+    if source not in (None, "history", "writes"):
+        raise InputError(path, f"expected \"acousticNoiseFrom\" history or writes, got {source!r}")
+    run.noise_from = source
+    if source == "history":
+        run._noise_history = (s.get("acousticNoise"), s.get("acousticNoiseMeanFree"))
+    run.noise_sampled = s.get("acousticNoiseSampled")
+    run.noise_sampled_mf = s.get("acousticNoiseSampledMeanFree")
+    spectrum = s.get("centreSpectrum")
+    if spectrum is None:
+        return
+    ok = isinstance(spectrum, dict)
+    for key, fields in (("peaks", ("frequency", "amplitude")),
+                        ("acousticModes", ("k", "frequency", "atCentre"))):
+        items = spectrum.get(key) if ok else None
+        ok = ok and isinstance(items, list) and all(
+            isinstance(x, dict) and all(f in x for f in fields) for x in items)
+    if not ok:
+        raise InputError(path, "expected \"centreSpectrum\" to hold \"peaks\" [{frequency, "
+                               "amplitude}] and \"acousticModes\" [{k, frequency, atCentre}]")
+    run.spectrum = spectrum
 
 
 def read_contours(study):

@@ -89,6 +89,35 @@ def running_noise(r):
     return np.where(rms > 0, rms, np.nan)  # t = 0 has no error yet: nothing to put on a log axis
 
 
+def acoustic_period(mach):
+    """The period of the loudest sound at the centre: the classic start's error mode
+    cos 2X + cos 2Y, |k| = 4 pi, f = c0 |k| / 2 pi = 2 / Ma (c0 = 1 / Ma): Ma / 2."""
+    return num(mach) / 2.0
+
+
+def centre_error_curve(r):
+    """(t, (p_c - p_c,exact) / p_c,exact, source) of a run: from its per-step history
+    (centre.csv, source "history") where it has one, else from the written times (results.csv,
+    "writes"); None where it has neither."""
+    if r.history is not None:
+        h = r.history
+        return h["time"], (h["pCentre"] - h["pCentreExact"]) / h["pCentreExact"], "history"
+    if r.has_series("pCentre_relerr"):
+        return r.series["time"], r.series["pCentre_relerr"], "writes"
+    return None
+
+
+def points_per_period(r, t):
+    """How many of a curve's points fall in one acoustic period (acoustic_period) where they are
+    sparsest: below 2 the curve cannot show the ringing (Nyquist), the benchmark's figure needs
+    about 10."""
+    steps = np.diff(np.asarray(t, dtype=float))
+    steps = steps[steps > 0]
+    if not len(steps) or not finite(r.p("mach")):
+        return None
+    return float(acoustic_period(r.p("mach")) / steps.max())
+
+
 def work_points(study):
     """The ok runs with a wall time and a velocity error: the work-precision figure's points."""
     return [r for r in study.runs if r.ok and finite(r.wall_s) and r.wall_s > 0

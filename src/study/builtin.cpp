@@ -29,7 +29,7 @@ vary
     initialState    (classic wc);
 }
 solvers (openfoam sph);
-figures (centrePressure ke convergence workPrecision contours);
+figures (centrePressure centreSpectrum ke convergence workPrecision contours);
 )"},
       {"convergence",
        R"(// Observed orders of both solvers at Re 100, Mach 0.1, t = 0.2. The viscous analytic
@@ -71,7 +71,7 @@ vary
     initialState    (classic wc);
 }
 solvers (openfoam sph spectral);
-figures (centrePressure ke);
+figures (centrePressure centreSpectrum ke);
 )"},
       {"model-error",
        R"(// The analytic solution's own error and the headline without discretisation: the

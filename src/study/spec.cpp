@@ -54,8 +54,9 @@ std::string safe(const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {
-      "ke", "centrePressure", "convergence", "workPrecision", "stability", "contours"};
+  static const std::vector<std::string> names = {"ke",          "centrePressure", "centreSpectrum",
+                                                 "convergence", "workPrecision",  "stability",
+                                                 "contours"};
   return names;
 }
 

@@ -75,6 +75,7 @@ struct Run {
   std::string status;  // ok, failed, missing
   run::RunRecord record;
   metrics::ErrorTable errors;
+  bool history = false;  // centre.csv beside errors.csv: the centre pressure at every step
 };
 
 // Every run the cases call for, with its record and errors.csv where it has finished.
@@ -89,6 +90,7 @@ std::vector<Run> readRuns(const std::vector<Case>& cases, const std::string& dir
         r.record = *rec;
         r.status = rec->ok ? "ok" : "failed";
         r.errors = metrics::readErrorTable(runner->resultsDir(path, c.against) + "/errors.csv");
+        r.history = fs::is_regular_file(runner->resultsDir(path, c.against) + "/centre.csv");
       }
       runs.push_back(std::move(r));
     }
@@ -231,7 +233,10 @@ std::string summaryJson(const Spec& spec, const std::string& command, const std:
     for (const auto& p : paramsOf(r.c->scene))
       if (r.runner->reads(p.key)) reads.push_back(p.key);
     j["reads"] = reads;
-    j["errorsCsv"] = r.runner->resultsDir("cases/" + r.c->name, r.c->against) + "/errors.csv";
+    const std::string results = r.runner->resultsDir("cases/" + r.c->name, r.c->against);
+    j["errorsCsv"] = results + "/errors.csv";
+    // null without a history, so that every run has the same keys
+    j["centreCsv"] = r.history ? json::Json(results + "/centre.csv") : json::Json(nullptr);
     if (r.errors.rows.empty()) {
       j["latest"] = nullptr;
     } else {

@@ -32,6 +32,8 @@ WCTGV = None
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 FIXTURE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "report-study")
 FIGURES = ["centrePressure", "ke", "convergence", "workPrecision", "stability", "contours"]
+# Drawn where runs have a centre-pressure history; the synthetic study's runs have none.
+HISTORY_FIGURES = ["centreSpectrum"]
 
 
 def read_fixture():
@@ -111,7 +113,8 @@ class Synthetic:
                         "failedAt": 0.5 if status == "failed" else None,
                         "reachedTime": rows[-1]["time"], "wall_s": cells / 8.0,
                         "cpu_s": cells / 8.0, "acousticNoise": noise,
-                        "acousticNoiseMeanFree": noise})
+                        "acousticNoiseMeanFree": noise,
+                        "centreCsv": None})  # no history: the written times' noise
             run["latest"].update(rows[-1])
             if solver == external:
                 # What an external code reads: the scene, its own block, not SPH's.
@@ -123,7 +126,8 @@ class Synthetic:
             got = orders.get((o["solver"], o["fixed"].get("initialState"), o["norm"]))
             if got:
                 kept.append(dict(o, order=got[0], errors=got[1]))
-        summary.update({"title": "Synthetic study", "figures": FIGURES, "runs": runs,
+        summary.update({"title": "Synthetic study", "figures": FIGURES + HISTORY_FIGURES,
+                        "runs": runs,
                         "orders": kept})
         with open(os.path.join(self.dir, "summary.json"), "w") as f:
             json.dump(summary, f)
@@ -198,6 +202,23 @@ class ReportTest(unittest.TestCase):
                       f["sentence"])
         self.assertIn("predicts about Ma = 0.1", f["sentence"])
         self.assertIsNone(f["caveat"])  # ratio at Ma: nothing to excuse
+
+    def test_without_a_history_the_noise_is_the_written_times(self):
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=24")
+        self.assertIn("ratio wc/classic 0.1 from the written times alone (no per-step history)",
+                      f["sentence"])
+        fig = next(x for x in self.summary["figures"] if x["name"] == "centrePressure")
+        col = {c: i for i, c in enumerate(fig["columns"])}
+        row = next(r for r in fig["rows"] if r[col["solver"]] == "sonicLiquidFoam" and
+                   r[col["N"]] == 24)
+        self.assertEqual(row[col["noise from"]], "writes")
+        self.assertIsNone(row[col["noise classic"]])
+        self.assertEqual(row[col["written-times noise classic"]], 0.0110)
+        self.assertEqual(row[col["written-times noise wc"]], 0.0011)
+        self.assertIn("no per-step history, drawn from the written times alone", fig["note"])
+        spectrum = next(x for x in self.summary["figures"] if x["name"] == "centreSpectrum")
+        self.assertIsNone(spectrum["file"])
+        self.assertIn("No ok run with a centre-pressure history", spectrum["note"])
 
     def test_coarse_resolution_has_its_caveat(self):
         f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=16")
@@ -281,8 +302,8 @@ class ExternalSolverTest(unittest.TestCase):
         for name in FIGURES:
             self.assertRegex(self.html, f'<img alt="{name}" src="data:image/png;base64,')
         for fig in self.summary["figures"]:
-            if fig["name"] == "convergence":
-                continue  # the orders' table: the fixture has none of the external code
+            if fig["name"] in ["convergence"] + HISTORY_FIGURES:
+                continue  # no orders of the external code in the fixture; no history
             col = fig["columns"].index("solver")
             self.assertIn(self.NAME, [r[col] for r in fig["rows"]], fig["name"])
 
