@@ -71,24 +71,38 @@ enum class Visit { All, Half };
 // `Which` visits): lanes k .. k + W - 1, of which `valid` are in the range and not yet seen, and
 // (xs, ys) particle i's position less the range's periodic image offset. The window at a range's
 // end is moved back to stay inside the arrays (n >= W; a scene has at least 16 particles), its
-// lanes before the range's rest masked, so no array needs padding.
+// lanes before the range's rest masked, so no array needs padding. A half-pair pass adds every
+// lane of a window into the scratch, the masked ones too (+0): a read and a write of another
+// particle's sum. So there its windows also stay inside the block that holds the range (`block`
+// is particle i's, NeighbourList::blocks()): a window that ran past a range ending at the last
+// row of the next block would rewrite the first sums of the block after it, which another thread
+// adds into at the same time, and lose that thread's adds (issue 23's run-to-run differences on
+// two threads).
 template <Visit Which, bool Images, class F>
-inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, vd xi, vd yi, F&& f) {
+inline void forNeighbours(std::size_t i, std::size_t n, const Neighbours& nb, int block, vd xi,
+                          vd yi, F&& f) {
   vl lane;
   for (int l = 0; l < W; ++l) lane[l] = l;
   const std::int32_t* range = nb.range + 3 * nb.stride * i;
-  const auto last = static_cast<std::int32_t>(n) - W;
   const auto self = static_cast<std::int32_t>(i);
+  const std::int32_t* blocks = nb.blocks;
   for (std::int32_t r = 0; r < nb.count[i]; ++r) {
     std::int32_t a = range[3 * r], b = range[3 * r + 1];
     const std::int32_t image = range[3 * r + 2];
+    auto end = static_cast<std::int32_t>(n);
     if constexpr (Which == Visit::Half) {
       if (Images && image / 3 != 1)
         b = std::min(b, self);
       else
         a = std::max(a, self + 1);
       if (a >= b) continue;
+      // The range lies in particle i's block or the next (cyclically).
+      if (nb.nblocks > 1) {
+        const int next = block + 1 < nb.nblocks ? block + 1 : 0;
+        end = a >= blocks[block] && a < blocks[block + 1] ? blocks[block + 1] : blocks[next + 1];
+      }
     }
+    const std::int32_t last = end - W;
     const vd xs = xi - static_cast<double>(image % 3 - 1);
     const vd ys = yi - static_cast<double>(image / 3 - 1);
     for (std::int32_t k = a; k < b; k += W) {
@@ -141,14 +155,15 @@ class Sums {
   std::size_t stride_;
 };
 
-// Calls f(i) for every particle: the even blocks, then (after the worksharing loop's barrier) the
-// odd ones, each block in index order by one thread. Inside a parallel region.
+// Calls f(i, block) for every particle: the even blocks, then (after the worksharing loop's
+// barrier) the odd ones, each block in index order by one thread. Inside a parallel region.
 template <class F>
 inline void inBlockPhases(const Neighbours& nb, F&& f) {
   for (int phase = 0; phase < 2; ++phase) {
 #pragma omp for schedule(static)
     for (int b = phase; b < nb.nblocks; b += 2)
-      for (std::int32_t i = nb.blocks[b]; i < nb.blocks[b + 1]; ++i) f(static_cast<std::size_t>(i));
+      for (std::int32_t i = nb.blocks[b]; i < nb.blocks[b + 1]; ++i)
+        f(static_cast<std::size_t>(i), b);
   }
 }
 
@@ -182,7 +197,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
                                   sums)
   {
     auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
-    inBlockPhases(nb, [&](std::size_t i) {
+    inBlockPhases(nb, [&](std::size_t i, int block) {
       const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(u[i]), vI = splat(v[i]);
       const vd rhoI = splat(rho[i]), pI = splat(own * P[i]), Vi = splat(V[i]);
       const vd gXi = splat(antuono ? gX[i] : 0.0), gYi = splat(antuono ? gY[i] : 0.0);
@@ -190,7 +205,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
       vl pairs{};
       forNeighbours<Visit::Half, Images>(
-          i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
+          i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
             const vd r2 = dx * dx + dy * dy;
             const vd q = valid ? vsqrt(r2) * invH : splat(4.0);  // beyond the radius: no weight
@@ -390,11 +405,11 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
 #pragma omp parallel firstprivate(x, y, rho, V, invH, G, A, R, e, sums)  // as in ratesFor
   {
     auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
-    inBlockPhases(nb, [&](std::size_t i) {
+    inBlockPhases(nb, [&](std::size_t i, int block) {
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
       vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
       forNeighbours<Visit::Half, Images>(
-          i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
+          i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
             const vd q = valid ? vsqrt(dx * dx + dy * dy) * invH : splat(4.0);
             const vd tw = positive(1.0 - 0.5 * q);
@@ -489,19 +504,20 @@ void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]);
     vd sx{}, sy{};
-    forNeighbours<Visit::All, Images>(i, n, nb, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
-      const vd Vj = valid ? load(V + j) : vd{};
-      const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
-      const vd q = vsqrt(dx * dx + dy * dy) * invH;
-      const vd tw = positive(1.0 - 0.5 * q), t2 = tw * tw;
-      const vd ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
-      vd tensile = r2 * r2;
-      if constexpr (!Fourth)
-        for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
-      const vd f = (1.0 + R * tensile) * G * t2 * tw * Vj;
-      sx += dx * f;
-      sy += dy * f;
-    });
+    forNeighbours<Visit::All, Images>(
+        i, n, nb, -1, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
+          const vd Vj = valid ? load(V + j) : vd{};
+          const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
+          const vd q = vsqrt(dx * dx + dy * dy) * invH;
+          const vd tw = positive(1.0 - 0.5 * q), t2 = tw * tw;
+          const vd ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
+          vd tensile = r2 * r2;
+          if constexpr (!Fourth)
+            for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
+          const vd f = (1.0 + R * tensile) * G * t2 * tw * Vj;
+          sx += dx * f;
+          sy += dy * f;
+        });
     double ux = -C * sum(sx), uy = -C * sum(sy);
     const double len = std::sqrt(ux * ux + uy * uy);
     if (len > bound) {

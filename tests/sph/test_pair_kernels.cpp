@@ -79,11 +79,6 @@ TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
 // viscous: the filter's weights are folded into the viscous ones, the ALE velocity is -u at every
 // stage, the advection's extra passes are each engine's own, and the results agree.
 TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
-  // On one thread: with these options (off by default) the vector engine on two threads differs
-  // from run to run (6e-5 to 3e-3 here), a race not yet found (docs/sph.md, issue 23); one
-  // thread gives the same result every time and checks the engines' arithmetic.
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(1);
   for (const double reynolds : {std::numeric_limits<double>::infinity(), 100.0}) {
     Scene s = sceneWith(reynolds, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
     s.sph.motion = ParticleMotion::Eulerian;
@@ -105,7 +100,6 @@ TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
     EXPECT_GT(difference(vector.particles(), plainAdvection.particles()), 1e-8)
         << "the deconvolution acts";
   }
-  omp_set_num_threads(threads);
 }
 
 TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {

@@ -28,10 +28,10 @@ Scene reproScene() {
   return s;
 }
 
-Particles run(int threads) {
+Particles run(int threads, const Scene& scene = reproScene()) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
-  Solver solver(reproScene());
+  Solver solver(scene);
   solver.advance(0.05, nullptr);
   omp_set_num_threads(before);
   EXPECT_GT(solver.steps(), 10);
@@ -77,6 +77,28 @@ TEST(Reproducibility, OneAndTwoThreadsAreBitIdentical) {
   // Bit-identical: a thread only decides which particles (or, in the half-pair passes, which
   // blocks of rows) it computes, never the order of a sum (NeighbourList::blocks()).
   EXPECT_EQ(d, 0.0);
+}
+
+// The Eulerian set (a viscous pass with the filter's weights and the deconvolved advection's
+// passes) found the half-pair passes' race: a window of W lanes past a range that ends at the
+// next block's last row rewrote (+0) the first sums of the block after it, which another thread
+// was adding into (pair_kernels.inl, forNeighbours). It lost an add in about one run in ten here
+// (1e-9 to 5e-3); forty runs miss it with a chance of about 1.5%.
+TEST(Reproducibility, TheEulerianSetOnTwoThreadsIsTheSameBitsEveryRun) {
+  Scene s = reproScene();
+  s.sph.motion = ParticleMotion::Eulerian;
+  s.sph.filter = 0.05;
+  s.sph.deconvolveAdvection = true;
+  const Particles one = run(1, s);
+  int differ = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Particles two = run(2, s);
+    differ +=
+        bitIdentical(one.u, two.u) && bitIdentical(one.v, two.v) && bitIdentical(one.rho, two.rho)
+            ? 0
+            : 1;
+  }
+  EXPECT_EQ(differ, 0) << "of 40 runs on two threads";
 }
 
 }  // namespace
