@@ -45,6 +45,9 @@ struct RateTerms {
   // rates pass sums it itself. The same sums in the same order, so the same bits either way.
   const double* b;
   const double *shiftU, *shiftV;  // the shifting velocity (or null)
+  // u~ = u - a lap u, v~ (deconvolveAdvection), or null: the ALE term's velocity gradient is
+  // then <grad u~> (its own sums in this pass), else <grad u>.
+  const double *tildeU, *tildeV;
 };
 
 struct Rates {
@@ -61,7 +64,7 @@ struct Shifting {
 
 // The half-pair passes' sums of each particle's share from its partners: scratchSlots arrays of
 // n doubles, `stride` apart, all zero between passes (each pass leaves them so).
-constexpr int scratchSlots = 14;
+constexpr int scratchSlots = 18;
 struct Scratch {
   double* sums;
   std::size_t stride;
@@ -80,11 +83,11 @@ struct Table {
                 const Rates&, const Scratch&);
   // Both passes evaluate each pair once (pair_kernels.inl).
   // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
-  // rates pass), and the shifting velocity in the same pass (shift non-null: it shares the
-  // kernel's evaluation); a null output is skipped.
+  // rates pass), the shifting velocity (shift non-null) and Brookshaw's lap u, lap v (lapU
+  // non-null) in the same pass, sharing the kernel's evaluation; a null output is skipped.
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
                              double* gradX, double* gradY, double* lap, double* b,
-                             const Shifting* shift, const Scratch&);
+                             const Shifting* shift, double* lapU, double* lapV, const Scratch&);
   // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
   void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
                            double R, double e, double w0, double bound, double* su, double* sv);

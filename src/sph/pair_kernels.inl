@@ -168,11 +168,32 @@ inline void inBlockPhases(const Neighbours& nb, F&& f) {
 }
 
 // The rates pass's slots.
-enum RateSlot { AX, AY, GUX, GUY, GVX, GVY, VX, VY, DIFF, GRX, GRY, RBXX, RBXY, RBYY };
+enum RateSlot {
+  AX,
+  AY,
+  GUX,
+  GUY,
+  GVX,
+  GVY,
+  VX,
+  VY,
+  DIFF,
+  GRX,
+  GRY,
+  RBXX,
+  RBXY,
+  RBYY,
+  TUX,
+  TUY,
+  TVX,
+  TVY
+};
 
 // GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
 // density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
-template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images>
+// Tilde: the ALE term's velocity gradient is of u~ = u - a lap u (t.tildeU), its own sums.
+template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images,
+          bool Tilde>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
               const RateTerms& t, const Rates& out, const Scratch& sc) {
   constexpr bool antuono = Diffusion == DensityDiffusion::Antuono;
@@ -186,6 +207,8 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double* __restrict P = s.P;
   const double* __restrict gX = t.gradRhoX;
   const double* __restrict gY = t.gradRhoY;
+  const double* __restrict tU = t.tildeU;
+  const double* __restrict tV = t.tildeV;
   const double R2 = w.R2, invH = w.invH, G = w.G, wide = t.viscousWide, narrow = t.viscousNarrow;
   const double own = t.ownPressure;
   const auto count = static_cast<long>(n);
@@ -193,8 +216,8 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   // firstprivate: shared, the outlined region reads these through pointers and, since a scratch
   // store might alias any of them, reloads each after every store (164 instructions a window
   // instead of 144).
-#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, R2, invH, G, wide, narrow, own, \
-                                  sums)
+#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, tU, tV, R2, invH, G, wide, \
+                                  narrow, own, sums)
   {
     auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i, int block) {
@@ -203,6 +226,8 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       const vd gXi = splat(antuono ? gX[i] : 0.0), gYi = splat(antuono ? gY[i] : 0.0);
       vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
       vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
+      vd tux{}, tuy{}, tvx{}, tvy{};
+      const vd tUi = splat(Tilde ? tU[i] : 0.0), tVi = splat(Tilde ? tV[i] : 0.0);
       vl pairs{};
       forNeighbours<Visit::Half, Images>(
           i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
@@ -223,6 +248,17 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
             add(GUY, j, du * gyi);
             add(GVX, j, dv * gxi);
             add(GVY, j, dv * gyi);
+            if constexpr (Tilde) {
+              const vd dtu = load(tU + j) - tUi, dtv = load(tV + j) - tVi;
+              tux += dtu * gxj;
+              tuy += dtu * gyj;
+              tvx += dtv * gxj;
+              tvy += dtv * gyj;
+              add(TUX, j, dtu * gxi);
+              add(TUY, j, dtu * gyi);
+              add(TVX, j, dtv * gxi);
+              add(TVY, j, dtv * gyi);
+            }
             if constexpr (!GivenB) {
               // B is symmetric: sum gx dy = sum gy dx; and the same for j (r_ij grad_j W_ji).
               bxx -= gxj * dx;
@@ -283,6 +319,12 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
         keep(GRX, grx);
         keep(GRY, gry);
       }
+      if constexpr (Tilde) {
+        keep(TUX, tux);
+        keep(TUY, tuy);
+        keep(TVX, tvx);
+        keep(TVY, tvy);
+      }
       if constexpr (!GivenB) {
         keep(RBXX, bxx);
         keep(RBXY, bxy);
@@ -315,6 +357,17 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
           r.grx = sums.take(GRX, i);
           r.gry = sums.take(GRY, i);
         }
+        if constexpr (Tilde) {
+          r.aux = sums.take(TUX, i);
+          r.auy = sums.take(TUY, i);
+          r.avx = sums.take(TVX, i);
+          r.avy = sums.take(TVY, i);
+        } else {
+          r.aux = r.g.gux;
+          r.auy = r.g.guy;
+          r.avx = r.g.gvx;
+          r.avy = r.g.gvy;
+        }
         const ParticleRate q = finishRates<decltype(renormalised)::value>(
             r, t, i, u[i], v[i], rho[i], antuono ? gX : nullptr, antuono ? gY : nullptr);
         out.rho[i] = q.rho;
@@ -334,14 +387,18 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
 template <bool Viscous, DensityDiffusion Diffusion, bool Images>
 void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                  const RateTerms& t, const Rates& out, const Scratch& sc) {
-  if (t.shifting && t.b)
-    ratesFor<Viscous, Diffusion, true, true, Images>(n, s, nb, w, t, out, sc);
+  if (t.shifting && t.tildeU && t.b)
+    ratesFor<Viscous, Diffusion, true, true, Images, true>(n, s, nb, w, t, out, sc);
+  else if (t.shifting && t.tildeU)
+    ratesFor<Viscous, Diffusion, true, false, Images, true>(n, s, nb, w, t, out, sc);
+  else if (t.shifting && t.b)
+    ratesFor<Viscous, Diffusion, true, true, Images, false>(n, s, nb, w, t, out, sc);
   else if (t.shifting)
-    ratesFor<Viscous, Diffusion, true, false, Images>(n, s, nb, w, t, out, sc);
+    ratesFor<Viscous, Diffusion, true, false, Images, false>(n, s, nb, w, t, out, sc);
   else if (t.b)
-    ratesFor<Viscous, Diffusion, false, true, Images>(n, s, nb, w, t, out, sc);
+    ratesFor<Viscous, Diffusion, false, true, Images, false>(n, s, nb, w, t, out, sc);
   else
-    ratesFor<Viscous, Diffusion, false, false, Images>(n, s, nb, w, t, out, sc);
+    ratesFor<Viscous, Diffusion, false, false, Images, false>(n, s, nb, w, t, out, sc);
 }
 
 template <bool Viscous, DensityDiffusion Diffusion>
@@ -386,15 +443,18 @@ inline void shiftingVelocityOf(double sx, double sy, const Shifting& shift, std:
   shift.sv[i] = uy;
 }
 
-enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY };
+enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY, LAPU, LAPV };
 
 // Shift: 0 none, 1 with e = 4 multiplied out, 2 with pow() (pow() per pair cost 16% of a run).
-template <int Shift, bool Images>
+// Velocity: lap u and lap v too.
+template <int Shift, bool Images, bool Velocity>
 void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                 double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                const Scratch& sc) {
+                double* lapU, double* lapV, const Scratch& sc) {
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
+  const double* __restrict u = s.u;
+  const double* __restrict v = s.v;
   const double* __restrict rho = s.rho;
   const double* __restrict V = s.V;
   const double invH = w.invH, G = w.G;
@@ -402,12 +462,13 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   const double e = Shift ? shift->e : 0.0;
   const auto count = static_cast<long>(n);
   const Sums sums(sc);
-#pragma omp parallel firstprivate(x, y, rho, V, invH, G, A, R, e, sums)  // as in ratesFor
+#pragma omp parallel firstprivate(x, y, u, v, rho, V, invH, G, A, R, e, sums)  // as in ratesFor
   {
     auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i, int block) {
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
-      vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{};
+      vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{}, lu{}, lv{};
+      const vd ui = splat(Velocity ? u[i] : 0.0), vi = splat(Velocity ? v[i] : 0.0);
       forNeighbours<Visit::Half, Images>(
           i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
@@ -432,6 +493,13 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
             const vd d2 = 2.0 * d;
             l -= d2 * fj;
             add(LAP, j, d2 * fi);
+            if constexpr (Velocity) {
+              const vd du2 = 2.0 * (load(u + j) - ui), dv2 = 2.0 * (load(v + j) - vi);
+              lu -= du2 * fj;
+              add(LAPU, j, du2 * fi);
+              lv -= dv2 * fj;
+              add(LAPV, j, dv2 * fi);
+            }
             if constexpr (Shift > 0) {
               const vd t2 = tw * tw, ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
               vd tensile = r2 * r2;
@@ -455,6 +523,10 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
         keep(SX, sx);
         keep(SY, sy);
       }
+      if constexpr (Velocity) {
+        keep(LAPU, lu);
+        keep(LAPV, lv);
+      }
     });
 #pragma omp for schedule(static)
     for (long li = 0; li < count; ++li) {
@@ -467,6 +539,10 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
       const double gX = sums.take(GX, i), gY = sums.take(GY, i), lp = sums.take(LAP, i);
       if (gradX) RenormalisationMatrix{bXX, bXY, bXY, bYY}.solve(gX, gY, gradX[i], gradY[i]);
       if (lap) lap[i] = lp;
+      if constexpr (Velocity) {
+        lapU[i] = sums.take(LAPU, i);
+        lapV[i] = sums.take(LAPV, i);
+      }
       if (b) {
         b[3 * i] = bXX;
         b[3 * i + 1] = bXY;
@@ -476,19 +552,30 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   }
 }
 
+template <bool Images, bool Velocity>
+void densityKind(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
+                 double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
+                 double* lapU, double* lapV, const Scratch& sc) {
+  const int kind = !shift ? 0 : shift->e == 4.0 ? 1 : 2;
+  if (kind == 0)
+    densityFor<0, Images, Velocity>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+  if (kind == 1)
+    densityFor<1, Images, Velocity>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+  if (kind == 2)
+    densityFor<2, Images, Velocity>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+}
+
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                         double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                        const Scratch& sc) {
-  const int kind = !shift ? 0 : shift->e == 4.0 ? 1 : 2;
-  if (nb.images) {
-    if (kind == 0) densityFor<0, true>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
-    if (kind == 1) densityFor<1, true>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
-    if (kind == 2) densityFor<2, true>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
-  } else {
-    if (kind == 0) densityFor<0, false>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
-    if (kind == 1) densityFor<1, false>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
-    if (kind == 2) densityFor<2, false>(n, s, nb, w, gradX, gradY, lap, b, shift, sc);
-  }
+                        double* lapU, double* lapV, const Scratch& sc) {
+  if (nb.images && lapU)
+    densityKind<true, true>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+  else if (nb.images)
+    densityKind<true, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+  else if (lapU)
+    densityKind<false, true>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+  else
+    densityKind<false, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
 }
 
 template <bool Fourth, bool Images>

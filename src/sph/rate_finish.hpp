@@ -16,6 +16,8 @@ struct RateSums {
   double vx = 0, vy = 0;    // the viscous sums (with the filter's weights folded in)
   double diff = 0;          // the density diffusion's sum
   double grx = 0, gry = 0;  // sum rho_ji grad W V, the ALE term's (unless given)
+  // The ALE term's velocity sums: g's u_ji (x) grad W V or, with t.tildeU, u~_ji's.
+  double aux = 0, auy = 0, avx = 0, avy = 0;
 };
 
 struct ParticleRate {
@@ -44,9 +46,9 @@ static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTer
     // its Lagrangian rate (the ALE terms), with renormalised gradients.
     const double su = t.shiftU[i], sv = t.shiftV[i];
     double hx, hy;
-    g.b.solve(g.gux, g.guy, hx, hy);
+    g.b.solve(s.aux, s.auy, hx, hy);
     dudt += su * hx + sv * hy;
-    g.b.solve(g.gvx, g.gvy, hx, hy);
+    g.b.solve(s.avx, s.avy, hx, hy);
     dvdt += su * hx + sv * hy;
     if (gradRhoX) {
       hx = gradRhoX[i];

@@ -117,6 +117,8 @@ Solver::Solver(const Scene& scene, Engine engine)
   if (scene.sph.shifting || scene.sph.motion == ParticleMotion::Eulerian) {
     shiftU_.assign(count, 0.0);
     shiftV_.assign(count, 0.0);
+    if (scene.sph.deconvolveAdvection && deconvolution_ > 0)
+      for (std::vector<double>* a : {&lapU_, &lapV_, &tildeU_, &tildeV_}) a->assign(count, 0.0);
   }
   if (scene.sph.diffusion == DensityDiffusion::Antuono && scene.sph.delta > 0) {
     gradRhoX_.assign(count, 0.0);
@@ -127,9 +129,10 @@ Solver::Solver(const Scene& scene, Engine engine)
 void Solver::densityGradients(const Particles& s) {
   const double R2 = kernel_.radius() * kernel_.radius();
   const bool gradient = !gradRhoX_.empty(), laplacian = !lapRho_.empty();
+  const bool velocity = !lapU_.empty();
   cells_.forEachParticle([&](std::size_t i) {
     RenormalisationMatrix b;
-    double gx = 0, gy = 0, lap = 0;
+    double gx = 0, gy = 0, lap = 0, lu = 0, lv = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       const double f = kernel_.gradientOverR(std::sqrt(r2)) * volume_[j];
       const double wx = dx * f, wy = dy * f;  // grad_i W_ij V_j
@@ -138,10 +141,18 @@ void Solver::densityGradients(const Particles& s) {
       gx += d * wx;
       gy += d * wy;
       lap -= 2.0 * d * f;  // Brookshaw: 2 sum (rho_i - rho_j) r_ij . grad W / r^2 V_j
+      if (velocity) {
+        lu -= 2.0 * (s.u[j] - s.u[i]) * f;
+        lv -= 2.0 * (s.v[j] - s.v[i]) * f;
+      }
     });
     // <grad rho>^L = B^-1 sum (rho_j - rho_i) grad W V_j: exact for linear fields.
     if (gradient) b.solve(gx, gy, gradRhoX_[i], gradRhoY_[i]);
     if (laplacian) lapRho_[i] = lap;
+    if (velocity) {
+      lapU_[i] = lu;
+      lapV_[i] = lv;
+    }
   });
 }
 
@@ -184,10 +195,12 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
   // the state equation leave the inner loop.
   const double* V = volume_.data();
   const double* P = pressure_.data();
+  const bool tilde = t.tildeU != nullptr;
   cells_.forEachParticle([&](std::size_t i) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
     const double pi = t.ownPressure * P[i];
     RateSums sums;
+    const double tui = tilde ? t.tildeU[i] : 0.0, tvi = tilde ? t.tildeV[i] : 0.0;
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
@@ -196,6 +209,13 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
       const double gx = dx * f, gy = dy * f;  // grad_i W_ij V_j
       const double du = s.u[j] - ui, dv = s.v[j] - vi;
       sums.g.add(du, dv, gx, gy, dx, dy);
+      if (tilde) {
+        const double dtu = t.tildeU[j] - tui, dtv = t.tildeV[j] - tvi;
+        sums.aux += dtu * gx;
+        sums.auy += dtu * gy;
+        sums.avx += dtv * gx;
+        sums.avy += dtv * gy;
+      }
       if constexpr (Shifting) {
         sums.grx += (s.rho[j] - rhoi) * gx;
         sums.gry += (s.rho[j] - rhoi) * gy;
@@ -217,6 +237,12 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
       }
     });
     pairs[i] = count;
+    if (!tilde) {
+      sums.aux = sums.g.gux;
+      sums.auy = sums.g.guy;
+      sums.avx = sums.g.gvx;
+      sums.avy = sums.g.gvy;
+    }
     const ParticleRate q = t.renormalised
                                ? finishRates<true>(sums, t, i, ui, vi, rhoi, nullptr, nullptr)
                                : finishRates<false>(sums, t, i, ui, vi, rhoi, nullptr, nullptr);
@@ -311,7 +337,8 @@ std::size_t Solver::bytes() const {
   for (const Rate* q : {&k_, &acc_})
     doubles +=
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
-  for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_})
+  for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_,
+                        &lapU_, &lapV_, &tildeU_, &tildeV_})
     doubles += a->capacity();
   doubles += scratch_.capacity() + renormalisation_.capacity() + sums_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +
@@ -338,7 +365,9 @@ kernels::RateTerms Solver::rateTerms() const {
                             gradRhoY_.data(),
                             renormalisation_.empty() ? nullptr : renormalisation_.data(),
                             shiftU_.data(),
-                            shiftV_.data()};
+                            shiftV_.data(),
+                            tildeU_.empty() ? nullptr : tildeU_.data(),
+                            tildeV_.empty() ? nullptr : tildeV_.data()};
 }
 
 DensityDiffusion Solver::diffusion() const {
@@ -371,13 +400,21 @@ void Solver::stageFields(const Particles& s) {
   }
 }
 
-void Solver::deconvolvePressure() {
+void Solver::deconvolve(const Particles& s) {
   if (deconvolution_ <= 0) return;
+  // u~ = u - a lap u with p~'s a (deconvolveAdvection): on the lattice the renormalised gradient
+  // acts on a mode of wavenumber k as (1 - k^2 M4 / (6 b)) grad, Brookshaw's Laplacian as -b k^2.
+  const double a = deconvolution_ / (c0_ * c0_);
+  const bool velocity = !tildeU_.empty();
   const auto n = static_cast<long>(pressure_.size());
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::size_t>(li);
     pressure_[i] -= deconvolution_ * lapRho_[i];
+    if (velocity) {
+      tildeU_[i] = s.u[i] - a * lapU_[i];
+      tildeV_[i] = s.v[i] - a * lapV_[i];
+    }
   }
 }
 
@@ -386,8 +423,6 @@ void Solver::rates(const Particles& s, Rate& r) {
     vectorRates(s, r);
   else
     referenceRates(s, r);
-  if ((scene_.sph.shifting || eulerian()) && scene_.sph.deconvolveAdvection)
-    deconvolveAdvection(s, r);
   if (scene_.sph.holdVolume) holdVolume(s, r);
 }
 
@@ -396,7 +431,7 @@ void Solver::referenceRates(const Particles& s, Rate& r) {
   stageFields(s);
   const DensityDiffusion d = diffusion();
   if (d == DensityDiffusion::Antuono || deconvolution_ > 0) densityGradients(s);
-  deconvolvePressure();
+  deconvolve(s);
   if (shiftsNow(s)) shiftingVelocity(s);
   // Each combination is its own loop: an inviscid or diffusion-free scene pays nothing for them.
   const kernels::RateTerms t = rateTerms();
@@ -456,10 +491,11 @@ void Solver::vectorRates(const Particles& s, Rate& r) {
     k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
                          grad ? gradRhoY_.data() : nullptr,
                          deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
-                         shiftNow ? &shift : nullptr, sc);
+                         shiftNow ? &shift : nullptr, lapU_.empty() ? nullptr : lapU_.data(),
+                         lapV_.empty() ? nullptr : lapV_.data(), sc);
     shifted = shiftNow;
   }
-  deconvolvePressure();
+  deconvolve(s);
   if (shiftNow && !shifted)
     k.shiftingVelocity(count, f, nb, w, shift.C, shift.R, shift.e, shift.w0, shift.bound, shift.su,
                        shift.sv);
@@ -474,57 +510,6 @@ kernels::Neighbours Solver::neighbours() const {
   return kernels::Neighbours{
       list_.count().data(), list_.ranges().data(), static_cast<std::size_t>(list_.stride()),
       list_.images(),       list_.blocks().data(), static_cast<int>(list_.blocks().size()) - 1};
-}
-
-void Solver::fieldDerivatives(const Particles& s, const double* f, double* gx, double* gy,
-                              double* lap) {
-  if (engine_ == Engine::Vector) {
-    const kernels::Table& k = kernels::best();
-    const kernels::Fields fields{s.x.data(), s.y.data(),     s.u.data(),      s.v.data(),
-                                 f,          volume_.data(), pressure_.data()};
-    const kernels::Scratch sc{sums_.data(), kernels::scratchStride(s.size())};
-    k.densityDerivatives(s.size(), fields, neighbours(), pairKernel_, gx, gy, lap, nullptr, nullptr,
-                         sc);
-    return;
-  }
-  const double R2 = kernel_.radius() * kernel_.radius();
-  cells_.forEachParticle([&](std::size_t i) {
-    RenormalisationMatrix b;
-    double sx = 0, sy = 0, l = 0;
-    cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
-      const double w = kernel_.gradientOverR(std::sqrt(r2)) * volume_[j];
-      const double d = f[j] - f[i];
-      b.add(dx * w, dy * w, dx, dy);
-      sx += d * dx * w;
-      sy += d * dy * w;
-      l -= 2.0 * d * w;
-    });
-    if (gx) b.solve(sx, sy, gx[i], gy[i]);
-    if (lap) lap[i] = l;
-  });
-}
-
-void Solver::deconvolveAdvection(const Particles& s, Rate& r) {
-  // The same a as p~'s: on the lattice the renormalised gradient acts on a mode of wavenumber k
-  // as (1 - k^2 M4 / (6 b)) grad, and Brookshaw's Laplacian as -b k^2.
-  const std::size_t n = s.size();
-  const double a = deconvolution_ / (c0_ * c0_);
-  advection_.resize(9 * n);
-  double* gx = advection_.data();
-  double* gy = gx + n;
-  double* lap = gy + n;
-  double* tilde = lap + n;
-  double* tx = tilde + n;
-  double* ty = tx + n;
-  for (int c = 0; c < 2; ++c) {
-    const double* f = c == 0 ? s.u.data() : s.v.data();
-    double* rate = c == 0 ? r.u.data() : r.v.data();
-    fieldDerivatives(s, f, gx, gy, lap);
-    for (std::size_t i = 0; i < n; ++i) tilde[i] = f[i] - a * lap[i];
-    fieldDerivatives(s, tilde, tx, ty, nullptr);
-    for (std::size_t i = 0; i < n; ++i)
-      rate[i] += shiftU_[i] * (tx[i] - gx[i]) + shiftV_[i] * (ty[i] - gy[i]);
-  }
 }
 
 template <bool Shifting>

@@ -93,9 +93,9 @@ class Solver {
   void vectorRates(const Particles& s, Rate& r);
   void referenceRates(const Particles& s, Rate& r);
   // What both engines do between their passes: the stage's m/rho and p (and the Eulerian
-  // du = -u), and p~ = p - a lap p once lap rho is known.
+  // du = -u), and p~ = p - a lap p (and u~ = u - a lap u) once the Laplacians are known.
   void stageFields(const Particles& s);
-  void deconvolvePressure();
+  void deconvolve(const Particles& s);
   kernels::RateTerms rateTerms() const;
   kernels::Neighbours neighbours() const;  // the vector engine's list, for its kernels
   DensityDiffusion diffusion() const;      // None where delta is 0
@@ -108,11 +108,6 @@ class Solver {
   void pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r);
   void holdVolume(const Particles& s, Rate& r) const;
   void densityGradients(const Particles& s);
-  // The renormalised gradient and Brookshaw's Laplacian of the field f at the particles of s
-  // (either may be null), in the engine's own pass.
-  void fieldDerivatives(const Particles& s, const double* f, double* gx, double* gy, double* lap);
-  // dudt, dvdt += du . (<grad u~> - <grad u>), u~ = u - a lap u (deconvolveAdvection).
-  void deconvolveAdvection(const Particles& s, Rate& r);
   void shiftingVelocity(const Particles& s);
   void check(const Particles& s, double t) const;
   // Puts every per-particle array that outlives a stage into the list's new order.
@@ -143,7 +138,8 @@ class Solver {
   std::vector<std::uint64_t> pairsPerParticle_;  // counted per particle: no reduction races
   std::vector<double> volume_, pressure_;        // m/rho and c0^2 (rho - 1) of the stage
   std::vector<double> shiftU_, shiftV_;          // the shifting velocity, fixed over a step
-  std::vector<double> advection_;                // deconvolveAdvection's scratch, 9 n
+  // deconvolveAdvection: Brookshaw's lap u, lap v and u~ = u - a lap u, v~, for the ALE term.
+  std::vector<double> lapU_, lapV_, tildeU_, tildeV_;
   // The vector engine's particle in slot k is the lattice's particle ids_[k]; particles() puts
   // them back in that order (out_), so files and metrics see one order whatever the engine.
   std::vector<std::int32_t> ids_;
