@@ -40,15 +40,17 @@ def panels(study):
 
 
 def nearest_mode(f, modes):
-    heard = [m for m in modes if m["atCentre"] and finite(m["frequency"])]
-    return min(heard, key=lambda m: abs(m["frequency"] - f)) if heard and finite(f) else None
+    # Every mode, those predicted silent at the centre too: a peak there says the prediction
+    # misses something.
+    known = [m for m in modes if finite(m["frequency"])]
+    return min(known, key=lambda m: abs(m["frequency"] - f)) if known and finite(f) else None
 
 
 def spectrum_table(study, found):
     rest = [k for k in study.vary if k not in ("mach", "reynolds")]
     table = Table(["solver", "Ma", "Re"] + [KEY_SHORT.get(k, k) for k in rest] + [
         "strongest frequency", "amplitude", "nearest mode |k|/2π", "mode frequency",
-        "offset", "peaks"], none_as={"Re": "inf"})
+        "offset", "mode at centre", "peaks"], none_as={"Re": "inf"})
     for solver, re, ma, runs, modes in found:
         for r in runs:
             peaks = r.spectrum["peaks"]
@@ -58,7 +60,8 @@ def spectrum_table(study, found):
             table.add(solver, ma, re, *[r.p(k) if k in study.relevant([k], solver) else None
                                         for k in rest],
                       top["frequency"], top["amplitude"], mode_label(m["k"]) if m else None,
-                      m["frequency"] if m else None, offset, len(peaks))
+                      m["frequency"] if m else None, offset, m["atCentre"] if m else None,
+                      len(peaks))
     return table
 
 
@@ -128,7 +131,9 @@ def fig_centre_spectrum(study, sec):
     fig.tight_layout()
     save_figure(fig, study, sec)
     notes = ["Up to 5 strongest peaks per run (summary.json's centreSpectrum: the error over "
-             "F²/2, linear trend removed, Hann window); dotted: a mode silent at the centre."]
+             "F²/2, linear trend removed, Hann window); dotted: a mode the theory predicts "
+             "silent at the centre; the table's offset: the strongest peak's frequency over its "
+             "nearest mode's, minus 1."]
     if without:
         notes.append(f"{', '.join(without)}: no per-step history, no spectrum.")
     sec.note = " ".join(notes)
