@@ -26,6 +26,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "scene/scene.hpp"
+#include "sph/solution.hpp"
 #include "sph/solver.hpp"
 
 namespace {
@@ -114,7 +115,7 @@ Particles start(const Options& o) {
   if (o.rest) {
     for (std::size_t k = 0; k < count; ++k) p.rho[k] = 1.0;
   } else {
-    const wctgv::analytic::Solution exact(o.scene.sphSolutionParameters());
+    const wctgv::analytic::Solution exact(wctgv::sph::solutionParameters(o.scene));
     exact.evaluate(0.0, p.x.data(), p.y.data(), count,
                    {p.u.data(), p.v.data(), nullptr, p.rho.data(), nullptr});
   }
@@ -261,7 +262,7 @@ int run(const Options& o) {
     }
     return 0;
   }
-  const wctgv::analytic::Solution exact(o.scene.sphSolutionParameters());
+  const wctgv::analytic::Solution exact(wctgv::sph::solutionParameters(o.scene));
   double ke0 = 0, e0 = 0;
   flowErrors(a.particles(), exact, 0.0, ke0, e0);
   std::printf("%8s %12s %12s %12s %12s %12s %14s\n", "t", "field", "particles", "x defect",
