@@ -63,6 +63,12 @@ CentreHistory readCentreCsv(const std::string& path) {
   return h;
 }
 
+std::optional<CentreHistory> readCentreHistory(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(dir + "/centre.csv", ec)) return std::nullopt;
+  return readCentreCsv(dir + "/centre.csv");
+}
+
 double centreError(const Scene& scene, const Exact& exact, const CentreRow& r, bool meanFree) {
   const double F = analytic::Solution(scene.solutionParameters()).decay(r.time);
   const double e = meanFree ? r.pCentre - r.pMean - (r.pCentreExact - exact.meanPressure(r.time))

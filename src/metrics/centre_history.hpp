@@ -31,6 +31,9 @@ std::string centreCsv(const CentreHistory& history);
 // The file as centreCsv wrote it; InputError naming the file and line for another header, a row
 // of another length or a value that is not a number.
 CentreHistory readCentreCsv(const std::string& path);
+// DIR/centre.csv read, none when there is no such file: a run's history, kept when its written
+// times are measured again.
+std::optional<CentreHistory> readCentreHistory(const std::string& dir);
 
 // The centre error relative to F^2/2 (F the viscous decay), as the noise measures it; with
 // `meanFree`, of the error with both domain means removed (the exact one from exact.meanPressure).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -16,9 +17,11 @@
 #include "core/time.hpp"
 #include "foam/case_check.hpp"
 #include "foam/case_reader.hpp"
+#include "foam/centre_probes.hpp"
 #include "foam/format.hpp"
 #include "foam/scene_dict.hpp"
 #include "metrics/case_errors.hpp"
+#include "metrics/centre_history.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/exact.hpp"
 #include "metrics/fv_mesh.hpp"
@@ -51,9 +54,9 @@ bool openfoamFields(const std::string& path, const Scene& scene, double t, const
   const metrics::FvMesh fv(reader.mesh());
   const std::size_t n = fv.cells();
   if (n != g.x.size()) return false;
-  const metrics::CellSamples c = metrics::cellSamples(
-      scene, metrics::AnalyticExact(scene.solutionParameters()), fv,
-      {reader.field(*it, "U").values, reader.field(*it, "p").values, {}}, t);
+  const metrics::CellSamples c =
+      metrics::cellSamples(scene, metrics::AnalyticExact(scene.solutionParameters()), fv,
+                           {reader.field(*it, "U").values, reader.field(*it, "p").values, {}}, t);
   p.assign(n, std::nan(""));
   omega.assign(n, std::nan(""));
   const auto& centres = fv.geometry().cellCentres;
@@ -68,6 +71,37 @@ bool openfoamFields(const std::string& path, const Scene& scene, double t, const
   return true;
 }
 
+// The centre pressure at every step from the case's function objects (foam/centre_probes.hpp),
+// t = 0 from 0/; none, with a warning that the noise is the written times', for a case without
+// their output.
+std::optional<metrics::CentreHistory> centreHistory(const std::string& path,
+                                                    const foam::CaseReader& reader,
+                                                    const metrics::FvMesh& fv, const Scene& scene,
+                                                    const metrics::Exact& exact,
+                                                    std::ostream& out) {
+  const auto files = foam::readCentreFiles(path);
+  const auto written = reader.times();
+  const auto zero = std::find_if(written.begin(), written.end(),
+                                 [](const foam::TimeDir& t) { return t.value == 0.0; });
+  if (!files || zero == written.end()) {
+    const bool listed =
+        readFile(path + "/system/controlDict").find(foam::kCentreProbes) != std::string::npos;
+    out << "wctgv: warning: "
+        << (listed ? path + "/postProcessing/" + foam::kCentreProbes +
+                         ": no output of the centre-pressure function objects from t = 0"
+                   : path +
+                         "/system/controlDict: no centre-pressure function objects (a case "
+                         "written before wctgv init added them)")
+        << ": the acoustic noise is from the written times alone\n";
+    return std::nullopt;
+  }
+  std::vector<double> p = reader.field(*zero, "p").values;
+  for (double& v : p) v = scene.scales.fromPressure(v);
+  const metrics::CentreStencil stencil = metrics::centreStencil(scene, fv);
+  return metrics::probeHistory(scene, exact, stencil, *files,
+                               metrics::meshRow(scene, exact, stencil, fv, p, 0.0));
+}
+
 class OpenfoamRunner : public Runner {
  public:
   std::string name() const override { return "openfoam"; }
@@ -76,8 +110,11 @@ class OpenfoamRunner : public Runner {
   // The top-level keys alone: the blocks (sph, external) are other solvers'.
   bool reads(const std::string& key) const override { return findField(sceneFields(), key); }
   std::vector<Setting> settings() const override {
-    return {{"processes", Setting::Kind::Count, "1",
-             "MPI ranks of an OpenFOAM run (decomposePar, mpirun -np)", {}}};
+    return {{"processes",
+             Setting::Kind::Count,
+             "1",
+             "MPI ranks of an OpenFOAM run (decomposePar, mpirun -np)",
+             {}}};
   }
   int slots(const RunOptions& o) const override { return processes(o); }
   // The solver's own log says its time.
@@ -93,6 +130,7 @@ class OpenfoamRunner : public Runner {
       if (t.value != 0.0) fs::remove_all(casePath + "/" + t.name);
     for (const auto& e : fs::directory_iterator(casePath))
       if (e.path().filename().string().rfind("processor", 0) == 0) fs::remove_all(e.path());
+    foam::removeCentreFiles(casePath);
     clearResults(casePath);
   }
 
@@ -119,9 +157,8 @@ class OpenfoamRunner : public Runner {
       argv.push_back("-parallel");
     }
     const std::string logPath = casePath + "/log." + solver;
-    log << "run-case: " << solver
-        << (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "") << ", log "
-        << logPath << std::endl;
+    log << "run-case: " << solver << (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "")
+        << ", log " << logPath << std::endl;
     RunResult result{scene, {}, {}};
     RunRecord& r = result.record;
     const Stopwatch clock(RUSAGE_CHILDREN);
@@ -149,7 +186,10 @@ class OpenfoamRunner : public Runner {
       r.ok = false;
       r.message = measured.firstMessage;
     }
-    summarise(r, measured.scene, measured.times);
+    // Histories are measured against the analytic solution alone.
+    const metrics::AnalyticExact analytic(measured.scene.solutionParameters());
+    summarise(r, measured.scene, measured.times, measured.history ? &*measured.history : nullptr,
+              &analytic);
     if (!r.ok && !std::isfinite(r.failedAt)) r.failedAt = r.reachedTime;
     result.times = std::move(measured.times);
     return result;
@@ -229,14 +269,20 @@ class OpenfoamRunner : public Runner {
         all.begin(), all.end(),
         [](const metrics::TimeErrors& a, const metrics::TimeErrors& b) { return a.time < b.time; });
     // A run where every time failed must not replace the results of an earlier, good one.
+    // Against the spectral reference, which is at the written times alone, there is none.
+    if (!r.times.empty() && o.against == metrics::Against::Analytic)
+      r.history = centreHistory(path, reader, fv, r.scene, *exact, out);
     if (!r.times.empty())
-      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, all, *exact);
+      metrics::writeErrorFiles(path, resultsName(), solverName(r.scene), r.scene, all, *exact,
+                               r.history ? &*r.history : nullptr);
     const long afterZero = std::count_if(r.times.begin(), r.times.end(),
                                          [](const metrics::TimeErrors& t) { return t.time > 0; });
     out << path << ": " << r.times.size() << " times, " << r.scene.cells << "x" << r.scene.cells
         << ", Ma " << formatNumber(r.scene.scales.mach) << ", acoustic noise "
-        << (afterZero >= 2 ? scientificText(metrics::acousticNoise(r.scene, r.times))
-                           : std::string("n/a (needs two times after 0)"))
+        << (r.history ? scientificText(metrics::historyNoise(r.scene, *exact, *r.history)) + " (" +
+                            std::to_string(r.history->size() - 1) + " steps)"
+            : afterZero >= 2 ? scientificText(metrics::acousticNoise(r.scene, r.times))
+                             : std::string("n/a (needs two times after 0)"))
         << " -> "
         << (r.times.empty() ? std::string("nothing written")
                             : resultsDir(path, o.against) + "/errors.csv")

@@ -19,10 +19,15 @@ std::string orNone(double v) {
 
 }  // namespace
 
-void summarise(RunRecord& record, const Scene& scene,
-               const std::vector<metrics::TimeErrors>& times) {
+void summarise(RunRecord& record, const Scene& scene, const std::vector<metrics::TimeErrors>& times,
+               const metrics::CentreHistory* history, const metrics::Exact* exact) {
   if (times.empty()) return;
   record.reachedTime = times.back().time;
+  if (history && exact) {
+    record.acousticNoise = metrics::historyNoise(scene, *exact, *history);
+    record.acousticNoiseMeanFree = metrics::historyNoise(scene, *exact, *history, true);
+    return;
+  }
   record.acousticNoise = metrics::acousticNoise(scene, times);
   record.acousticNoiseMeanFree = metrics::acousticNoise(scene, times, true);
 }

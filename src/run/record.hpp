@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "metrics/case_errors.hpp"
+#include "metrics/centre_history.hpp"
+#include "metrics/exact.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::run {
@@ -21,10 +23,12 @@ struct RunRecord {
   double acousticNoise = std::nan(""), acousticNoiseMeanFree = std::nan("");
 };
 
-// The latest time and the acoustic noise (with and without the mean) of a run's measured times;
-// none of them when there are none.
-void summarise(RunRecord& record, const Scene& scene,
-               const std::vector<metrics::TimeErrors>& times);
+// The latest time and the acoustic noise (with and without the mean) of a run's measured times,
+// from its centre-pressure history at every step where it has one (then `exact` is what the
+// history was measured against); none of them when there are no times.
+void summarise(RunRecord& record, const Scene& scene, const std::vector<metrics::TimeErrors>& times,
+               const metrics::CentreHistory* history = nullptr,
+               const metrics::Exact* exact = nullptr);
 
 // Under `resultsDir` (a runner's CASE/postProcessing/<name>), made if missing.
 void writeRunRecord(const std::string& resultsDir, const RunRecord& record);

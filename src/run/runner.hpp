@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "metrics/case_errors.hpp"
+#include "metrics/centre_history.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/exact.hpp"
 #include "run/record.hpp"
@@ -72,6 +73,8 @@ struct Measured {
   std::string path;
   Scene scene;
   std::vector<metrics::TimeErrors> times;
+  // The centre pressure at every step, where the solver recorded one (centre.csv).
+  std::optional<metrics::CentreHistory> history;
   int failures = 0;
   std::optional<ExitCode> firstCode;  // of the first failure
   std::string firstMessage;

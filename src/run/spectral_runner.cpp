@@ -13,6 +13,7 @@
 #include "foam/case_reader.hpp"
 #include "foam/format.hpp"
 #include "foam/scene_dict.hpp"
+#include "metrics/centre_history.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/fv_mesh.hpp"
 #include "run/reference.hpp"
@@ -60,13 +61,25 @@ class SpectralRunner : public Runner {
     solved(casePath, result.scene, log);
     result.record.wallSeconds = clock.wall();
     result.record.cpuSeconds = clock.cpu();
+    // Its own state at every step, against the analytic solution: a second pass, untimed (a
+    // measurement), whose centre.csv measure() keeps.
+    const metrics::AnalyticExact analytic(result.scene.solutionParameters());
+    std::optional<metrics::CentreHistory> history;
+    if (o.against == metrics::Against::Analytic) {
+      reference::Options options;
+      options.modes = modes(result.scene);
+      history = metrics::referenceHistory(result.scene.solutionParameters(), options,
+                                          result.scene.writeTimes(), analytic);
+      fs::create_directories(resultsDir(casePath));
+      writeFileAtomic(resultsDir(casePath) + "/centre.csv", metrics::centreCsv(*history));
+    }
     MeasureOptions mo;
     mo.against = o.against;
     mo.caseChecked = true;
     Measured m = measure(casePath, mo, log);
     if (m.failures > 0) std::rethrow_exception(m.first);
     result.times = std::move(m.times);
-    summarise(result.record, result.scene, result.times);
+    summarise(result.record, result.scene, result.times, history ? &*history : nullptr, &analytic);
     return result;
   }
 
@@ -120,8 +133,10 @@ class SpectralRunner : public Runner {
         r.failed(e);
       }
     }
+    const auto history = metrics::readCentreHistory(resultsDir(casePath, o.against));
     if (!r.times.empty())
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, r.times, *exact);
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, r.times, *exact,
+                               history ? &*history : nullptr);
     log << casePath << ": spectral, " << scene.cells << "^2 modes, " << r.times.size()
         << " times -> " << resultsDir(casePath, o.against) << "/errors.csv\n";
     return r;

@@ -15,6 +15,7 @@
 #include "core/text.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/scene_dict.hpp"
+#include "metrics/centre_history.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/particle_errors.hpp"
 #include "metrics/particle_vorticity.hpp"
@@ -24,8 +25,8 @@
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/output.hpp"
-#include "sph/solver.hpp"
 #include "sph/solution.hpp"
+#include "sph/solver.hpp"
 
 namespace wctgv::run {
 namespace {
@@ -33,15 +34,19 @@ namespace {
 // What the errors files call the solver (summary.json's "solver").
 const char* const summaryName = "wctgv sph";
 
-metrics::TimeErrors measureParticles(const Scene& scene, const metrics::Exact& exact,
-                                     const sph::Particles& p, double t, const std::string& name) {
-  metrics::ParticleSamples s{p.x, p.y, p.u, p.v, std::vector<double>(p.size()), p.rho,
-                             std::vector<double>(p.size())};
+metrics::ParticleSamples samples(const Scene& scene, const sph::Particles& p) {
+  metrics::ParticleSamples s{
+      p.x, p.y, p.u, p.v, std::vector<double>(p.size()), p.rho, std::vector<double>(p.size())};
   for (std::size_t i = 0; i < p.size(); ++i) {
     s.p[i] = scene.scales.pressureOfDensity(p.rho[i]);
     s.volume[i] = p.m[i] / p.rho[i];
   }
-  return metrics::particleErrors(scene, exact, s, t, name);
+  return s;
+}
+
+metrics::TimeErrors measureParticles(const Scene& scene, const metrics::Exact& exact,
+                                     const sph::Particles& p, double t, const std::string& name) {
+  return metrics::particleErrors(scene, exact, samples(scene, p), t, name);
 }
 
 // The time directories of an earlier run (a number, or a number.lastGood, holding a particles
@@ -116,11 +121,15 @@ class SphRunner : public Runner {
     return key.rfind("sph.", 0) == 0 || physicsKey(key);
   }
   std::vector<Setting> settings() const override {
-    return {{"engine", Setting::Kind::Choice, "vector",
+    return {{"engine",
+             Setting::Kind::Choice,
+             "vector",
              "the particle solver's engine: vector, or reference (the scalar one the tests and the "
              "benchmark compare it against; results equal to round-off)",
              {"vector", "reference"}},
-            {"with-errors", Setting::Kind::Switch, "false",
+            {"with-errors",
+             Setting::Kind::Switch,
+             "false",
              "particles.vtp also carries the exact solution and the errors (for ParaView)",
              {}}};
   }
@@ -146,8 +155,8 @@ class SphRunner : public Runner {
     std::vector<metrics::TimeErrors>& times = result.times;
     const Stopwatch clock(RUSAGE_SELF);
     if (o.threads > 0) omp_set_num_threads(o.threads);
-    sph::Solver solver(scene, setting(o, "engine") == "reference" ? sph::Engine::Reference
-                                                                 : sph::Engine::Vector);
+    sph::Solver solver(
+        scene, setting(o, "engine") == "reference" ? sph::Engine::Reference : sph::Engine::Vector);
     const auto& s = scene.scales;
     const std::string outDir = casePath + "/sph/";
     const std::vector<double> writeTimes = scene.writeTimes();
@@ -168,15 +177,27 @@ class SphRunner : public Runner {
     };
     const Stopwatch stepping(RUSAGE_SELF);
     const long totalSteps = std::lround(scene.endTime / solver.timeStep());
+    // The centre pressure at every step, against the analytic solution (the spectral reference
+    // is at the write times alone).
+    metrics::CentreHistory history;
+    const bool sampling = o.against == metrics::Against::Analytic;
+    auto sample = [&] {
+      if (sampling)
+        history.push_back(
+            metrics::particleRow(scene, *exact, samples(scene, solver.particles()), solver.time()));
+    };
     auto step = [&] {
+      sample();
       throwIfInterrupted(casePath + ": sph");
       observer.step(solver.time(), scene.endTime, solver.steps(), totalSteps);
     };
     auto writeErrors = [&] {
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, times, *exact);
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, times, *exact,
+                               sampling ? &history : nullptr);
     };
     removeEarlierRun(outDir);
     record(0.0);
+    sample();
     try {
       for (std::size_t k = 1; k < writeTimes.size(); ++k) {
         const double t = writeTimes[k];
@@ -201,7 +222,7 @@ class SphRunner : public Runner {
     }
     r.wallSeconds = clock.wall();
     r.cpuSeconds = clock.cpu();
-    summarise(r, scene, times);
+    summarise(r, scene, times, sampling ? &history : nullptr, exact.get());
     if (!r.ok) return result;
     writeErrors();
     const double seconds = stepping.wall();
@@ -246,8 +267,10 @@ class SphRunner : public Runner {
         r.failed(e);
       }
     }
+    const auto history = metrics::readCentreHistory(resultsDir(casePath, o.against));
     if (!r.times.empty())
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times, *exact);
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times, *exact,
+                               history ? &*history : nullptr);
     out << casePath << ": sph, " << r.times.size() << " times -> "
         << resultsDir(casePath, o.against) << "/errors.csv\n";
     return r;

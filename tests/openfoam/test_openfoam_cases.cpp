@@ -3,15 +3,23 @@
 // the same values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <sstream>
 #include <string>
 
 #include "core/fs.hpp"
+#include "core/time.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/case_writer.hpp"
+#include "foam/centre_probes.hpp"
 #include "foam/field_reader.hpp"
 #include "metrics/case_errors.hpp"
+#include "metrics/centre_history.hpp"
+#include "metrics/centre_spectrum.hpp"
+#include "run/runner.hpp"
 #include "scene/scene.hpp"
 #include "support/temp_dir.hpp"
 
@@ -186,6 +194,91 @@ TEST(OpenFoamFiles, ParallelRunIsReadWithoutReconstructPar) {
   // DILU) reaches by another path: measured max differences U 2.0e-9, p 3.2e-8 on O(1) fields. A
   // wrong scatter would differ by O(1).
   for (const char* f : {"U", "p", "rho"}) expectClose(latest(dir, f), latest(serial, f), 1e-7);
+}
+
+// The centre pressure at every step from the function objects writeCase puts in controlDict: a
+// row per step from t = 0, at each written time errors.csv's pCentre (both from 17 digits of
+// the same doubles); the exact mean the analytic 0, which the cell averages' volume mean gives to
+// round-off (256 values of O(0.25): 1e-14 bounds it). A case without the function objects, as
+// cases were written before them, measures from its written times and says so in one line.
+TEST(OpenFoamFiles, TheCentreHistoryHasEveryStepAndAgreesWithTheWrittenTimes) {
+  TempDir tmp;
+  const std::string dir = tmp / "c";
+  Scene s;
+  s.cells = 16;
+  s.endTime = 0.02;
+  s.writeInterval = 0.01;
+  writeCase(dir, s, false);
+  ASSERT_EQ(foam(dir, "sonicLiquidFoam", "solver"), 0) << log(dir, "solver");
+  std::ostringstream out;
+  const run::Runner& openfoam = run::runner("openfoam", "test");
+  const run::Measured m = openfoam.measure(dir, {}, out);
+  EXPECT_EQ(out.str().find("warning"), std::string::npos) << out.str();
+  ASSERT_TRUE(m.history);
+  const std::string results = openfoam.resultsDir(dir);
+  const metrics::CentreHistory h = metrics::readCentreCsv(results + "/centre.csv");
+  ASSERT_EQ(h.size(), static_cast<std::size_t>(plannedSteps(s)) + 1);
+  EXPECT_EQ(h[0].time, 0.0);
+  ASSERT_EQ(m.times.size(), 3u);
+  const metrics::AnalyticExact exact(s.solutionParameters());
+  for (const metrics::TimeErrors& t : m.times) {
+    const auto row = std::find_if(
+        h.begin(), h.end(), [&](const metrics::CentreRow& r) { return sameTime(r.time, t.time); });
+    ASSERT_NE(row, h.end()) << t.time;
+    EXPECT_EQ(row->pCentre, t.pCentre) << t.time;
+    EXPECT_NEAR(row->pMean, t.pMean, 1e-14) << t.time;
+    EXPECT_NEAR(t.pMeanExact, exact.meanPressure(t.time), 1e-14) << t.time;
+  }
+  const std::string summary = readFile(results + "/summary.json");
+  EXPECT_NE(summary.find("\"acousticNoiseFrom\": \"history\""), std::string::npos) << summary;
+
+  // As a case written before the function objects: none in controlDict, none of their output.
+  const std::string control = readFile(dir + "/system/controlDict");
+  writeFileAtomic(dir + "/system/controlDict",
+                  control.substr(0, control.find("\n// wctgv: the centre pressure")));
+  removeCentreFiles(dir);
+  std::ostringstream older;
+  EXPECT_FALSE(openfoam.measure(dir, {}, older).history);
+  EXPECT_NE(older.str().find("wctgv: warning: " + dir +
+                             "/system/controlDict: no centre-pressure function objects (a case "
+                             "written before wctgv init added them): the acoustic noise is from "
+                             "the written times alone\n"),
+            std::string::npos)
+      << older.str();
+  EXPECT_NE(readFile(results + "/summary.json").find("\"acousticNoiseFrom\": \"writes\""),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(results + "/centre.csv"));
+}
+
+// A classic start rings at the acoustic modes the theory predicts: the strongest peak of the
+// centre error's spectrum within the resolution 1/T of one that is not zero at the centre.
+TEST(OpenFoamFiles, AClassicStartsCentreErrorRingsAtAPredictedAcousticMode) {
+  TempDir tmp;
+  const std::string dir = tmp / "c";
+  Scene s;
+  s.cells = 32;
+  s.initialState = analytic::InitialState::Classic;
+  s.scales.reynolds = std::numeric_limits<double>::infinity();
+  s.endTime = 0.3;
+  s.writeInterval = 0.1;
+  writeCase(dir, s, false);
+  ASSERT_EQ(foam(dir, "sonicLiquidFoam", "solver"), 0) << log(dir, "solver");
+  std::ostringstream out;
+  const run::Runner& openfoam = run::runner("openfoam", "test");
+  const run::Measured m = openfoam.measure(dir, {}, out);
+  ASSERT_TRUE(m.history);
+  std::vector<double> t, e;
+  for (const metrics::CentreRow& r : *m.history) {
+    t.push_back(r.time);
+    e.push_back(
+        metrics::centreError(m.scene, metrics::AnalyticExact(s.solutionParameters()), r, false));
+  }
+  const auto peaks = metrics::spectrumPeaks(t, e);
+  ASSERT_FALSE(peaks.empty());
+  double nearest = 1e300;
+  for (const auto& mode : metrics::acousticModes(s.scales.mach))
+    if (mode.atCentre) nearest = std::min(nearest, std::abs(mode.frequency - peaks[0].frequency));
+  EXPECT_LT(nearest, 1.0 / s.endTime) << peaks[0].frequency << " amplitude " << peaks[0].amplitude;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -7,9 +8,12 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "foam/case_writer.hpp"
+#include "foam/scene_dict.hpp"
+#include "metrics/centre_history.hpp"
 #include "run/record.hpp"
 #include "run/reference.hpp"
 #include "run/runner.hpp"
+#include "sph/solution.hpp"
 #include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
@@ -244,6 +248,63 @@ TEST(SpectralRunner, ItsCentrePressureNoiseIsTheInitialStatesAlone) {
   }
   EXPECT_GT(noise[1], 3e-3);
   EXPECT_LT(noise[0], 2e-4);
+}
+
+// The history of every step, row by row the written times' measure: for SPH the same centre
+// value and volume mean to the bit; its exact mean (the analytic 0) against the particles'
+// volume-weighted mean of the exact field, which differs by the particles' quadrature error of
+// p (O(0.25)) with weights m/rho that move with the flow: measured 6.4e-5 at t = 0.05 and
+// 1.2e-4 at 0.1 on 16^2, so 3e-4 bounds it and a sign or scale slip (O(0.1)) is caught. The run
+// record's noise is the history's, and measuring the written files again keeps the history.
+TEST(SphRunner, RecordsTheCentrePressureAtEveryStep) {
+  TempDir tmp;
+  const std::string c = smallCase(tmp, 0.1, 0.05);
+  const Runner& sph = runner("sph", "x");
+  std::ostringstream log;
+  Quiet quiet;
+  RunOptions o;
+  o.threads = 1;
+  const RunResult r = runCase(sph, c, o, quiet, log);
+  ASSERT_TRUE(r.record.ok) << r.record.message;
+  const auto h = metrics::readCentreCsv(sph.resultsDir(c) + "/centre.csv");
+  const Scene s = foam::readScene(c);
+  const metrics::AnalyticExact exact(sph::solutionParameters(s));
+  EXPECT_EQ(h.size(), 17u);  // 16 steps of 0.00625 and t = 0
+  for (const metrics::TimeErrors& t : r.times) {
+    const auto row = std::find_if(h.begin(), h.end(),
+                                  [&](const metrics::CentreRow& x) { return x.time == t.time; });
+    ASSERT_NE(row, h.end()) << t.time;
+    EXPECT_EQ(row->pCentre, t.pCentre);
+    EXPECT_EQ(row->pMean, t.pMean);
+    EXPECT_EQ(row->pCentreExact, t.pCentreExact);
+    EXPECT_NEAR(t.pMeanExact, exact.meanPressure(t.time), 3e-4) << t.time;
+  }
+  EXPECT_DOUBLE_EQ(r.record.acousticNoise, metrics::historyNoise(s, exact, h));
+  sph.measure(c, MeasureOptions{}, log);
+  EXPECT_EQ(metrics::readCentreCsv(sph.resultsDir(c) + "/centre.csv").size(), h.size());
+  EXPECT_NE(
+      readFile(sph.resultsDir(c) + "/summary.json").find("\"acousticNoiseFrom\": \"history\""),
+      std::string::npos);
+}
+
+// The spectral runner's own state at every step, its point value at the written times.
+TEST(SpectralRunner, RecordsItsCentrePressureAtEveryStep) {
+  TempDir tmp;
+  const std::string c = smallCase(tmp, 0.02, 0.01);
+  const Runner& spectral = runner("spectral", "x");
+  std::ostringstream log;
+  Quiet quiet;
+  const RunResult r = runCase(spectral, c, RunOptions{}, quiet, log);
+  ASSERT_TRUE(r.record.ok) << r.record.message;
+  const auto h = metrics::readCentreCsv(spectral.resultsDir(c) + "/centre.csv");
+  EXPECT_GT(h.size(), 10u);
+  for (const metrics::TimeErrors& t : r.times) {
+    const auto row = std::find_if(h.begin(), h.end(),
+                                  [&](const metrics::CentreRow& x) { return x.time == t.time; });
+    ASSERT_NE(row, h.end()) << t.time;
+    EXPECT_NEAR(row->pCentre, t.pCentre, 1e-13);
+    EXPECT_LT(std::abs(row->pMean), 1e-12);
+  }
 }
 
 TEST(RunRecord, RoundTripsAndAMalformedOneNamesItsFile) {
