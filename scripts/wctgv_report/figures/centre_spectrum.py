@@ -65,6 +65,22 @@ def spectrum_table(study, found):
     return table
 
 
+# A peak this far below the panel's strongest is the window's leakage or round-off (7e-12 at
+# f = 1141 beside 1e-2 at f = 32 on 64^2), not a sound of the flow: it is not drawn.
+SHOWN_BELOW_STRONGEST = 1e-4
+
+
+def shown_peaks(run, panel_runs):
+    """The peaks of `run` the figure draws: finite, and within SHOWN_BELOW_STRONGEST of the
+    strongest peak of the panel's runs."""
+    def ok(p):
+        return finite(p["frequency"]) and finite(p["amplitude"]) and p["amplitude"] > 0
+    strongest = max([p["amplitude"] for r in panel_runs for p in r.spectrum["peaks"] if ok(p)],
+                    default=0.0)
+    return [p for p in run.spectrum["peaks"]
+            if ok(p) and p["amplitude"] >= SHOWN_BELOW_STRONGEST * strongest]
+
+
 def fig_centre_spectrum(study, sec):
     found = panels(study)
     sec.table = spectrum_table(study, found)
@@ -81,14 +97,13 @@ def fig_centre_spectrum(study, sec):
     fig, axes = plt.subplots(len(rows), len(machs), squeeze=False,
                              figsize=(max(7.5, 4.8 * len(machs) + 1), 3.3 * len(rows) + 0.7))
     rest = [k for k in study.vary if k not in ("mach", "reynolds", "initialState")]
-    amps = [p["amplitude"] for f in found for r in f[3] for p in r.spectrum["peaks"]
-            if finite(p["amplitude"]) and p["amplitude"] > 0]
-    floor = min(amps) / 3 if amps else 1e-6
     for solver, re, ma, runs, modes in found:
         ax = axes[rows.index((solver, re))][machs.index(ma)]
+        drawn = {r.case: shown_peaks(r, runs) for r in runs}
+        amps = [p["amplitude"] for ps in drawn.values() for p in ps]
+        floor = min(amps) / 3 if amps else 1e-6
         top = max([m["frequency"] for m in modes if finite(m["frequency"])] +
-                  [p["frequency"] for r in runs for p in r.spectrum["peaks"]
-                   if finite(p["frequency"])] + [1.0])
+                  [p["frequency"] for ps in drawn.values() for p in ps] + [1.0])
         # The predicted modes first, under the stems; a mode silent at the centre ((1,3)) faint.
         mark = matplotlib.transforms.blended_transform_factory(ax.transData, ax.transAxes)
         for m in modes:
@@ -107,15 +122,15 @@ def fig_centre_spectrum(study, sec):
             k = seen.setdefault(init, 0)
             seen[init] += 1
             c = shade(INIT_COLOUR.get(init, "tab:gray"), k, n)
-            f = [p["frequency"] for p in r.spectrum["peaks"]]
-            a = [p["amplitude"] for p in r.spectrum["peaks"]]
+            f = [p["frequency"] for p in drawn[r.case]]
+            a = [p["amplitude"] for p in drawn[r.case]]
             wc = init == "wc"
             # wc on top and narrower, so that a classic stem at the same frequency shows.
             ax.vlines(f, floor, a, color=c, lw=1.2 if wc else 2.4, zorder=3 if wc else 2)
             ax.plot(f, a, "D" if wc else "o", color=c, ms=4 if wc else 6, zorder=3 if wc else 2,
                     ls="none", label=study.label(r, ["initialState"] + rest, solver=False))
         ax.set_yscale("log")
-        ax.set_ylim(floor, max(amps) * 3 if amps else 1.0)
+        ax.set_ylim(floor, max(amps) * 3 if amps else 1.0)  # each panel its own scale
         ax.set_xlim(0, 1.12 * top)
         ax.set_title(f"{solver}: Ma={fmt(ma)}, Re={fmt_re(re)}", fontsize=10)
         ax.grid(True, alpha=0.3, which="both", axis="y")
@@ -123,17 +138,19 @@ def fig_centre_spectrum(study, sec):
         if machs.index(ma) == 0:
             ax.set_ylabel("amplitude / (F²/2)")
         if runs:
-            legend(ax, loc="lower right")
+            legend(ax, loc="best")
         else:
             ax.text(0.5, 0.5, "no history", transform=ax.transAxes, ha="center", color="0.4")
     fig.suptitle("Centre-pressure error spectrum: peaks of the classic (blue) and wc (red) "
-                 "starts; dashed: predicted acoustic modes, labelled |k|/2π (f = c0 |k|/2π)")
+                 "starts; dashed: predicted acoustic modes, labelled |k|/2π (f = c0 |k|/2π); "
+                 "each panel its own scale", fontsize=11)
     fig.tight_layout()
     save_figure(fig, study, sec)
     notes = ["Up to 5 strongest peaks per run (summary.json's centreSpectrum: the error over "
              "F²/2, linear trend removed, Hann window); dotted: a mode the theory predicts "
-             "silent at the centre; the table's offset: the strongest peak's frequency over its "
-             "nearest mode's, minus 1."]
+             "silent at the centre; peaks below 10⁻⁴ of the panel's strongest are not drawn "
+             "(the table's count has them); the table's offset: the strongest peak's frequency "
+             "over its nearest mode's, minus 1."]
     if without:
         notes.append(f"{', '.join(without)}: no per-step history, no spectrum.")
     sec.note = " ".join(notes)
