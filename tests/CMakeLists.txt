@@ -105,11 +105,12 @@ set_tests_properties(cli.study.print_lists_builtins PROPERTIES
   PASS_REGULAR_EXPRESSION "^built-in studies: convergence, default[a-z, -]* \\(wctgv study --print NAME shows one\\)\n$")
 
 # The report on a synthetic study output (no solver runs): every figure and the findings in
-# the html, the findings' sentences made from the numbers, their caveats and expected values.
+# the html, the findings' sentences made from the numbers, their caveats and expected values;
+# and on a real 24^2 study, the figures drawn from the per-step centre-pressure histories.
 add_test(NAME study.report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/test_report.py
           ${PROJECT_SOURCE_DIR}/scripts/report.py $<TARGET_FILE:wctgv>)
-set_tests_properties(study.report PROPERTIES LABELS "study" TIMEOUT 300)
+set_tests_properties(study.report PROPERTIES LABELS "openfoam;study" TIMEOUT 300)
 
 # PySPH (Debian's python3-pysph), the first real external code, end to end: wctgv init and
 # export, PySPH's own EDAC-TVF scheme on the state, wctgv errors --particles on its .hdf5 output,

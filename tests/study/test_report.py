@@ -14,6 +14,9 @@ the fixture is made again:
     cp /tmp/s/summary.json /tmp/s/results.csv /tmp/s/report/data/contours.json \
        tests/study/data/report-study/
 
+Given WCTGV, a real study of both solvers, both starts and two Mach numbers (HistoryStudyTest,
+about 10 s) checks the figures drawn from each run's centre pressure at every time step.
+
     test_report.py REPORT_PY [WCTGV]        (CTest: study.report)
 """
 import copy
@@ -439,6 +442,151 @@ class SolverStyleTest(unittest.TestCase):
             self.assertEqual(len(set(map(str, values))), len(names), attr)
         self.assertEqual(a["dualsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[0])
         self.assertEqual(a["pysph-wcsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[2])
+
+
+# Two Mach numbers, both starts, both solvers: about 9 s of solver time on 2 cores. 24^2 because
+# the particle solver steps at dt = dx / c0, N / 2 steps per acoustic period Ma / 2; Mach 0.05
+# and 0.1 because to t = 0.2 Mach 0.2's ringing (f = 10) lies inside the spectrum's mean lobe
+# (2 / T either side of 0), where no peak is taken.
+HISTORY_SPEC = """name history;
+scene   { reynolds inf; cells 24; endTime 0.2; writeInterval 0.05; }
+vary    { mach (0.05 0.1); initialState (classic wc); }
+solvers (openfoam sph);
+figures (centrePressure centreSpectrum);
+"""
+
+
+class HistoryStudyTest(unittest.TestCase):
+    """A real study's report from the centre pressure at every time step (centre.csv): the
+    benchmark's figure as a curve, not the written times' zig-zag, the spectrum beside the
+    predicted acoustic modes, the noise of the history beside the written times' (needs WCTGV)."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not WCTGV:
+            raise unittest.SkipTest("no wctgv given (test_report.py REPORT_PY WCTGV)")
+        cls.tmp = tempfile.mkdtemp()
+        cls.dir = os.path.join(cls.tmp, "s")
+        spec = os.path.join(cls.tmp, "history.spec")
+        with open(spec, "w") as f:
+            f.write(HISTORY_SPEC)
+        env = dict(os.environ, WCTGV_SCRIPTS_DIR=os.path.dirname(os.path.abspath(REPORT_PY)))
+        env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+        for args in (["study", spec, cls.dir], ["report", cls.dir]):
+            proc = subprocess.run([WCTGV] + args, capture_output=True, text=True, env=env)
+            if proc.returncode != 0:
+                shutil.rmtree(cls.tmp)
+                raise AssertionError(f"wctgv {args[0]}: exit {proc.returncode}: "
+                                     f"{proc.stdout}{proc.stderr}")
+        with open(os.path.join(cls.dir, "summary.json"), encoding="utf-8") as f:
+            cls.study_summary = json.load(f)
+        with open(os.path.join(cls.dir, "report", "summary.json"), encoding="utf-8") as f:
+            cls.summary = json.load(f)
+        with open(os.path.join(cls.dir, "report", "index.html"), encoding="utf-8") as f:
+            cls.html = f.read()
+        sys.path.insert(0, os.path.dirname(os.path.abspath(REPORT_PY)))
+        from wctgv_report import inputs, measures
+        from wctgv_report.figures import centre_pressure, centre_spectrum
+        cls.m, cls.cp, cls.cs = measures, centre_pressure, centre_spectrum
+        cls.study = inputs.Study(cls.dir, os.path.join(cls.tmp, "unused"))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def figure(self, name):
+        return next(x for x in self.summary["figures"] if x["name"] == name)
+
+    def test_every_run_has_a_history(self):
+        runs = self.study_summary["runs"]
+        self.assertEqual(len(runs), 8)
+        for r in runs:
+            self.assertEqual(r["status"], "ok", r)
+            self.assertEqual(r["centreCsv"], os.path.join(os.path.dirname(r["errorsCsv"]),
+                                                          "centre.csv"))
+
+    def test_the_figure_draws_the_history_at_ten_points_a_period_or_more(self):
+        drawn = self.cp.curves(self.study)
+        self.assertEqual(len(drawn), 8)
+        for r, t, e, source in drawn:
+            self.assertEqual(source, "history", r.case)
+            with open(os.path.join(self.dir, r.centre_csv), newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual(len(t), len(rows))
+            self.assertEqual(float(rows[0]["time"]), 0.0)
+            self.assertAlmostEqual(float(rows[-1]["time"]), 0.2, places=9)
+            # The loudest mode's period is 1 / (2 c0) = Ma / 2: at least 10 steps in it, where
+            # the written times (every 0.05) have 1 or 2.
+            steps = [float(b["time"]) - float(a["time"]) for a, b in zip(rows, rows[1:])]
+            self.assertGreaterEqual(r.p("mach") / 2 / max(steps), 10, r.case)
+            self.assertAlmostEqual(self.m.points_per_period(r, t), r.p("mach") / 2 / max(steps))
+            p, exact = float(rows[3]["pCentre"]), float(rows[3]["pCentreExact"])
+            self.assertAlmostEqual(e[3], (p - exact) / exact, places=12)
+        self.assertRegex(self.figure("centrePressure")["note"],
+                         r"^Curves from each run's centre pressure at every time step "
+                         r"\(centre.csv\): at least [0-9]+ points per acoustic period Ma/2")
+        self.assertRegex(self.html, '<img alt="centrePressure" src="data:image/png;base64,')
+
+    def test_the_noise_table_has_the_history_beside_the_written_times(self):
+        fig = self.figure("centrePressure")
+        col = {c: i for i, c in enumerate(fig["columns"])}
+        self.assertEqual(len(fig["rows"]), 4)  # 2 solvers x 2 Mach numbers
+        by_case = {(r["case"], r["solver"]): r for r in self.study_summary["runs"]}
+        for row in fig["rows"]:
+            self.assertEqual(row[col["noise from"]], "history")
+            solver, ma = row[col["solver"]], row[col["Ma"]]
+            errors = {}
+            for init in ("classic", "wc"):
+                run = by_case[(f"mach-{ma:g}_initialState-{init}", solver)]
+                with open(os.path.join(self.dir, os.path.dirname(run["errorsCsv"]),
+                                       "summary.json"), encoding="utf-8") as f:
+                    errors[init] = json.load(f)
+                self.assertEqual(errors[init]["acousticNoiseFrom"], "history")
+                self.assertEqual(row[col[f"noise {init}"]], errors[init]["acousticNoise"])
+                self.assertEqual(row[col[f"written-times noise {init}"]],
+                                 errors[init]["acousticNoiseSampled"])
+            self.assertAlmostEqual(row[col["ratio wc/classic"]], errors["wc"]["acousticNoise"] /
+                                   errors["classic"]["acousticNoise"], places=12)
+            self.assertAlmostEqual(row[col["written-times ratio"]],
+                                   errors["wc"]["acousticNoiseSampled"] /
+                                   errors["classic"]["acousticNoiseSampled"], places=12)
+            self.assertGreaterEqual(row[col["points per period"]], 10)
+
+    def test_the_finding_states_the_ratio_from_the_histories(self):
+        for f in self.summary["keyFindings"]:
+            if f["measure"] != "noise ratio":
+                continue
+            self.assertIn("from the centre pressure at every time step (the written times "
+                          "alone give ", f["sentence"])
+        fig = self.figure("centrePressure")
+        col = {c: i for i, c in enumerate(fig["columns"])}
+        ratios = {(r[col["solver"]], r[col["Ma"]]): r[col["ratio wc/classic"]] for r in fig["rows"]}
+        found = {f["where"]: f["value"] for f in self.summary["keyFindings"]
+                 if f["measure"] == "noise ratio"}
+        self.assertEqual(found, {f"{s}, Ma={ma:g}, Re=inf": v for (s, ma), v in ratios.items()})
+
+    def test_the_spectrum_is_drawn_with_the_predicted_modes(self):
+        fig = self.figure("centreSpectrum")
+        self.assertEqual(fig["file"], "figures/centreSpectrum.png")
+        self.assertRegex(self.html, '<img alt="centreSpectrum" src="data:image/png;base64,')
+        panels = self.cs.panels(self.study)
+        self.assertEqual(len(panels), 4)
+        for solver, re, ma, runs, modes in panels:
+            self.assertEqual(len(runs), 2)
+            # f = c0 |k| / 2 pi, c0 = 1 / Ma, for 2 pi (2,0), (2,2), (1,3), (4,0), (2,4)
+            self.assertEqual([self.cs.mode_label(m["k"]) for m in modes],
+                             ["2", "√8", "√10", "4", "√20"])
+            for m in modes:
+                self.assertAlmostEqual(m["frequency"], m["k"] / (2 * math.pi) / ma, places=9)
+            for r in runs:
+                self.assertTrue(r.spectrum["peaks"])
+        col = {c: i for i, c in enumerate(fig["columns"])}
+        self.assertEqual(len(fig["rows"]), 8)
+        for row in fig["rows"]:
+            # Each run's centre rings at an acoustic mode, to the spectrum's resolution (the
+            # Hann window's main lobe, 2 / T either side: 10 here).
+            self.assertLessEqual(abs(row[col["strongest frequency"]] - row[col["mode frequency"]]),
+                                 2 / 0.2, row)
 
 
 class FixtureShapeTest(unittest.TestCase):
