@@ -33,6 +33,16 @@ ParticleMotion parseParticleMotion(const std::string& text, const std::string& w
   throw UsageError(what + ": expected lagrangian or eulerian, got '" + text + "'");
 }
 
+const char* toString(FilterOrder o) {
+  return o == FilterOrder::Fourth ? "fourth" : "sixth";
+}
+
+FilterOrder parseFilterOrder(const std::string& text, const std::string& what) {
+  if (text == "fourth") return FilterOrder::Fourth;
+  if (text == "sixth") return FilterOrder::Sixth;
+  throw UsageError(what + ": expected fourth or sixth, got '" + text + "'");
+}
+
 const char* toString(Continuity c) {
   return c == Continuity::Standard ? "standard" : "renormalised";
 }
@@ -75,6 +85,9 @@ const std::vector<Field<SphParams>>& sphFields() {
       field::optional(field::number("filter", &P::filter,
                                     "velocity filter -beta U0 h (L_h/b - L_h/sqrt2/b1) u",
                                     Range::closed(0, 1))),
+      field::optional(field::choice(
+          "filterOrder", &P::filterOrder, [](FilterOrder o) { return toString(o); },
+          parseFilterOrder, "fourth or sixth: the filter's damping ~ k^4 or k^6")),
       field::optional(field::onOff("deconvolveAdvection", &P::deconvolveAdvection,
                                    "ALE velocity gradient of u - a lap u")),
       field::optional(field::choice(

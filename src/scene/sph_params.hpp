@@ -23,6 +23,14 @@ enum class Continuity {
   Renormalised,  // trace(B_i^-1 sum_j (u_j - u_i) (x) grad_i W_ij V_j), exact for linear u
 };
 
+// The velocity filter's operator, named by how its damping of a resolved mode goes with k.
+enum class FilterOrder {
+  Fourth,  // L_h/b - L_{h/sqrt2}/b1: O(h^3 k^4) on the vortex
+  Sixth,   // L_h/b + a_n L_{h/sqrt2}/b1 + a_q L_{h/2}/b2, a_n, a_q cancelling k^4 too: O(h^5 k^6)
+};
+const char* toString(FilterOrder o);
+FilterOrder parseFilterOrder(const std::string& text, const std::string& what);
+
 // The pressure gradient of the momentum equation.
 enum class PressureGradient {
   Symmetric,   // sum (p_i + p_j) grad W V_j: conserves momentum exactly, O((kh)^2) smoothing error
@@ -95,10 +103,14 @@ struct SphParams {
   // the particle scale. Eulerian particles need it: without it the centred advection's
   // particle-scale modes grow (~6 per unit time at 64^2) until the run stops at t ~ 6.
   double filter = 0.0;
+  // The filter's operator. Sixth: a third Morris Laplacian (W_{h/2}) in the same pair sum, the
+  // three weighted so that the lattice's k^2 and k^4 terms cancel; for the same damping of the
+  // particle-scale modes it damps the resolved vortex far less (docs/sph.md, stability).
+  FilterOrder filterOrder = FilterOrder::Fourth;
   // The ALE term's velocity gradient taken of u~ = u - a lap u, deconvolved like the pressure
-  // (four more passes a right-hand side): with Eulerian particles the renormalised gradient's
-  // O((kh)^2) smoothing error in u . grad u, against the deconvolved grad p, moves the pressure
-  // to another discrete balance (docs/sph.md, stability).
+  // (lap u in the density-derivative pass, the u~ sums in the rates pass): with Eulerian particles
+  // the renormalised gradient's O((kh)^2) smoothing error in u . grad u, against the deconvolved
+  // grad p, moves the pressure to another discrete balance (docs/sph.md, stability).
   bool deconvolveAdvection = false;
   double shiftStrength = 16.0;
   double shiftR = 0.2;  // the tensile-instability term 1 + R (W / W(dx))^n

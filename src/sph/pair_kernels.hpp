@@ -37,10 +37,12 @@ struct Kernel {
 struct RateTerms {
   bool viscous, shifting, renormalised, consistent;
   DensityDiffusion diffusion;
-  double K, viscousWide, viscousNarrow;  // nu lap u = K sum u_ji (wide t^3 + narrow t1^3) V_j
-  double diffusionCoefficient;           // delta h c0
-  double ownPressure;                    // p_i + p_j (1) or p_j - p_i (-1)
-  const double *gradRhoX, *gradRhoY;     // Antuono's (or null)
+  // nu lap u (and the filter) = K sum u_ji (wide t^3 + narrow t1^3 + quarter t2^3) V_j, t2 =
+  // 1 - q (quarter is 0 but with the sixth-order filter)
+  double K, viscousWide, viscousNarrow, viscousQuarter;
+  double diffusionCoefficient;        // delta h c0
+  double ownPressure;                 // p_i + p_j (1) or p_j - p_i (-1)
+  const double *gradRhoX, *gradRhoY;  // Antuono's (or null)
   // B per particle (xx, xy, yy) from densityDerivatives over the same state, or null: then the
   // rates pass sums it itself. The same sums in the same order, so the same bits either way.
   const double* b;

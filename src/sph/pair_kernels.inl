@@ -192,7 +192,8 @@ enum RateSlot {
 // GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
 // density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
 // Tilde: the ALE term's velocity gradient is of u~ = u - a lap u (t.tildeU), its own sums.
-template <bool Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images,
+// Viscous: 0 none, 1 the two Laplacians' kernels, 2 the sixth-order filter's third one too.
+template <int Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images,
           bool Tilde>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
               const RateTerms& t, const Rates& out, const Scratch& sc) {
@@ -210,6 +211,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double* __restrict tU = t.tildeU;
   const double* __restrict tV = t.tildeV;
   const double R2 = w.R2, invH = w.invH, G = w.G, wide = t.viscousWide, narrow = t.viscousNarrow;
+  const double quarter = t.viscousQuarter;
   const double own = t.ownPressure;
   const auto count = static_cast<long>(n);
   const Sums sums(sc);
@@ -289,9 +291,13 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
             ay -= pij * gyj;
             add(AX, j, pji * gxi);
             add(AY, j, pji * gyi);
-            if constexpr (Viscous) {
+            if constexpr (Viscous > 0) {
               const vd t1 = positive(1.0 - M_SQRT1_2 * q);
-              const vd kv = wide * t3 + narrow * t1 * t1 * t1;
+              vd kv = wide * t3 + narrow * t1 * t1 * t1;
+              if constexpr (Viscous == 2) {
+                const vd t2 = positive(1.0 - q);
+                kv += quarter * t2 * t2 * t2;
+              }
               const vd kvj = kv * Vj, kvi = kv * Vi;
               vx += du * kvj;
               vy += dv * kvj;
@@ -310,7 +316,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       keep(GUY, guy);
       keep(GVX, gvx);
       keep(GVY, gvy);
-      if constexpr (Viscous) {
+      if constexpr (Viscous > 0) {
         keep(VX, vx);
         keep(VY, vy);
       }
@@ -348,7 +354,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
         }
         r.ax = sums.take(AX, i);
         r.ay = sums.take(AY, i);
-        if constexpr (Viscous) {
+        if constexpr (Viscous > 0) {
           r.vx = sums.take(VX, i);
           r.vy = sums.take(VY, i);
         }
@@ -384,7 +390,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   }
 }
 
-template <bool Viscous, DensityDiffusion Diffusion, bool Images>
+template <int Viscous, DensityDiffusion Diffusion, bool Images>
 void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                  const RateTerms& t, const Rates& out, const Scratch& sc) {
   if (t.shifting && t.tildeU && t.b)
@@ -401,7 +407,7 @@ void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Ker
     ratesFor<Viscous, Diffusion, false, false, Images, false>(n, s, nb, w, t, out, sc);
 }
 
-template <bool Viscous, DensityDiffusion Diffusion>
+template <int Viscous, DensityDiffusion Diffusion>
 void ratesShifting(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                    const RateTerms& t, const Rates& out, const Scratch& sc) {
   if (nb.images)
@@ -410,7 +416,7 @@ void ratesShifting(std::size_t n, const Fields& s, const Neighbours& nb, const K
     ratesImages<Viscous, Diffusion, false>(n, s, nb, w, t, out, sc);
 }
 
-template <bool Viscous>
+template <int Viscous>
 void ratesDiffusion(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                     const RateTerms& t, const Rates& out, const Scratch& sc) {
   switch (t.diffusion) {
@@ -425,10 +431,12 @@ void ratesDiffusion(std::size_t n, const Fields& s, const Neighbours& nb, const 
 
 void rates(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
            const RateTerms& t, const Rates& out, const Scratch& sc) {
-  if (t.viscous)
-    ratesDiffusion<true>(n, s, nb, w, t, out, sc);
+  if (t.viscous && t.viscousQuarter != 0)
+    ratesDiffusion<2>(n, s, nb, w, t, out, sc);
+  else if (t.viscous)
+    ratesDiffusion<1>(n, s, nb, w, t, out, sc);
   else
-    ratesDiffusion<false>(n, s, nb, w, t, out, sc);
+    ratesDiffusion<0>(n, s, nb, w, t, out, sc);
 }
 
 // du = -C (sx, sy), at most `bound` long.

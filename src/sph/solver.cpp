@@ -81,22 +81,27 @@ Solver::Solver(const Scene& scene, Engine engine)
   // The viscous Laplacian likewise: Morris' sum with W_h has an O((kh)^2) smoothing error
   // (-0.95% on the vortex at 50^2), Richardson's 2 L(h/sqrt2) / b1 - L(h) / b, each sum
   // normalised by its kernel's b on the lattice, leaves O((kh)^4) (-1.8e-4 at 50^2).
-  const WendlandC2 narrow(h / std::sqrt(2.0));
-  double b = 0, b1 = 0, m4 = 0;
+  const WendlandC2 narrow(h / std::sqrt(2.0)), quarter(h / 2.0);
+  double b = 0, b1 = 0, b2 = 0, m4 = 0, m41 = 0, m42 = 0;
   const int m = static_cast<int>(std::ceil(kernel_.radius() / dx));
   for (int j = -m; j <= m; ++j)
     for (int i = -m; i <= m; ++i) {
       const double x = i * dx, r = std::hypot(x, j * dx);
       const double g = kernel_.gradientOverR(r) * dx * dx;
+      const double g1 = narrow.gradientOverR(r) * dx * dx, g2 = quarter.gradientOverR(r) * dx * dx;
       b -= x * x * g;
-      b1 -= x * x * narrow.gradientOverR(r) * dx * dx;
+      b1 -= x * x * g1;
+      b2 -= x * x * g2;
       m4 -= x * x * x * x * g;
+      m41 -= x * x * x * x * g1;
+      m42 -= x * x * x * x * g2;
     }
   if (scene.sph.pressureGradient == PressureGradient::Consistent && scene.sph.deconvolution) {
     deconvolution_ = m4 / (6.0 * b * b) * c0_ * c0_;
     lapRho_.assign(count, 0.0);
   }
-  // (1/r) dW/dr is G t^3 for W_h (t = 1 - q/2) and 4 G t1^3 for W_{h/sqrt2} (t1 = 1 - q/sqrt2).
+  // (1/r) dW/dr is G t^3 for W_h (t = 1 - q/2), 4 G t1^3 for W_{h/sqrt2} (t1 = 1 - q/sqrt2) and
+  // 16 G t2^3 for W_{h/2} (t2 = 1 - q).
   const double G = -5.0 * 7.0 / (4.0 * M_PI * h * h * h * h);
   pairKernel_ =
       kernels::Kernel{kernel_.radius() * kernel_.radius(), 1.0 / h, G, 7.0 / (4.0 * M_PI * h * h)};
@@ -104,13 +109,27 @@ Solver::Solver(const Scene& scene, Engine engine)
   viscousNarrow_ = 2.0 * 4.0 * G / b1;
   viscousFactor_ = -2.0 * nu_;
   viscous_ = nu_ > 0;
-  if (scene.sph.filter > 0) {
+  const double nuF = scene.sph.filter * h;
+  if (nuF > 0 && scene.sph.filterOrder == FilterOrder::Fourth) {
     // nu <lap u> - nu_f (L_h / b - L_{h/sqrt2} / b1) u, nu_f = beta U0 h: with L_h / b =
     // 2 sum u_ji wide t^3 V_j and L_{h/sqrt2} / b1 = -sum u_ji narrow t1^3 V_j, one sum of
     // u_ji [(-2 nu - 2 nu_f) wide t^3 + (-2 nu - nu_f) narrow t1^3] V_j.
-    const double nuF = scene.sph.filter * h;
     viscousWide_ *= -2.0 * nu_ - 2.0 * nuF;
     viscousNarrow_ *= -2.0 * nu_ - nuF;
+    viscousFactor_ = 1.0;
+    viscous_ = true;
+  } else if (nuF > 0) {
+    // nu <lap u> + nu_f (L_h / b + a_n L_{h/sqrt2} / b1 + a_q L_{h/2} / b2) u. On the lattice
+    // L_s / b_s acts on a mode as -k^2 (1 - k^2 M4_s / (12 b_s) + O(k^4)): a_n and a_q cancel the
+    // k^2 and the k^4 terms, so the filter is O(h^5 k^6) on the resolved flow; it is <= 0 on
+    // every lattice mode (a damping) and reaches 2 to 3 times the fourth-order filter's at the
+    // 2 dx modes. L_s / b_s = -2 sum u_ji g_s V_j / b_s, g_s = (1/r) dW_s/dr.
+    const double rh = m4 / b, rn = m41 / b1, rq = m42 / b2;
+    const double an = (rq - rh) / (rn - rq),
+                 aq = -1.0 - an;  // 1 + an + aq = 0 = rh + an rn + aq rq
+    viscousWide_ = 2.0 * nu_ * G / b - 2.0 * nuF * G / b;
+    viscousNarrow_ = -16.0 * nu_ * G / b1 - 8.0 * nuF * an * G / b1;
+    viscousQuarter_ = -32.0 * nuF * aq * G / b2;
     viscousFactor_ = 1.0;
     viscous_ = true;
   }
@@ -225,7 +244,12 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
       sums.ay -= pij * gy;
       if constexpr (Viscous) {
         const double q = dist * invH, tw = 1.0 - 0.5 * q, t1 = std::max(0.0, 1.0 - M_SQRT1_2 * q);
-        const double kv = (viscousWide_ * tw * tw * tw + viscousNarrow_ * t1 * t1 * t1) * V[j];
+        double kv = viscousWide_ * tw * tw * tw + viscousNarrow_ * t1 * t1 * t1;
+        if (viscousQuarter_ != 0) {
+          const double t2 = std::max(0.0, 1.0 - q);
+          kv += viscousQuarter_ * t2 * t2 * t2;
+        }
+        kv *= V[j];
         sums.vx += du * kv;
         sums.vy += dv * kv;
       }
@@ -359,6 +383,7 @@ kernels::RateTerms Solver::rateTerms() const {
                             viscousFactor_,
                             viscousWide_,
                             viscousNarrow_,
+                            viscousQuarter_,
                             scene_.sph.delta * kernel_.h() * c0_,
                             consistent ? -1.0 : 1.0,
                             gradRhoX_.data(),

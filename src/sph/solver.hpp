@@ -119,6 +119,7 @@ class Solver {
   double deconvolution_ = 0;
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
+  double viscousQuarter_ = 0;  // and t2^3 (W_{h/2}, t2 = 1 - q): the sixth-order filter's
   // Their factor (-2 nu), and whether the pass has the term: with the velocity filter its
   // coefficients are folded into the two weights and the factor is 1.
   double viscousFactor_ = 0;

@@ -161,7 +161,8 @@ void changeField(const Field<S>& f, S& s) {
       {"diffusion", {"antuono", "molteniColagrossi"}},
       {"continuity", {"renormalised", "standard"}},
       {"pressureGradient", {"consistent", "symmetric"}},
-      {"motion", {"lagrangian", "eulerian"}}};
+      {"motion", {"lagrangian", "eulerian"}},
+      {"filterOrder", {"fourth", "sixth"}}};
   switch (f.kind) {
     case FieldKind::Number:
     case FieldKind::Integer: {

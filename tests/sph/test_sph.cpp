@@ -258,6 +258,55 @@ TEST(Solver, EulerianParticlesKeepTheMirrorSymmetryToRoundOff) {
   }
 }
 
+// The velocity filter's damping rate of a shear wave u = A sin(k y) on the lattice at rest
+// (inviscid, no diffusion, Eulerian: du/dt is the filter's alone; the ALE term's u . grad u and
+// the pressure vanish on it), per unit time: -(du/dt) / u at the wave's crest.
+double filterDamping(FilterOrder order, double beta, int wavelengthCells) {
+  Scene s = scene(64, std::numeric_limits<double>::infinity());
+  s.sph.motion = ParticleMotion::Eulerian;
+  s.sph.delta = 0;
+  s.sph.filter = beta;
+  s.sph.filterOrder = order;
+  Solver solver(s);
+  Particles p = solver.particles();
+  const double k = 2.0 * M_PI * s.cells / wavelengthCells;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.u[i] = 1e-3 * std::sin(k * p.y[i]);
+    p.v[i] = 0;
+    p.rho[i] = 1;
+    p.m[i] = 1.0 / (s.cells * s.cells);
+  }
+  solver.setState(p);
+  std::vector<double> drho, du, dv;
+  solver.derivatives(drho, du, dv);
+  std::size_t crest = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.u[i] > p.u[crest]) crest = i;
+  return -du[crest] / p.u[crest];
+}
+
+// The sixth-order filter (filterOrder sixth): the lattice's k^2 and k^4 terms of its three
+// Laplacians cancel, so at the same beta it damps a resolved wave (64 dx, the vortex's scale at
+// 64^2) 500x less than the fourth-order one (measured 3.24e-4 against 6.36e-7 at beta 0.1), and
+// the particle-scale waves as much or more (4 dx: 8.2 against 4.9; 2 dx: 15.9 against 33.2), as
+// the lattice symbols computed apart give.
+TEST(Solver, TheSixthOrderFilterSparesTheResolvedFlowAndDampsTheParticleScale) {
+  using F = FilterOrder;
+  const double resolved4 = filterDamping(F::Fourth, 0.1, 64),
+               resolved6 = filterDamping(F::Sixth, 0.1, 64);
+  const double short4 = filterDamping(F::Fourth, 0.1, 4), short6 = filterDamping(F::Sixth, 0.1, 4);
+  const double nyquist4 = filterDamping(F::Fourth, 0.1, 2),
+               nyquist6 = filterDamping(F::Sixth, 0.1, 2);
+  std::cout << "filter damping per unit time at beta 0.1, fourth / sixth: wavelength 64 dx "
+            << resolved4 << " / " << resolved6 << ", 4 dx " << short4 << " / " << short6
+            << ", 2 dx " << nyquist4 << " / " << nyquist6 << "\n";
+  for (double d : {resolved4, resolved6, short4, short6, nyquist4, nyquist6}) EXPECT_GT(d, 0.0);
+  EXPECT_LT(resolved6, resolved4 / 200);
+  EXPECT_GT(short6, 0.4 * short4);
+  EXPECT_GT(nyquist6, 1.5 * nyquist4);
+  EXPECT_LT(std::abs(filterDamping(F::Sixth, 0.0, 4)), 1e-12) << "beta 0: no filter (round-off)";
+}
+
 TEST(Solver, TheStateIsSetOnlyBeforeTheFirstStep) {
   Scene s = scene(8, 100);
   Solver solver(s);
