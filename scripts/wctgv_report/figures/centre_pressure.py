@@ -1,6 +1,8 @@
 """Figure "centrePressure": the benchmark's figure, the centre-pressure relative error of the
 classic and wc starts against time (from each run's per-step history where it has one), and the
 table of their acoustic noise, from the history and from the written times side by side."""
+import math
+
 from ..formatting import DL, KEY_SHORT, Table, fmt, fmt_re
 from ..measures import centre_error_curve, noise_groups, points_per_period
 from ..plotting import INIT_COLOUR, legend, plt, save_figure, shade
@@ -97,12 +99,12 @@ def fig_centre_pressure(study, sec):
                 seen[init] += 1
                 c = shade(INIT_COLOUR.get(init, "tab:gray"), k, n)
                 label = study.label(r, ["initialState"] + rest, solver=False)
-                # Thin lines, so that the ringing stays readable; the wc curve on top of the
-                # classic one it is to be compared with. Written times alone are samples, not
-                # a curve: their points are marked.
+                # Thin lines, so that the ringing stays readable; the finest runs on top, and
+                # at each resolution the wc curve over the classic one it is compared with.
+                # Written times alone are samples, not a curve: their points are marked.
                 ax.plot(t, e, color=c, lw=0.8 if source == "history" else 1.0,
                         marker=None if source == "history" else "o", ms=2.5,
-                        zorder=3 if init == "wc" else 2,
+                        zorder=20 - 2 * k + (1 if init == "wc" else 0),
                         label=label + ("" if source == "history" else " (written times)"))
             ax.axhline(0, color="k", lw=0.5, zorder=1)
             ax.set_title(f"{solver}: Ma={fmt(ma)}, Re={fmt_re(re)}", fontsize=10)
@@ -130,7 +132,7 @@ def curves_note(drawn):
     if dense:
         d, r = min(dense, key=lambda x: x[0])
         parts.append(f"Curves from each run's centre pressure at every time step (centre.csv): "
-                     f"at least {fmt(float(int(d)))} points per acoustic period Ma/2 "
+                     f"at least {math.floor(d + 1e-9)} points per acoustic period Ma/2 "
                      f"(fewest: {r.solver}, {r.case}).")
     if sparse:
         names = sorted({r.solver for r in sparse})
