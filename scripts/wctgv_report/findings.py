@@ -4,8 +4,8 @@ import math
 
 from .formatting import KEY_SHORT, Table, cells_text, fmt, fmt_re, g4, pct
 from .measures import (EXPECTED_ORDER, KE_DEGRADED, TOO_COARSE, U_DEGRADED, classify, ke_change,
-                       noise_groups, order_label, study_const, work_precision_winner,
-                       convergence_stops, work_points)
+                       mode_label, nearest_mode, noise_groups, order_label, study_const,
+                       work_precision_winner, convergence_stops, work_points)
 from .values import finite, group_by, jsonable, num, same_value
 
 MAX_ORDER_FINDINGS = 8
@@ -104,6 +104,44 @@ def noise_findings(study):
         found.append(Finding("noise ratio",
                              f"{solver}, {where_text(study, others, [values[k] for k in others], solver)}",
                              sentence, ratio, expected, caveat))
+    return found
+
+
+def spectrum_findings(study):
+    """Where the classic start's centre error rings loudest, against the predicted modes: one
+    finding per solver and values of the other varied keys, its Mach numbers in one sentence."""
+    if "centreSpectrum" not in study.figures:
+        return []
+    runs = [r for r in study.runs if r.ok and r.p("initialState") == "classic" and
+            r.spectrum is not None and r.spectrum["peaks"]]
+    rest = [k for k in study.vary if k not in ("mach", "initialState")]
+    found = []
+    for key, grp in group_by(runs, lambda r: (r.solver,) + tuple(
+            r.p(k) if k in study.relevant(rest, r.solver) else None for k in rest)):
+        grp.sort(key=lambda r: num(r.p("mach")))
+        tops, modes = [], []
+        for r in grp:
+            top = max(r.spectrum["peaks"], key=lambda p: num(p["amplitude"]))
+            tops.append(top)
+            modes.append(nearest_mode(top["frequency"], r.spectrum["acousticModes"]))
+        if any(m is None for m in modes):
+            continue
+        where = where_text(study, rest, list(key[1:]), key[0])
+        each = "; ".join(
+            f"at Mach {fmt(r.p('mach'))} f = {g4(t['frequency'])} against |k|/2π = "
+            f"{mode_label(m['k'])}'s {g4(m['frequency'])} "
+            f"({pct(t['frequency'] / m['frequency'] - 1)})"
+            for r, t, m in zip(grp, tops, modes))
+        sentence = (f"The strongest peak of {key[0]}'s classic-start centre error"
+                    f"{f' ({where})' if where else ''} and the predicted acoustic mode nearest "
+                    f"it (f = c0 |k|/2π): {each}.")
+        silent = sorted({mode_label(m["k"]) for m in modes if not m["atCentre"]})
+        caveat = (f"The theory has |k|/2π = {', '.join(silent)} silent at the centre "
+                  "(src/metrics/centre_spectrum.hpp), yet here it is the mode nearest the "
+                  "strongest peak." if silent else None)
+        found.append(Finding("loudest mode", f"{key[0]}, classic" + (f", {where}" if where else ""),
+                             sentence, [t["frequency"] for t in tops],
+                             [m["frequency"] for m in modes], caveat))
     return found
 
 
@@ -232,7 +270,7 @@ def work_precision_findings(study):
 
 # The findings, one generator per measure: a new measure (e.g. errors against a reference
 # solution) is one more line here and its definition below.
-FINDINGS = [noise_findings, order_findings, ke_findings, stability_findings,
+FINDINGS = [noise_findings, spectrum_findings, order_findings, ke_findings, stability_findings,
             work_precision_findings]
 DEFINITIONS = {
     "noise": "acoustic noise: the time-RMS over [0, T] of the centre-pressure error "
@@ -243,6 +281,9 @@ DEFINITIONS = {
                            "the measure of a run without a per-step history: at Mach 0.1 the "
                            "loudest mode rings with period Ma/2 = 0.05, and writes every 0.02 "
                            "sample it below its Nyquist rate.",
+    "loudest mode": "the frequency of the strongest peak of a run's centre-error spectrum and "
+                    "the predicted acoustic mode nearest it (see acoustic modes), with their "
+                    "relative offset: the mesh's or particles' dispersion lowers it.",
     "acoustic modes": "the wavevectors k of the classic start's O(Ma) pressure error (2π (2,0), "
                       "(2,2), (1,3), (4,0), (2,4)), each ringing at f = c0 |k| / 2π with "
                       "c0 = 1/Ma; the spectrum is the amplitude spectrum of the centre error over "

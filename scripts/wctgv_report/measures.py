@@ -118,6 +118,23 @@ def points_per_period(r, t):
     return float(acoustic_period(r.p("mach")) / steps.max())
 
 
+def mode_label(k):
+    """|k|/2 pi of a mode as the wavevector's integers give it: 2, √8, √10, 4, √20."""
+    q2 = (num(k) / (2 * math.pi)) ** 2
+    n = round(q2)
+    if abs(q2 - n) > 1e-6 * max(1.0, q2):
+        return fmt(math.sqrt(q2))
+    root = math.isqrt(n)
+    return str(root) if root * root == n else f"√{n}"
+
+
+def nearest_mode(f, modes):
+    # Every mode, those predicted silent at the centre too: a peak there says the prediction
+    # misses something.
+    known = [m for m in modes if finite(m["frequency"])]
+    return min(known, key=lambda m: abs(m["frequency"] - f)) if known and finite(f) else None
+
+
 def work_points(study):
     """The ok runs with a wall time and a velocity error: the work-precision figure's points."""
     return [r for r in study.runs if r.ok and finite(r.wall_s) and r.wall_s > 0

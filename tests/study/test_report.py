@@ -565,6 +565,22 @@ class HistoryStudyTest(unittest.TestCase):
                  if f["measure"] == "noise ratio"}
         self.assertEqual(found, {f"{s}, Ma={ma:g}, Re=inf": v for (s, ma), v in ratios.items()})
 
+    def test_the_loudest_mode_finding(self):
+        found = {f["where"]: f for f in self.summary["keyFindings"]
+                 if f["measure"] == "loudest mode"}
+        self.assertEqual(sorted(found), ["sonicLiquidFoam, classic", "sph, classic"])
+        for f in found.values():
+            solver = f["where"].split(",")[0]
+            runs = sorted((r for r in self.study.runs if r.solver == solver and
+                           r.p("initialState") == "classic"), key=lambda r: r.p("mach"))
+            tops = [max(r.spectrum["peaks"], key=lambda p: p["amplitude"]) for r in runs]
+            self.assertEqual(f["value"], [t["frequency"] for t in tops])
+            for t, m, r in zip(tops, f["expected"], runs):
+                self.assertIn(m, [x["frequency"] for x in r.spectrum["acousticModes"]])
+                self.assertLessEqual(abs(t["frequency"] - m), 2 / 0.2)
+            self.assertIn(f"at Mach 0.05 f = {tops[0]['frequency']:.4g} against |k|/2π = ",
+                          f["sentence"])
+
     def test_the_spectrum_is_drawn_with_the_predicted_modes(self):
         fig = self.figure("centreSpectrum")
         self.assertEqual(fig["file"], "figures/centreSpectrum.png")
@@ -574,7 +590,7 @@ class HistoryStudyTest(unittest.TestCase):
         for solver, re, ma, runs, modes in panels:
             self.assertEqual(len(runs), 2)
             # f = c0 |k| / 2 pi, c0 = 1 / Ma, for 2 pi (2,0), (2,2), (1,3), (4,0), (2,4)
-            self.assertEqual([self.cs.mode_label(m["k"]) for m in modes],
+            self.assertEqual([self.m.mode_label(m["k"]) for m in modes],
                              ["2", "√8", "√10", "4", "√20"])
             for m in modes:
                 self.assertAlmostEqual(m["frequency"], m["k"] / (2 * math.pi) / ma, places=9)

@@ -2,23 +2,12 @@
 centre-pressure error, classic against wc start, beside the acoustic modes the theory predicts
 for the classic start's O(Ma) error (f = c0 |k| / 2 pi). The spectrum is the toolkit's
 (summary.json's centreSpectrum, computed from the per-step history): drawn, not recomputed."""
-import math
-
 import matplotlib.transforms
 
 from ..formatting import KEY_SHORT, Table, fmt, fmt_re
+from ..measures import mode_label, nearest_mode
 from ..plotting import INIT_COLOUR, legend, plt, save_figure, shade
 from ..values import distinct, finite, num, same_value
-
-
-def mode_label(k):
-    """|k|/2 pi of a mode as the wavevector's integers give it: 2, √8, √10, 4, √20."""
-    q2 = (num(k) / (2 * math.pi)) ** 2
-    n = round(q2)
-    if abs(q2 - n) > 1e-6 * max(1.0, q2):
-        return fmt(math.sqrt(q2))
-    root = math.isqrt(n)
-    return str(root) if root * root == n else f"√{n}"
 
 
 def panels(study):
@@ -37,13 +26,6 @@ def panels(study):
                 modes = here[0].spectrum["acousticModes"] if here else []
                 out.append((solver, re, ma, here, modes))
     return out
-
-
-def nearest_mode(f, modes):
-    # Every mode, those predicted silent at the centre too: a peak there says the prediction
-    # misses something.
-    known = [m for m in modes if finite(m["frequency"])]
-    return min(known, key=lambda m: abs(m["frequency"] - f)) if known and finite(f) else None
 
 
 def spectrum_table(study, found):
