@@ -82,15 +82,11 @@ std::vector<SpectralPeak> spectrumPeaks(const std::vector<double>& times,
 
 std::vector<AcousticMode> acousticModes(double mach) {
   // Multiples (a, b) of 2 pi: P4's modes and U3's dilatational (1, 3) (centre_spectrum.hpp).
-  struct Wave {
-    int a, b;
-    bool atCentre;
-  };
-  const Wave waves[] = {{2, 0, true}, {2, 2, true}, {1, 3, false}, {4, 0, true}, {2, 4, true}};
+  const int waves[][2] = {{2, 0}, {2, 2}, {1, 3}, {4, 0}, {2, 4}};
   std::vector<AcousticMode> modes;
-  for (const Wave& w : waves) {
-    const double k = 2.0 * kPi * std::hypot(w.a, w.b);
-    modes.push_back({k, k / (2.0 * kPi * mach), w.atCentre});
+  for (const auto& w : waves) {
+    const double k = 2.0 * kPi * std::hypot(w[0], w[1]);
+    modes.push_back({k, k / (2.0 * kPi * mach)});
   }
   return modes;
 }

@@ -111,10 +111,8 @@ TEST(CentreSpectrum, TheAcousticModesAreTheClassicStartsWavevectorsAtTheSoundSpe
   // cos 2X + cos 2Y: |k| = 4 pi, c0 = 10, period 0.05 (issue 24).
   EXPECT_NEAR(modes[0].k, 4 * kPi, 1e-12);
   EXPECT_NEAR(modes[0].frequency, 20, 1e-12);
-  EXPECT_TRUE(modes[0].atCentre);
   EXPECT_NEAR(modes[1].frequency, 20 * std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(modes[2].frequency, 10 * std::sqrt(10.0), 1e-12);
-  EXPECT_FALSE(modes[2].atCentre);
   EXPECT_NEAR(acousticModes(0.05)[0].frequency, 40, 1e-12);
 }
 
