@@ -86,7 +86,7 @@ std::vector<AcousticMode> acousticModes(double mach) {
   std::vector<AcousticMode> modes;
   for (const auto& w : waves) {
     const double k = 2.0 * kPi * std::hypot(w[0], w[1]);
-    modes.push_back({k, k / (2.0 * kPi * mach)});
+    modes.push_back({k, k / (2.0 * kPi * mach), w[0] != 1});
   }
   return modes;
 }

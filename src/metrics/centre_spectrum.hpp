@@ -33,6 +33,9 @@ std::vector<SpectralPeak> spectrumPeaks(const std::vector<double>& times,
 struct AcousticMode {
   double k = 0;          // |k|
   double frequency = 0;  // c0 |k| / (2 pi)
+  // Its standing-wave pattern is not zero at the centre: false for (1, 3), which the centre hears
+  // only through the vortex's advection of it (above).
+  bool atCentre = true;
 };
 // The classic start's acoustic modes (above), ascending in |k|.
 std::vector<AcousticMode> acousticModes(double mach);

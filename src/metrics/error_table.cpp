@@ -86,7 +86,9 @@ std::string summaryJson(const std::string& casePath, const std::string& solver, 
       peaks.push_back(
           {{"frequency", json::number(p.frequency)}, {"amplitude", json::number(p.amplitude)}});
     for (const AcousticMode& m : acousticModes(scene.scales.mach))
-      modes.push_back({{"k", json::number(m.k)}, {"frequency", json::number(m.frequency)}});
+      modes.push_back({{"k", json::number(m.k)},
+                       {"frequency", json::number(m.frequency)},
+                       {"atCentre", m.atCentre}});
     s["centreSpectrum"] = {{"peaks", peaks}, {"acousticModes", modes}};
   }
   const auto cols = errorColumns();

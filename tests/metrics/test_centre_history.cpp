@@ -113,6 +113,9 @@ TEST(CentreSpectrum, TheAcousticModesAreTheClassicStartsWavevectorsAtTheSoundSpe
   EXPECT_NEAR(modes[0].frequency, 20, 1e-12);
   EXPECT_NEAR(modes[1].frequency, 20 * std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(modes[2].frequency, 10 * std::sqrt(10.0), 1e-12);
+  // U3's (1, 3) pattern c3X cY - cX c3Y is zero at the centre; the others' are not.
+  EXPECT_FALSE(modes[2].atCentre);
+  EXPECT_TRUE(modes[0].atCentre && modes[1].atCentre && modes[3].atCentre && modes[4].atCentre);
   EXPECT_NEAR(acousticModes(0.05)[0].frequency, 40, 1e-12);
 }
 
