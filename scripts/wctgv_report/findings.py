@@ -135,10 +135,10 @@ def spectrum_findings(study):
         sentence = (f"The strongest peak of {key[0]}'s classic-start centre error"
                     f"{f' ({where})' if where else ''} and the predicted acoustic mode nearest "
                     f"it (f = c0 |k|/2π): {each}.")
-        silent = sorted({mode_label(m["k"]) for m in modes if not m["atCentre"]})
-        caveat = (f"The theory has |k|/2π = {', '.join(silent)} silent at the centre "
-                  "(src/metrics/centre_spectrum.hpp), yet here it is the mode nearest the "
-                  "strongest peak." if silent else None)
+        silent = sorted({mode_label(m["k"]) for m in modes if m.get("atCentre") is False})
+        caveat = (f"The standing-wave pattern of |k|/2π = {', '.join(silent)} is zero at the "
+                  "centre: the centre hears that wave through the vortex's advection of it "
+                  "(src/metrics/centre_spectrum.hpp)." if silent else None)
         found.append(Finding("loudest mode", f"{key[0]}, classic" + (f", {where}" if where else ""),
                              sentence, [t["frequency"] for t in tops],
                              [m["frequency"] for m in modes], caveat))

@@ -273,13 +273,13 @@ def read_errors_summary(study_dir, run):
         return
     ok = isinstance(spectrum, dict)
     for key, fields in (("peaks", ("frequency", "amplitude")),
-                        ("acousticModes", ("k", "frequency", "atCentre"))):
+                        ("acousticModes", ("k", "frequency"))):
         items = spectrum.get(key) if ok else None
         ok = ok and isinstance(items, list) and all(
             isinstance(x, dict) and all(f in x for f in fields) for x in items)
     if not ok:
         raise InputError(path, "expected \"centreSpectrum\" to hold \"peaks\" [{frequency, "
-                               "amplitude}] and \"acousticModes\" [{k, frequency, atCentre}]")
+                               "amplitude}] and \"acousticModes\" [{k, frequency}]")
     run.spectrum = spectrum
 
 

@@ -129,8 +129,8 @@ def mode_label(k):
 
 
 def nearest_mode(f, modes):
-    # Every mode, those predicted silent at the centre too: a peak there says the prediction
-    # misses something.
+    # Every mode, (1,3) too: its standing-wave pattern is zero at the centre, but the vortex
+    # advects it into patterns that are not (src/metrics/centre_spectrum.hpp).
     known = [m for m in modes if finite(m["frequency"])]
     return min(known, key=lambda m: abs(m["frequency"] - f)) if known and finite(f) else None
 

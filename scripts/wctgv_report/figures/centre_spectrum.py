@@ -32,7 +32,7 @@ def spectrum_table(study, found):
     rest = [k for k in study.vary if k not in ("mach", "reynolds")]
     table = Table(["solver", "Ma", "Re"] + [KEY_SHORT.get(k, k) for k in rest] + [
         "strongest frequency", "amplitude", "nearest mode |k|/2π", "mode frequency",
-        "offset", "mode at centre", "peaks"], none_as={"Re": "inf"})
+        "offset", "peaks"], none_as={"Re": "inf"})
     for solver, re, ma, runs, modes in found:
         for r in runs:
             peaks = r.spectrum["peaks"]
@@ -42,8 +42,7 @@ def spectrum_table(study, found):
             table.add(solver, ma, re, *[r.p(k) if k in study.relevant([k], solver) else None
                                         for k in rest],
                       top["frequency"], top["amplitude"], mode_label(m["k"]) if m else None,
-                      m["frequency"] if m else None, offset, m["atCentre"] if m else None,
-                      len(peaks))
+                      m["frequency"] if m else None, offset, len(peaks))
     return table
 
 
@@ -86,15 +85,17 @@ def fig_centre_spectrum(study, sec):
         floor = min(amps) / 3 if amps else 1e-6
         top = max([m["frequency"] for m in modes if finite(m["frequency"])] +
                   [p["frequency"] for ps in drawn.values() for p in ps] + [1.0])
-        # The predicted modes first, under the stems; a mode silent at the centre ((1,3)) faint.
+        # The predicted modes first, under the stems; one whose standing-wave pattern is zero
+        # at the centre (atCentre false) faint.
         mark = matplotlib.transforms.blended_transform_factory(ax.transData, ax.transAxes)
         for m in modes:
             if not finite(m["frequency"]):
                 continue
-            ax.axvline(m["frequency"], color="0.35" if m["atCentre"] else "0.75", lw=0.8,
-                       ls="--" if m["atCentre"] else ":", zorder=1)
+            heard = m.get("atCentre") is not False
+            ax.axvline(m["frequency"], color="0.35" if heard else "0.75", lw=0.8,
+                       ls="--" if heard else ":", zorder=1)
             ax.text(m["frequency"], 0.98, mode_label(m["k"]), transform=mark, rotation=90,
-                    ha="right", va="top", fontsize=7, color="0.3" if m["atCentre"] else "0.6")
+                    ha="right", va="top", fontsize=7, color="0.3" if heard else "0.6")
         runs = sorted(runs, key=lambda r: (r.p("initialState") == "wc",
                                            -num(r.p("cells")) if finite(r.p("cells")) else 0))
         seen = {}
@@ -129,10 +130,12 @@ def fig_centre_spectrum(study, sec):
     fig.tight_layout()
     save_figure(fig, study, sec)
     notes = ["Up to 5 strongest peaks per run (summary.json's centreSpectrum: the error over "
-             "F²/2, linear trend removed, Hann window); dotted: a mode the theory predicts "
-             "silent at the centre; peaks below 10⁻⁴ of the panel's strongest are not drawn "
+             "F²/2, linear trend removed, Hann window); peaks below 10⁻⁴ of the panel's strongest are not drawn "
              "(the table's count has them); the table's offset: the strongest peak's frequency "
              "over its nearest mode's, minus 1."]
+    if any(m.get("atCentre") is False for f in found for m in f[4]):
+        notes.append("Dotted: a mode whose standing-wave pattern is zero at the centre "
+                     "(atCentre false), heard there through the vortex's advection of it.")
     if without:
         notes.append(f"{', '.join(without)}: no per-step history, no spectrum.")
     sec.note = " ".join(notes)
