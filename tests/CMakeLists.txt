@@ -90,7 +90,7 @@ add_test(NAME verification.sonicLiquidFoam.noise COMMAND ${PROJECT_SOURCE_DIR}/s
 set_tests_properties(verification.sonicLiquidFoam.noise PROPERTIES LABELS "verification;openfoam"
   TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
 # The benchmark's headline with the particle solver at its defaults, Mach 0.1, 64^2: measured
-# noise 2.0e-3 (wc) against 8.9e-3 (classic), ratio 0.23 (docs/sph.md).
+# noise 1.79e-3 (wc) against 7.73e-3 (classic), ratio 0.23 (docs/sph.md).
 add_test(NAME verification.sph.noise COMMAND ${PROJECT_SOURCE_DIR}/scripts/verify-noise
   --solver sph --mach 0.1 --cells 64 --max-ratio 0.3)
 set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"

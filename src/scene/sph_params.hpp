@@ -97,21 +97,21 @@ struct SphParams {
   // Lagrangian particles rearrange where the vortex compresses the lattice at its hyperbolic
   // points, each choice of the rearrangement a symmetry-breaking saddle (docs/sph.md,
   // stability). `shifting` and its parameters apply to Lagrangian motion only.
-  ParticleMotion motion = ParticleMotion::Lagrangian;
+  ParticleMotion motion = ParticleMotion::Eulerian;
   // beta of the velocity filter -beta U0 h (L_h / b - L_{h/sqrt2} / b1) u in the momentum: the
   // difference of the viscous term's two Morris Laplacians, O(h^2 k^4) on the vortex, ~7/h^2 at
   // the particle scale. Eulerian particles need it: without it the centred advection's
   // particle-scale modes grow (~6 per unit time at 64^2) until the run stops at t ~ 6.
-  double filter = 0.0;
+  double filter = 0.2;
   // The filter's operator. Sixth: a third Morris Laplacian (W_{h/2}) in the same pair sum, the
   // three weighted so that the lattice's k^2 and k^4 terms cancel; for the same damping of the
   // particle-scale modes it damps the resolved vortex far less (docs/sph.md, stability).
-  FilterOrder filterOrder = FilterOrder::Fourth;
+  FilterOrder filterOrder = FilterOrder::Sixth;
   // The ALE term's velocity gradient taken of u~ = u - a lap u, deconvolved like the pressure
   // (lap u in the density-derivative pass, the u~ sums in the rates pass): with Eulerian particles
   // the renormalised gradient's O((kh)^2) smoothing error in u . grad u, against the deconvolved
   // grad p, moves the pressure to another discrete balance (docs/sph.md, stability).
-  bool deconvolveAdvection = false;
+  bool deconvolveAdvection = true;
   double shiftStrength = 16.0;
   double shiftR = 0.2;  // the tensile-instability term 1 + R (W / W(dx))^n
   double shiftN = 4.0;

@@ -25,6 +25,11 @@ Scene sceneWith(double reynolds, DensityDiffusion diffusion, bool shifting,
   s.scales.reynolds = reynolds;
   s.endTime = 0.05;
   s.writeInterval = 0.05;
+  // Lagrangian particles, no filter: the list rebuilt as they move (the Eulerian set below).
+  s.sph.motion = ParticleMotion::Lagrangian;
+  s.sph.filter = 0;
+  s.sph.filterOrder = FilterOrder::Fourth;
+  s.sph.deconvolveAdvection = false;
   s.sph.diffusion = diffusion;
   s.sph.shifting = shifting;
   s.sph.pressureGradient = gradient;
@@ -75,15 +80,14 @@ TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
   }
 }
 
-// Eulerian particles with the velocity filter and the deconvolved advection, inviscid and
-// viscous: the filter's weights are folded into the viscous ones, the ALE velocity is -u at every
-// stage, the advection's extra passes are each engine's own, and the results agree.
+// Eulerian particles with the velocity filter and the deconvolved advection (the defaults),
+// inviscid and viscous: the sixth-order filter's three kernels are folded into the viscous ones,
+// the ALE velocity is -u at every stage, the advection's sums are each engine's own, and the
+// results agree.
 TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
   for (const double reynolds : {std::numeric_limits<double>::infinity(), 100.0}) {
     Scene s = sceneWith(reynolds, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
-    s.sph.motion = ParticleMotion::Eulerian;
-    s.sph.filter = 0.05;
-    s.sph.deconvolveAdvection = true;
+    s.sph = SphParams{};  // the defaults: Eulerian, the sixth-order filter, u~
     Solver vector(s, Engine::Vector), reference(s, Engine::Reference);
     vector.advance(0.05);
     reference.advance(0.05);
@@ -93,7 +97,7 @@ TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
     Solver plain(s);
     plain.advance(0.05);
     EXPECT_GT(difference(vector.particles(), plain.particles()), 1e-6) << "the filter acts";
-    s.sph.filter = 0.05;
+    s.sph.filter = SphParams{}.filter;
     s.sph.deconvolveAdvection = false;
     Solver plainAdvection(s);
     plainAdvection.advance(0.05);

@@ -25,6 +25,9 @@ Scene reproScene() {
   s.writeInterval = 0.05;
   s.sph.diffusion = DensityDiffusion::Antuono;
   s.sph.shifting = true;
+  s.sph.motion = ParticleMotion::Lagrangian;  // the Eulerian set: its own test below
+  s.sph.filter = 0;
+  s.sph.deconvolveAdvection = false;
   return s;
 }
 

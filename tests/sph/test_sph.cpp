@@ -109,6 +109,16 @@ Scene scene(int n, double reynolds) {
   return s;
 }
 
+// The Lagrangian scheme (the defaults before the Eulerian set): particles that move with the
+// flow and the shifting, no filter; for the tests of what the lattice's rearrangement does.
+Scene lagrangian(Scene s) {
+  s.sph.motion = ParticleMotion::Lagrangian;
+  s.sph.filter = 0;
+  s.sph.filterOrder = FilterOrder::Fourth;
+  s.sph.deconvolveAdvection = false;
+  return s;
+}
+
 // Scales far from 1, so that a value written in the wrong units fails.
 Scene dimensionalScene() {
   Scene s = scene(8, 100);
@@ -120,7 +130,8 @@ Scene dimensionalScene() {
 
 // RMS error of du/dt at t = 0 against the inviscid Lagrangian acceleration -grad p / rho.
 double accelerationError(int n, PressureGradient gradient = PressureGradient::Consistent) {
-  Scene s = scene(n, std::numeric_limits<double>::infinity());
+  // Lagrangian: the Eulerian du/dt has -u . grad u too.
+  Scene s = lagrangian(scene(n, std::numeric_limits<double>::infinity()));
   s.sph.delta = 0.0;
   s.sph.pressureGradient = gradient;
   Solver solver(s);
@@ -199,7 +210,7 @@ TEST(Solver, KineticEnergyDecayAtRe100) {
 // -5.2e-4 with the standard divergence and -3.6e-5 with the renormalised one when left alone;
 // below 1e-11 for both with holdVolume.
 double volumeDriftAt(Continuity continuity, bool holdVolume) {
-  Scene s = scene(32, 100);
+  Scene s = lagrangian(scene(32, 100));  // the lattice sheared by moving particles
   s.writeInterval = 0.1;
   s.sph.continuity = continuity;
   s.sph.holdVolume = holdVolume;
@@ -237,16 +248,13 @@ double mirrorDefect(const Particles& p, int n) {
 
 // Issue 23: the lattice and the initial state are mirror-symmetric, and so is every sum of the
 // scheme, so only round-off breaks the symmetry. Eulerian particles do not amplify it (defect
-// ~1e-15 at t = 1); the default Lagrangian particles rearrange where the vortex compresses the
+// ~1e-15 at t = 1, the defaults); Lagrangian particles rearrange where the vortex compresses the
 // lattice and amplify it to 8.5e-2 by t = 1 (scripts/sph-stability, docs/sph.md).
 TEST(Solver, EulerianParticlesKeepTheMirrorSymmetryToRoundOff) {
   Scene s = scene(32, std::numeric_limits<double>::infinity());
   s.endTime = 1.0;
   s.writeInterval = 0.5;
-  s.sph.motion = ParticleMotion::Eulerian;
-  s.sph.filter = 0.05;
-  s.sph.deconvolveAdvection = true;
-  Solver solver(s);
+  Solver solver(s);  // the defaults: Eulerian particles, the sixth-order filter, u~
   const std::vector<double> x0 = solver.particles().x, y0 = solver.particles().y;
   solver.advance(1.0);
   const Particles& p = solver.particles();
