@@ -98,8 +98,20 @@ std::optional<metrics::CentreHistory> centreHistory(const std::string& path,
   std::vector<double> p = reader.field(*zero, "p").values;
   for (double& v : p) v = scene.scales.fromPressure(v);
   const metrics::CentreStencil stencil = metrics::centreStencil(scene, fv);
-  return metrics::probeHistory(scene, exact, stencil, *files,
-                               metrics::meshRow(scene, exact, stencil, fv, p, 0.0));
+  metrics::CentreHistory h = metrics::probeHistory(
+      scene, exact, stencil, *files, metrics::meshRow(scene, exact, stencil, fv, p, 0.0));
+  // A run restarted from a later time writes its function objects' files under that time: the
+  // history from 0 would stop short of the run.
+  double latest = 0;
+  for (const auto& t : written) latest = std::max(latest, scene.scales.fromTime(t.value));
+  if (h.back().time < latest && !sameTime(h.back().time, latest)) {
+    out << "wctgv: warning: " << files->probesPath
+        << ": ends at t = " << shortestText(h.back().time) << ", before the latest written time "
+        << shortestText(latest)
+        << " (a run restarted later?): the acoustic noise is from the written times alone\n";
+    return std::nullopt;
+  }
+  return h;
 }
 
 class OpenfoamRunner : public Runner {

@@ -232,6 +232,26 @@ TEST(OpenFoamFiles, TheCentreHistoryHasEveryStepAndAgreesWithTheWrittenTimes) {
   const std::string summary = readFile(results + "/summary.json");
   EXPECT_NE(summary.find("\"acousticNoiseFrom\": \"history\""), std::string::npos) << summary;
 
+  // Files that stop short of the written times (a run restarted from a later time writes its
+  // own under that time): the noise from the written times, with a warning.
+  const auto files = readCentreFiles(dir);
+  ASSERT_TRUE(files);
+  for (const std::string& path : {files->probesPath, files->meanPath}) {
+    const std::string text = readFile(path);
+    std::size_t cut = 0;
+    for (int rows = 0; rows < 25; ++rows) cut = text.find('\n', cut) + 1;  // header and a few
+    writeFileAtomic(path, text.substr(0, cut));
+  }
+  std::ostringstream shorter;
+  EXPECT_FALSE(openfoam.measure(dir, {}, shorter).history);
+  EXPECT_NE(shorter.str().find("wctgv: warning: " + files->probesPath + ": ends at t = "),
+            std::string::npos)
+      << shorter.str();
+  EXPECT_NE(shorter.str().find(", before the latest written time 0.02 (a run restarted later?): "
+                               "the acoustic noise is from the written times alone\n"),
+            std::string::npos)
+      << shorter.str();
+
   // As a case written before the function objects: none in controlDict, none of their output.
   const std::string control = readFile(dir + "/system/controlDict");
   writeFileAtomic(dir + "/system/controlDict",
