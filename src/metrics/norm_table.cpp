@@ -125,7 +125,7 @@ std::string timesTable(const std::vector<TimeErrors>& times) {
     if (c.table) shown.push_back(&c);
   auto pad = [](std::string text, std::size_t width) {
     if (text.size() < width) text.resize(width, ' ');
-    return text + ' ';
+    return text + "  ";
   };
   // Wide enough for the name and for -1.234e-05.
   auto width = [](const Column* c) { return std::max<std::size_t>(c->name.size(), 10); };
