@@ -83,7 +83,7 @@ const std::vector<Field<SphParams>>& sphFields() {
           "motion", &P::motion, [](ParticleMotion m) { return toString(m); }, parseParticleMotion,
           "lagrangian or eulerian (particles fixed)")),
       field::optional(field::number("filter", &P::filter,
-                                    "velocity filter -beta U0 h (L_h/b - L_h/sqrt2/b1) u",
+                                    "velocity filter beta U0 h F u, F: filterOrder's operator",
                                     Range::closed(0, 1))),
       field::optional(field::choice(
           "filterOrder", &P::filterOrder, [](FilterOrder o) { return toString(o); },

@@ -96,12 +96,14 @@ struct SphParams {
   // mirror-symmetric, so the flow's symmetry breaks only by round-off and nothing amplifies it;
   // Lagrangian particles rearrange where the vortex compresses the lattice at its hyperbolic
   // points, each choice of the rearrangement a symmetry-breaking saddle (docs/sph.md,
-  // stability). `shifting` and its parameters apply to Lagrangian motion only.
+  // stability): Eulerian by default since issue 23. `shifting` and its parameters apply to
+  // Lagrangian motion only.
   ParticleMotion motion = ParticleMotion::Eulerian;
-  // beta of the velocity filter -beta U0 h (L_h / b - L_{h/sqrt2} / b1) u in the momentum: the
-  // difference of the viscous term's two Morris Laplacians, O(h^2 k^4) on the vortex, ~7/h^2 at
-  // the particle scale. Eulerian particles need it: without it the centred advection's
-  // particle-scale modes grow (~6 per unit time at 64^2) until the run stops at t ~ 6.
+  // beta of the velocity filter beta U0 h F u in the momentum, F filterOrder's operator (fourth:
+  // -(L_h / b - L_{h/sqrt2} / b1), the difference of the viscous term's two Morris Laplacians,
+  // O(h^2 k^4) on the vortex, ~7/h^2 at the particle scale). Eulerian particles need it: without
+  // it the centred advection's particle-scale modes grow (~6 per unit time at 64^2) until the run
+  // stops at t ~ 6. 0.2 with the sixth-order operator: ke -0.86% at t = 10 (64^2, inviscid).
   double filter = 0.2;
   // The filter's operator. Sixth: a third Morris Laplacian (W_{h/2}) in the same pair sum, the
   // three weighted so that the lattice's k^2 and k^4 terms cancel; for the same damping of the
