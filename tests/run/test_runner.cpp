@@ -253,9 +253,10 @@ TEST(SpectralRunner, ItsCentrePressureNoiseIsTheInitialStatesAlone) {
 // The history of every step, row by row the written times' measure: for SPH the same centre
 // value and volume mean to the bit; its exact mean (the analytic 0) against the particles'
 // volume-weighted mean of the exact field, which differs by the particles' quadrature error of
-// p (O(0.25)) with weights m/rho that move with the flow: measured 6.4e-5 at t = 0.05 and
-// 1.2e-4 at 0.1 on 16^2, so 3e-4 bounds it and a sign or scale slip (O(0.1)) is caught. The run
-// record's noise is the history's, and measuring the written files again keeps the history.
+// p (O(0.25)) with weights m/rho: measured 1.1e-4 at t = 0.05 and 6.6e-6 at 0.1 on 16^2 with the
+// default (Eulerian) particles, 6.4e-5 and 1.2e-4 with Lagrangian ones, so 3e-4 bounds it and a
+// sign or scale slip (O(0.1)) is caught. The run record's noise is the history's, and measuring
+// the written files again keeps the history.
 TEST(SphRunner, RecordsTheCentrePressureAtEveryStep) {
   TempDir tmp;
   const std::string c = smallCase(tmp, 0.1, 0.05);
