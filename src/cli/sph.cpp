@@ -59,7 +59,8 @@ void setupSph(CLI::App& app) {
       ->check(CLI::Range(0, 4096));
   sub->add_flag("--progress", o->progress, "print the progress line even when not on a terminal");
   sub->add_option("--shifting", o->shifting,
-                  "particle shifting, written into the case's wctgvDict (sph.shifting)")
+                  "particle shifting of Lagrangian particles (sph.motion lagrangian), written "
+                  "into the case's wctgvDict (sph.shifting)")
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_option("--diffusion", o->diffusion,
                   "density diffusion, written into the case's wctgvDict (sph.diffusion)")
@@ -84,6 +85,12 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
     run::checkCase(o.casePath, foam::readScene(o.casePath), foam::sceneDictPath(o.casePath), true,
                    out);
     Scene scene = foam::readScene(o.casePath);
+    // Eulerian particles do not move, so there is nothing to shift: a flag that would change
+    // nothing is refused rather than written.
+    if (!o.shifting.empty() && scene.sph.motion == ParticleMotion::Eulerian)
+      throw UsageError("--shifting: shifting moves Lagrangian particles, but " +
+                       foam::sceneDictPath(o.casePath) +
+                       " has sph.motion eulerian (set motion lagrangian in its sph block first)");
     if (!o.shifting.empty()) scene.sph.shifting = o.shifting == "on";
     if (!o.diffusion.empty())
       scene.sph.diffusion = parseDensityDiffusion(o.diffusion, "--diffusion");

@@ -20,8 +20,6 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-    // Without shifting the particles disorder by t ~ 0.2 in an inviscid run (docs/sph.md).
-    sph { shifting true; }
 }
 vary
 {
@@ -42,7 +40,6 @@ scene
     reynolds        100;
     endTime         0.2;
     writeInterval   0.05;
-    sph { shifting true; }
 }
 vary
 {
@@ -62,7 +59,6 @@ scene
     cells           64;
     endTime         1;
     writeInterval   0.02;
-    sph { shifting true; }
 }
 vary
 {
@@ -108,7 +104,6 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-    sph { shifting true; }
     external
     {
         label       pysph-edac-tvf;
@@ -134,7 +129,6 @@ scene
     cells           64;
     endTime         1;
     writeInterval   0.05;
-    sph { shifting true; }
 }
 vary
 {
@@ -155,7 +149,6 @@ scene
     reynolds        100;
     endTime         0.5;
     writeInterval   0.1;
-    sph { shifting true; }
 }
 vary
 {
@@ -167,9 +160,10 @@ figures (workPrecision convergence);
 )"},
       {"stability",
        R"(// Stress: acoustic Courant number, Mach up to 0.3, long inviscid runs to t = 20, SPH
-// shifting on and off. A run that blows up is a result: its time of blow-up is recorded.
+// particles moving (Lagrangian, with shifting: the scheme before issue 23) or fixed (Eulerian,
+// the default). A run that blows up is a result: its time of blow-up is recorded.
 name    stability;
-title   "Stability under stress: Courant number, Mach number, shifting, t = 20";
+title   "Stability under stress: Courant number, Mach number, particle motion, t = 20";
 scene
 {
     cells           32;
@@ -182,7 +176,7 @@ vary
     mach            (0.1 0.3);
     courant         (0.2 0.5 1 2);
     sph.courant     (0.5 1 1.5);
-    sph.shifting    (false true);
+    sph.motion      (lagrangian eulerian);
 }
 solvers (openfoam sph);
 figures (stability ke centrePressure);

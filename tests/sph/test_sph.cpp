@@ -471,6 +471,15 @@ TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
   o.diffusion = "molteniColagrossi";
   o.settings["engine"] = "reference";
   std::ostringstream out, err;
+  // Eulerian particles (the default) do not move: shifting them is refused, the case untouched.
+  const std::string dict = readFile(tmp / "c/system/wctgvDict");
+  expectError<UsageError>([&] { cli::runSph(o, out, err); },
+                          "--shifting: shifting moves Lagrangian particles, but " + (tmp / "c") +
+                              "/system/wctgvDict has sph.motion eulerian (set motion lagrangian "
+                              "in its sph block first)");
+  EXPECT_EQ(readFile(tmp / "c/system/wctgvDict"), dict);
+  s.sph.motion = ParticleMotion::Lagrangian;
+  foam::writeCase(tmp / "c", s, true);
   cli::runSph(o, out, err);
   EXPECT_NE(out.str().find("delta 0.1 (molteniColagrossi)"), std::string::npos) << out.str();
   const Scene back = foam::readScene(tmp / "c");
