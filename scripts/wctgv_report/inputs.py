@@ -17,6 +17,18 @@ class InputError(Exception):
         super().__init__(f"{path}: {what}")
 
 
+def read_json_object(path):
+    """The JSON object in the file; InputError naming it otherwise (FileNotFoundError passes)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            s = json.load(f)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(path, f"expected valid JSON ({e})")
+    if not isinstance(s, dict):
+        raise InputError(path, "expected a JSON object")
+    return s
+
+
 class Run:
     def __init__(self, d, index, path):
         where = f"runs[{index}]"
@@ -102,14 +114,9 @@ class Study:
         self.dir, self.out = study_dir, out_dir  # as given: the report quotes the command
         path = os.path.join(study_dir, "summary.json")
         try:
-            with open(path, encoding="utf-8") as f:
-                s = json.load(f)
+            s = read_json_object(path)
         except FileNotFoundError:
             raise InputError(path, "expected the study's summary.json (run `wctgv study` first)")
-        except (json.JSONDecodeError, UnicodeDecodeError) as e:
-            raise InputError(path, f"expected valid JSON ({e})")
-        if not isinstance(s, dict):
-            raise InputError(path, "expected a JSON object")
         for key in ("study", "command"):
             if not isinstance(s.get(key), str):
                 raise InputError(path, f"expected a string \"{key}\"")
@@ -253,13 +260,7 @@ def read_errors_summary(study_dir, run):
     path = os.path.join(study_dir, os.path.dirname(run.errors_csv), "summary.json")
     if not os.path.exists(path):
         return  # not run, or a study copied without its cases: the study's numbers only
-    try:
-        with open(path, encoding="utf-8") as f:
-            s = json.load(f)
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(path, f"expected valid JSON ({e})")
-    if not isinstance(s, dict):
-        raise InputError(path, "expected a JSON object")
+    s = read_json_object(path)
     source = s.get("acousticNoiseFrom")
     if source not in (None, "history", "writes"):
         raise InputError(path, f"expected \"acousticNoiseFrom\" history or writes, got {source!r}")
@@ -288,13 +289,7 @@ def read_contours(study):
     path = os.path.join(data, "contours.json")
     if not os.path.exists(path):
         return None
-    try:
-        with open(path, encoding="utf-8") as f:
-            meta = json.load(f)
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(path, f"expected valid JSON ({e})")
-    if not isinstance(meta, dict):
-        raise InputError(path, "expected a JSON object")
+    meta = read_json_object(path)
     if not isinstance(meta.get("solvers"), list) or not all(
             isinstance(s, str) for s in meta["solvers"]):
         raise InputError(path, "expected a list of names \"solvers\"")
