@@ -49,6 +49,13 @@ def solver_styles(solvers):
     return out
 
 
+def tight_layout(fig):
+    """fig.tight_layout(), leaving the figure's suptitle a band of its own at the top: matplotlib
+    3.6's tight_layout does not see it, and on a tall figure it overlaps the first row's titles."""
+    top = 1 - 0.45 / fig.get_figheight() if getattr(fig, "_suptitle", None) is not None else 1
+    fig.tight_layout(rect=(0, 0, 1, top))
+
+
 def save_figure(fig, study, sec):
     path = os.path.join(study.out, "figures", sec.name + ".png")
     os.makedirs(os.path.dirname(path), exist_ok=True)

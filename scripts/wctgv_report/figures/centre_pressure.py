@@ -5,7 +5,7 @@ import math
 
 from ..formatting import DL, KEY_SHORT, Table, fmt, fmt_re
 from ..measures import centre_error_curve, noise_groups, points_per_period
-from ..plotting import INIT_COLOUR, legend, plt, save_figure, shade
+from ..plotting import INIT_COLOUR, legend, plt, save_figure, shade, tight_layout
 from ..values import distinct, finite, num, same_value
 
 
@@ -117,7 +117,7 @@ def fig_centre_pressure(study, sec):
                 legend(ax, loc="upper right")
     fig.suptitle("Centre-pressure error: classic start (blue) vs wc start (red, on top); "
                  "each row its own scale")
-    fig.tight_layout()
+    tight_layout(fig)
     save_figure(fig, study, sec)
     sec.note = curves_note(drawn)
 

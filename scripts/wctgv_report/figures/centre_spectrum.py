@@ -6,7 +6,7 @@ import matplotlib.transforms
 
 from ..formatting import KEY_SHORT, Table, fmt, fmt_re
 from ..measures import mode_label, nearest_mode
-from ..plotting import INIT_COLOUR, legend, plt, save_figure, shade
+from ..plotting import INIT_COLOUR, legend, plt, save_figure, shade, tight_layout
 from ..values import distinct, finite, num, same_value
 
 
@@ -127,7 +127,7 @@ def fig_centre_spectrum(study, sec):
     fig.suptitle("Centre-pressure error spectrum: peaks of the classic (blue) and wc (red) "
                  "starts; dashed: predicted acoustic modes, labelled |k|/2π (f = c0 |k|/2π); "
                  "each panel its own scale", fontsize=11)
-    fig.tight_layout()
+    tight_layout(fig)
     save_figure(fig, study, sec)
     notes = ["Up to 5 strongest peaks per run (summary.json's centreSpectrum: the error over "
              "F²/2, linear trend removed, Hann window); peaks below 10⁻⁴ of the panel's strongest are not drawn "

@@ -5,7 +5,7 @@ import numpy as np
 
 from ..formatting import Table, fmt
 from ..inputs import read_contours
-from ..plotting import not_available, panel, plt, save_figure
+from ..plotting import not_available, panel, plt, save_figure, tight_layout
 
 
 def fig_contours(study, sec):
@@ -51,5 +51,5 @@ def fig_contours(study, sec):
             panel(low[1 + j], x, y, err, f"{name} error: {s}", "RdBu_r", symmetric=True)
     fig.suptitle(f"case {meta.get('case', '?')}, t = {fmt(meta.get('time'))}, "
                  f"{meta['cells']}² cell centres; each panel its own colour range")
-    fig.tight_layout()
+    tight_layout(fig)
     save_figure(fig, study, sec)

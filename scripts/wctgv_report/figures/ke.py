@@ -1,7 +1,7 @@
 """Figure "ke": kinetic energy relative to each run's t = 0 value, one panel per Reynolds number."""
 from ..formatting import DL, Table, fmt_re
 from ..measures import ke_change
-from ..plotting import legend, plt, save_figure, shade, solver_styles
+from ..plotting import legend, plt, save_figure, shade, solver_styles, tight_layout
 from ..values import distinct, same_value
 
 
@@ -57,5 +57,5 @@ def fig_ke(study, sec):
         axes[n // ncol][n % ncol].set_visible(False)
     fig.suptitle("Kinetic energy relative to each run's own t = 0 value (colour: solver, "
                  "line style: initial state, darker: finer)", fontsize=11)
-    fig.tight_layout()
+    tight_layout(fig)
     save_figure(fig, study, sec)

@@ -5,7 +5,7 @@ from matplotlib.patches import Rectangle
 
 from ..formatting import DL, KEY_SHORT, Table, fmt, fmt_re, g4, pct
 from ..measures import KE_DEGRADED, U_DEGRADED, classify, ke_change, running_noise
-from ..plotting import CLASS_COLOUR, colours, legend, plt, save_figure
+from ..plotting import CLASS_COLOUR, colours, legend, plt, save_figure, tight_layout
 from ..values import distinct, finite, same_value
 
 
@@ -35,7 +35,7 @@ def fig_stability(study, sec):
     fig.suptitle("Stability map (top): green accurate, amber degraded (kinetic-energy change off "
                  f"the exact one by > {KE_DEGRADED:.0%}, or U_L2rel > {U_DEGRADED:.0%}),\n"
                  "red blew up, grey not run; error growth over time (below)", fontsize=11)
-    fig.tight_layout()
+    tight_layout(fig)
     save_figure(fig, study, sec)
 
 
