@@ -416,7 +416,11 @@ void Solver::stageFields(const Particles& s) {
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::size_t>(li);
-    volume_[i] = s.m[i] / s.rho[i];
+    // Fixed particles tile the lattice exactly: each one's area is 1/N^2, while m/rho is off by
+    // the density's own O(Ma^2) and weighted every sum (the viscous Laplacian's most) by it, a
+    // resolution-independent error (Re 100 against the spectral reference: U_L2rel 3.41e-4 at
+    // 128^2 with m/rho, 1.59e-5 with the lattice's area; docs/sph.md).
+    volume_[i] = fixed ? 1.0 / static_cast<double>(n) : s.m[i] / s.rho[i];
     pressure_[i] = c2 * (s.rho[i] - 1.0);
     if (fixed) {
       shiftU_[i] = -s.u[i];

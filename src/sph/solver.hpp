@@ -12,7 +12,8 @@
 //               moment) (consistent, the default; symmetric: -(1/rho_i) sum_j (p_i + p_j) grad W
 //               V_j)
 //   position    d x_i/dt  = u_i + du_i   (du: the shifting velocity, held over a step)
-//   state       p = c0^2 (rho - rho0),   V_j = m_j / rho_j
+//   state       p = c0^2 (rho - rho0),   V_j = m_j / rho_j (Eulerian particles: 1 / N^2, the
+//               lattice's own area)
 //
 // p~ = p - a lap p with Brookshaw's Laplacian and a from the kernel's moments on the lattice,
 // which cancels the O((kh)^2) smoothing error of the pressure gradient there; c removes the
