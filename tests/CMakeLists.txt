@@ -97,6 +97,11 @@ add_test(NAME verification.sph.noise COMMAND ${PROJECT_SOURCE_DIR}/scripts/verif
 set_tests_properties(verification.sph.noise PROPERTIES LABELS "verification;sph"
   TIMEOUT 900 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
 
+# The Lagrangian SPH at its preset: a long inviscid run and the Re 100 convergence.
+add_test(NAME verification.sph.lagrangian COMMAND ${PROJECT_SOURCE_DIR}/tests/sph/lagrangian_verification.sh)
+set_tests_properties(verification.sph.lagrangian PROPERTIES LABELS "verification;sph"
+  TIMEOUT 600 ENVIRONMENT "WCTGV=$<TARGET_FILE:wctgv>")
+
 # A tiny study end to end: both solvers, the report, resume, the job list (issue 6).
 add_test(NAME study.end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_end_to_end.sh $<TARGET_FILE:wctgv>)

@@ -65,6 +65,14 @@ void setupSph(CLI::App& app) {
   sub->add_option("--diffusion", o->diffusion,
                   "density diffusion, written into the case's wctgvDict (sph.diffusion)")
       ->check(CLI::IsMember({"none", "molteniColagrossi", "antuono"}));
+  sub->add_option("--disorder", o->disorder,
+                  "start displaced from the lattice by up to this times dx, written into the "
+                  "case's wctgvDict (sph.disorder)")
+      ->check(CLI::Range(0.0, 0.5));
+  sub->add_option("--seed", o->seed,
+                  "the disordered start's random seed, written into the case's wctgvDict "
+                  "(sph.seed)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--against", o->against,
                   "measure against analytic (the first-order solution) or spectral (the full "
                   "equations; errors in CASE/postProcessing/wctgv-sph-spectral/)")
@@ -79,7 +87,7 @@ void setupSph(CLI::App& app) {
 
 void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
   const metrics::Against against = metrics::parseAgainst(o.against, "--against");
-  if (!o.shifting.empty() || !o.diffusion.empty()) {
+  if (!o.shifting.empty() || !o.diffusion.empty() || o.disorder || o.seed) {
     // Checked before --shifting or --diffusion rewrite wctgvDict: a refused case is left as it
     // was (runCase checks the rewritten one again).
     run::checkCase(o.casePath, foam::readScene(o.casePath), foam::sceneDictPath(o.casePath), true,
@@ -94,6 +102,8 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
     if (!o.shifting.empty()) scene.sph.shifting = o.shifting == "on";
     if (!o.diffusion.empty())
       scene.sph.diffusion = parseDensityDiffusion(o.diffusion, "--diffusion");
+    if (o.disorder) scene.sph.disorder = *o.disorder;
+    if (o.seed) scene.sph.seed = *o.seed;
     foam::writeScene(o.casePath, scene);
   }
   run::RunOptions ro;

@@ -4,6 +4,7 @@
 
 #include <iosfwd>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace CLI {
@@ -19,6 +20,8 @@ struct SphOptions {
   // The settings users change most, written into the case's wctgvDict before the run so that
   // the case stays the record of what ran; empty: as the case has it.
   std::string shifting, diffusion;
+  std::optional<double> disorder;  // sph.disorder, sph.seed: a disordered start
+  std::optional<int> seed;
   // The runner's own settings (engine, with-errors: run::Setting), by name.
   std::map<std::string, std::string> settings;
   std::string against = "analytic";  // or spectral

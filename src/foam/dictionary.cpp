@@ -225,6 +225,14 @@ void Dictionary::set(Entry entry) {
     entries_.push_back(std::move(entry));
 }
 
+void Dictionary::keepOnly(const std::vector<std::string>& keep) {
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
+                                [&](const Entry& e) {
+                                  return std::find(keep.begin(), keep.end(), e.key) == keep.end();
+                                }),
+                 entries_.end());
+}
+
 Dictionary& Dictionary::subDictToChange(const std::string& key) {
   subDict(key);  // its checks and messages
   auto it = std::find_if(entries_.rbegin(), entries_.rend(),

@@ -77,6 +77,8 @@ class Dictionary {
   // Replaces the entry of the same key, or appends it: settings laid over defaults (a study's
   // over a Scene's). The entry keeps its own line, so messages point at where it was written.
   void set(Entry entry);
+  // Removes every entry but those of `keep` (a study's defaults reduced to a block's preset key).
+  void keepOnly(const std::vector<std::string>& keep);
   // The sub-dictionary `key` to change in place: copied first, since copies of a Dictionary
   // share their sub-dictionaries. InputError as subDict when absent.
   Dictionary& subDictToChange(const std::string& key);

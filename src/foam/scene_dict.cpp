@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "core/error.hpp"
@@ -20,8 +21,10 @@ std::string quoted(const std::string& text) {
 // "key             value;                  // doc"
 template <class S>
 void writeFields(std::string& t, const std::vector<Field<S>>& table, const S& s,
-                 const std::string& indent) {
+                 const std::string& indent,
+                 const std::function<bool(const Field<S>&)>& skip = {}) {
   for (const auto& f : table) {
+    if (skip && skip(f)) continue;
     std::string k = f.key;
     k.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
     std::string v = (f.kind == FieldKind::Text ? quoted(f.text(s)) : f.text(s)) + ";";
@@ -91,7 +94,11 @@ std::string sceneDictText(const Scene& s) {
   writeFields(t, sceneFields(), s, "");
   for (const auto& block : sceneBlocks()) {
     t += "\n// " + block.comment + "\n" + block.name + "\n{\n";
-    writeFields(t, block.fields, s, "    ");
+    // Keys that mean nothing under the block's preset are not written: reading them back would
+    // refuse a value other than the preset's.
+    writeFields<Scene>(t, block.fields, s, "    ", [&](const Field<Scene>& f) {
+      return block.ignored && !block.ignored(s, f.key).empty();
+    });
     t += "}\n";
   }
   return t;
@@ -108,7 +115,22 @@ Scene sceneFromDict(const Dictionary& d) {
     if (!d.find(block.name)) continue;  // absent: the defaults
     const Dictionary& sub = d.subDict(block.name);
     sub.rejectUnknown(keysOf(block.fields));
+    if (!block.presetKey.empty()) {
+      // The preset key first: its value selects every other key's default.
+      const Field<Scene>* key = findField(block.fields, block.presetKey);
+      WCTGV_ASSERT(key, "a block's preset key is one of its fields");
+      readFields(sub, std::vector<Field<Scene>>{*key}, s, block.name + ".");
+      block.preset(s);
+    }
+    const Scene preset = s;
     readFields(sub, block.fields, s, block.name + ".");
+    // A key the preset ignores is refused unless it says what the preset has anyway (a case file
+    // written before the presets): no value that would silently change nothing.
+    if (block.ignored)
+      for (const auto& f : block.fields)
+        if (const auto* e = sub.find(f.key); e && f.text(s) != f.text(preset))
+          if (const std::string why = block.ignored(s, f.key); !why.empty())
+            throw InputError(where(sub, *e) + block.name + "." + f.key + " " + why);
     try {
       block.validate(s);
     } catch (const InvalidParameter& e) {

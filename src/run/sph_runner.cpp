@@ -115,7 +115,11 @@ bool sphFields(const std::string& path, const Scene& scene, double t, const Cont
 class SphRunner : public Runner {
  public:
   std::string name() const override { return "sph"; }
-  std::string solverName(const Scene&) const override { return "sph"; }
+  // The scheme in the name, wherever results appear: an Eulerian SPH is a mesh-like scheme, and
+  // a reader of "sph" alone takes it for one whose particles move.
+  std::string solverName(const Scene& scene) const override {
+    return "sph (" + sphScheme(scene.sph) + ")";
+  }
   std::string resultsName() const override { return "wctgv-sph"; }
   bool reads(const std::string& key) const override {
     return key.rfind("sph.", 0) == 0 || physicsKey(key);

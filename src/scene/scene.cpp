@@ -76,13 +76,22 @@ const std::vector<Field<Scene>>& sceneFields() {
 
 const std::vector<SceneBlock>& sceneBlocks() {
   static const std::vector<SceneBlock> blocks = [] {
-    SceneBlock sph{"sph", "The delta-SPH solver (`wctgv sph`) on the same scene; see src/scene/sph_params.hpp.",
-                   {}, [](const Scene& s) { s.sph.validate(); }};
-    for (const auto& f : sphFields()) sph.fields.push_back(field::within(&Scene::sph, f));
+    SceneBlock sph{"sph",
+                   "The delta-SPH solver (`wctgv sph`) on the same scene: `motion` selects the "
+                   "scheme, whose preset\n// gives every key not written here (docs/sph.md).",
+                   {},
+                   [](const Scene& s) { s.sph.validate(); },
+                   "motion",
+                   [](Scene& s) { s.sph = sphPreset(s.sph.motion); },
+                   [](const Scene& s, const std::string& key) {
+                     return sphKeyIgnored(key, s.sph.motion);
+                   }};
+    for (const auto& f : sphFields())
+      sph.fields.push_back(field::optional(field::within(&Scene::sph, f)));
     SceneBlock external{
         "external",
         "Another code on the same scene (`wctgv run-case --solver external`); see docs/external.md.",
-        {}, [](const Scene& s) { s.external.validate(); }};
+        {}, [](const Scene& s) { s.external.validate(); }, "", {}, {}};
     for (const auto& f : externalFields())
       external.fields.push_back(field::optional(field::within(&Scene::external, f)));
     return std::vector<SceneBlock>{sph, external};

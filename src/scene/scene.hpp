@@ -55,6 +55,12 @@ struct SceneBlock {
   std::string comment;  // written above it in wctgvDict
   std::vector<Field<Scene>> fields;  // keys without the block's prefix
   std::function<void(const Scene&)> validate;  // InvalidParameter naming the key inside it
+  // A block whose other keys default by one of its keys (sph's motion selects a scheme): that key,
+  // read first; `preset` resets the block to the defaults its value selects, and `ignored` says
+  // why a key means nothing under it ("" when it does). Empty for a block of plain defaults.
+  std::string presetKey;
+  std::function<void(Scene&)> preset;
+  std::function<std::string(const Scene&, const std::string& key)> ignored;
 };
 const std::vector<SceneBlock>& sceneBlocks();
 // The block a key "sph.delta" is in, by its prefix (nullptr for a top-level key or no such block).

@@ -66,6 +66,9 @@ PressureGradient parsePressureGradient(const std::string& text, const std::strin
 const std::vector<Field<SphParams>>& sphFields() {
   using P = SphParams;
   static const std::vector<Field<P>> table = {
+      field::choice(
+          "motion", &P::motion, [](ParticleMotion m) { return toString(m); }, parseParticleMotion,
+          "lagrangian or eulerian (particles fixed); keys not given take its preset"),
       field::number("delta", &P::delta, "density diffusion coefficient, 0: none",
                     Range::closed(0, 1)),
       field::choice(
@@ -79,36 +82,65 @@ const std::vector<Field<SphParams>>& sphFields() {
       field::number("courant", &P::courant, "RK4 acoustic Courant number h-based",
                     Range::leftOpen(0, 2)),
       field::onOff("shifting", &P::shifting, "particle shifting (delta-plus-SPH)"),
-      field::optional(field::choice(
-          "motion", &P::motion, [](ParticleMotion m) { return toString(m); }, parseParticleMotion,
-          "lagrangian or eulerian (particles fixed)")),
-      field::optional(field::number("filter", &P::filter,
-                                    "velocity filter beta U0 h F u, F: filterOrder's operator",
-                                    Range::closed(0, 1))),
-      field::optional(field::choice(
+      field::number("filter", &P::filter,
+                    "velocity filter beta U0 h F u, F: filterOrder's operator",
+                    Range::closed(0, 1)),
+      field::choice(
           "filterOrder", &P::filterOrder, [](FilterOrder o) { return toString(o); },
-          parseFilterOrder, "fourth or sixth: the filter's damping ~ k^4 or k^6")),
-      field::optional(field::onOff("deconvolveAdvection", &P::deconvolveAdvection,
-                                   "ALE velocity gradient of u - a lap u")),
-      field::optional(field::choice(
+          parseFilterOrder, "fourth or sixth: the filter's damping ~ k^4 or k^6"),
+      field::onOff("deconvolveAdvection", &P::deconvolveAdvection,
+                   "ALE velocity gradient of u - a lap u"),
+      field::choice(
           "pressureGradient", &P::pressureGradient, [](PressureGradient g) { return toString(g); },
-          parsePressureGradient, "symmetric or consistent")),
-      field::optional(field::onOff("deconvolution", &P::deconvolution,
-                                   "consistent gradient of p~ = p - a lap p")),
-      field::optional(
-          field::onOff("holdVolume", &P::holdVolume, "pin sum(m/rho) to the domain's area")),
-      field::optional(field::number("shiftStrength", &P::shiftStrength,
-                                    "shifting: du = -S h U0 sum(...)", Range::closed(0, 100))),
+          parsePressureGradient, "symmetric or consistent"),
+      field::onOff("deconvolution", &P::deconvolution, "consistent gradient of p~ = p - a lap p"),
+      field::onOff("holdVolume", &P::holdVolume, "pin sum(m/rho) to the domain's area"),
+      field::number("shiftStrength", &P::shiftStrength, "shifting: du = -S h U0 sum(...)",
+                    Range::closed(0, 100)),
       field::number("shiftR", &P::shiftR, "shifting: R of 1 + R (W/W(dx))^n", Range::atLeast(0)),
       field::number("shiftN", &P::shiftN, "shifting: n", Range::above(0)),
       field::number("densityBand", &P::densityBand, "stop when |rho - 1| exceeds it",
                     Range::open(0, 1)),
+      field::number("disorder", &P::disorder,
+                    "start displaced from the lattice by up to this x dx", Range::closed(0, 0.5)),
+      field::integer("seed", &P::seed, "the disordered start's random seed"),
   };
   return table;
 }
 
+SphParams sphPreset(ParticleMotion motion) {
+  SphParams p;
+  p.motion = motion;
+  if (motion == ParticleMotion::Lagrangian) {
+    // The Eulerian advection's deconvolution has nothing to correct when the particles carry the
+    // fields. The filter damps the particle-scale noise of the rearranging lattice: 32^2,
+    // inviscid, to t = 5, ke -41% without it, -7.6% at 0.05, -19% at 0.2 (docs/sph.md).
+    p.deconvolveAdvection = false;
+    p.filter = 0.05;
+  }
+  return p;
+}
+
+std::string sphKeyIgnored(const std::string& key, ParticleMotion motion) {
+  if (motion == ParticleMotion::Eulerian &&
+      (key == "shifting" || key == "shiftStrength" || key == "shiftR" || key == "shiftN"))
+    return "means nothing for motion eulerian (the particles do not move); remove it, or set "
+           "motion lagrangian";
+  if (motion == ParticleMotion::Lagrangian && key == "deconvolveAdvection")
+    return "means nothing for motion lagrangian (the particles carry the fields, there is no "
+           "Eulerian advection to deconvolve); remove it, or set motion eulerian";
+  return "";
+}
+
+std::string sphScheme(const SphParams& p) {
+  return toString(p.motion);
+}
+
 void SphParams::validate() const {
   checkRanges(sphFields(), *this, "sph.");
+  if (seed < 0)
+    throw InvalidParameter("seed", "sph.seed: expected a whole number >= 0, got " +
+                                       std::to_string(seed));
 }
 
 }  // namespace wctgv

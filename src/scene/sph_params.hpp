@@ -37,7 +37,7 @@ enum class PressureGradient {
   Consistent,  // B^-1 sum (p~_j - p~_i) grad W V_j, p~ = p - a lap p: O((kh)^4) on the lattice
 };
 
-// How the particles move.
+// How the particles move; each motion is a scheme of its own (sphPreset).
 enum class ParticleMotion {
   Lagrangian,  // with u + du (du: the shifting velocity, when `shifting` is on)
   Eulerian,    // not at all: du = -u, every field changes by its Lagrangian rate - u . grad f
@@ -119,11 +119,25 @@ struct SphParams {
   double shiftN = 4.0;
   // Stop when |rho - 1| exceeds this (dimensionless): a sane band for Ma <= 0.3.
   double densityBand = 0.5;
+  // A disordered start: each particle displaced from its lattice site by up to disorder dx in x
+  // and y (uniform, from `seed`), the initial state taken there. The benchmark allows any regular
+  // distribution, and other codes start from relaxed, not lattice, ones.
+  double disorder = 0.0;
+  int seed = 1;
 
   void validate() const;  // InvalidParameter naming the key (sph.delta, ...)
 };
 
-// Every parameter, in wctgvDict's order.
+// The scheme each motion selects: every key of the sph block that is not given takes its
+// preset's value (docs/sph.md, Options). Eulerian: the defaults above. Lagrangian: the same
+// operators taken on each particle's own neighbourhood, the shifting on, no deconvolveAdvection.
+SphParams sphPreset(ParticleMotion motion);
+// Empty when `key` (of the sph block) means something for `motion`; else why not, one line.
+std::string sphKeyIgnored(const std::string& key, ParticleMotion motion);
+// "eulerian" or "lagrangian": how results name the scheme ("sph (lagrangian)").
+std::string sphScheme(const SphParams& p);
+
+// Every parameter, in wctgvDict's order: `motion` first, as it selects the others' defaults.
 const std::vector<Field<SphParams>>& sphFields();
 
 }  // namespace wctgv

@@ -50,6 +50,11 @@ struct RateTerms {
   // u~ = u - a lap u, v~ (deconvolveAdvection), or null: the ALE term's velocity gradient is
   // then <grad u~> (its own sums in this pass), else <grad u>.
   const double *tildeU, *tildeV;
+  // Moved particles (motion lagrangian): the viscous sums are taken on the particle's own
+  // neighbourhood, not the lattice's, by subtracting their first moment times <grad u>_i (exact
+  // for linear u) and scaling by the lattice's tr B over the particle's (the second moment):
+  // latticeTrace is tr B on the lattice, 0: the lattice's constants as they are (Eulerian).
+  double latticeTrace = 0;
 };
 
 struct Rates {
@@ -66,7 +71,7 @@ struct Shifting {
 
 // The half-pair passes' sums of each particle's share from its partners: scratchSlots arrays of
 // n doubles, `stride` apart, all zero between passes (each pass leaves them so).
-constexpr int scratchSlots = 18;
+constexpr int scratchSlots = 20;
 struct Scratch {
   double* sums;
   std::size_t stride;
@@ -87,9 +92,12 @@ struct Table {
   // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
   // rates pass), the shifting velocity (shift non-null) and Brookshaw's lap u, lap v (lapU
   // non-null) in the same pass, sharing the kernel's evaluation; a null output is skipped.
+  // latticeTrace > 0 (moved particles): lap rho on the particle's own neighbourhood, its first
+  // moment times <grad rho>_i subtracted and scaled by latticeTrace / tr B_i (RateTerms).
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
                              double* gradX, double* gradY, double* lap, double* b,
-                             const Shifting* shift, double* lapU, double* lapV, const Scratch&);
+                             const Shifting* shift, double* lapU, double* lapV,
+                             double latticeTrace, const Scratch&);
   // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
   void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
                            double R, double e, double w0, double bound, double* su, double* sv);

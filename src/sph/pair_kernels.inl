@@ -186,15 +186,18 @@ enum RateSlot {
   TUX,
   TUY,
   TVX,
-  TVY
+  TVY,
+  VMX,
+  VMY
 };
 
 // GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
 // density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
 // Tilde: the ALE term's velocity gradient is of u~ = u - a lap u (t.tildeU), its own sums.
 // Viscous: 0 none, 1 the two Laplacians' kernels, 2 the sixth-order filter's third one too.
+// Moments: the viscous sums' first moment too (moved particles: RateTerms::latticeTrace).
 template <int Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images,
-          bool Tilde>
+          bool Tilde, bool Moments = false>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
               const RateTerms& t, const Rates& out, const Scratch& sc) {
   constexpr bool antuono = Diffusion == DensityDiffusion::Antuono;
@@ -228,7 +231,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       const vd gXi = splat(antuono ? gX[i] : 0.0), gYi = splat(antuono ? gY[i] : 0.0);
       vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
       vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
-      vd tux{}, tuy{}, tvx{}, tvy{};
+      vd tux{}, tuy{}, tvx{}, tvy{}, vmx{}, vmy{};
       const vd tUi = splat(Tilde ? tU[i] : 0.0), tVi = splat(Tilde ? tV[i] : 0.0);
       vl pairs{};
       forNeighbours<Visit::Half, Images>(
@@ -303,6 +306,12 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
               vy += dv * kvj;
               add(VX, j, -(du * kvi));  // antisymmetric
               add(VY, j, -(dv * kvi));
+              if constexpr (Moments) {
+                vmx += dx * kvj;
+                vmy += dy * kvj;
+                add(VMX, j, -(dx * kvi));  // antisymmetric
+                add(VMY, j, -(dy * kvi));
+              }
             }
             pairs -= valid & (r2 < splat(R2));  // true is -1
           });
@@ -319,6 +328,10 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       if constexpr (Viscous > 0) {
         keep(VX, vx);
         keep(VY, vy);
+      }
+      if constexpr (Viscous > 0 && Moments) {
+        keep(VMX, vmx);
+        keep(VMY, vmy);
       }
       if constexpr (Diffusion != DensityDiffusion::None) keep(DIFF, diff);
       if constexpr (ownGradient) {
@@ -358,6 +371,10 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
           r.vx = sums.take(VX, i);
           r.vy = sums.take(VY, i);
         }
+        if constexpr (Viscous > 0 && Moments) {
+          r.mx = sums.take(VMX, i);
+          r.my = sums.take(VMY, i);
+        }
         if constexpr (Diffusion != DensityDiffusion::None) r.diff = sums.take(DIFF, i);
         if constexpr (ownGradient) {
           r.grx = sums.take(GRX, i);
@@ -393,6 +410,20 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
 template <int Viscous, DensityDiffusion Diffusion, bool Images>
 void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                  const RateTerms& t, const Rates& out, const Scratch& sc) {
+  // Moved particles' viscous moments: only with a viscous term, never with tildeU (Eulerian).
+  if constexpr (Viscous > 0) {
+    if (t.latticeTrace > 0) {
+      if (t.shifting && t.b)
+        ratesFor<Viscous, Diffusion, true, true, Images, false, true>(n, s, nb, w, t, out, sc);
+      else if (t.shifting)
+        ratesFor<Viscous, Diffusion, true, false, Images, false, true>(n, s, nb, w, t, out, sc);
+      else if (t.b)
+        ratesFor<Viscous, Diffusion, false, true, Images, false, true>(n, s, nb, w, t, out, sc);
+      else
+        ratesFor<Viscous, Diffusion, false, false, Images, false, true>(n, s, nb, w, t, out, sc);
+      return;
+    }
+  }
   if (t.shifting && t.tildeU && t.b)
     ratesFor<Viscous, Diffusion, true, true, Images, true>(n, s, nb, w, t, out, sc);
   else if (t.shifting && t.tildeU)
@@ -451,14 +482,14 @@ inline void shiftingVelocityOf(double sx, double sy, const Shifting& shift, std:
   shift.sv[i] = uy;
 }
 
-enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY, LAPU, LAPV };
+enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY, LAPU, LAPV, MX, MY };
 
 // Shift: 0 none, 1 with e = 4 multiplied out, 2 with pow() (pow() per pair cost 16% of a run).
-// Velocity: lap u and lap v too.
-template <int Shift, bool Images, bool Velocity>
+// Velocity: lap u and lap v too. Moments: lap rho on moved particles (latticeTrace).
+template <int Shift, bool Images, bool Velocity, bool Moments>
 void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                 double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                double* lapU, double* lapV, const Scratch& sc) {
+                double* lapU, double* lapV, double latticeTrace, const Scratch& sc) {
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict u = s.u;
@@ -475,7 +506,7 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
     auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i, int block) {
       const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
-      vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{}, lu{}, lv{};
+      vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{}, lu{}, lv{}, mx{}, my{};
       const vd ui = splat(Velocity ? u[i] : 0.0), vi = splat(Velocity ? v[i] : 0.0);
       forNeighbours<Visit::Half, Images>(
           i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
@@ -501,6 +532,12 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
             const vd d2 = 2.0 * d;
             l -= d2 * fj;
             add(LAP, j, d2 * fi);
+            if constexpr (Moments) {
+              mx += wxj;
+              my += wyj;
+              add(MX, j, -wxi);  // antisymmetric
+              add(MY, j, -wyi);
+            }
             if constexpr (Velocity) {
               const vd du2 = 2.0 * (load(u + j) - ui), dv2 = 2.0 * (load(v + j) - vi);
               lu -= du2 * fj;
@@ -527,6 +564,10 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
       keep(GX, gx);
       keep(GY, gy);
       keep(LAP, l);
+      if constexpr (Moments) {
+        keep(MX, mx);
+        keep(MY, my);
+      }
       if constexpr (Shift > 0) {
         keep(SX, sx);
         keep(SY, sy);
@@ -544,8 +585,14 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
         shiftingVelocityOf(sX, sums.take(SY, i), *shift, i);
       }
       const double bXX = sums.take(BXX, i), bXY = sums.take(BXY, i), bYY = sums.take(BYY, i);
-      const double gX = sums.take(GX, i), gY = sums.take(GY, i), lp = sums.take(LAP, i);
-      if (gradX) RenormalisationMatrix{bXX, bXY, bXY, bYY}.solve(gX, gY, gradX[i], gradY[i]);
+      const double gX = sums.take(GX, i), gY = sums.take(GY, i);
+      double lp = sums.take(LAP, i);
+      const RenormalisationMatrix B{bXX, bXY, bXY, bYY};
+      if (gradX) B.solve(gX, gY, gradX[i], gradY[i]);
+      if constexpr (Moments) {
+        const double mX = sums.take(MX, i), mY = sums.take(MY, i);
+        lp = particleLaplacian(lp, B, gX, gY, mX, mY, latticeTrace);
+      }
       if (lap) lap[i] = lp;
       if constexpr (Velocity) {
         lapU[i] = sums.take(LAPU, i);
@@ -560,30 +607,45 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   }
 }
 
-template <bool Images, bool Velocity>
+template <bool Images, bool Velocity, bool Moments>
 void densityKind(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                  double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                 double* lapU, double* lapV, const Scratch& sc) {
+                 double* lapU, double* lapV, double trace, const Scratch& sc) {
   const int kind = !shift ? 0 : shift->e == 4.0 ? 1 : 2;
   if (kind == 0)
-    densityFor<0, Images, Velocity>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+    densityFor<0, Images, Velocity, Moments>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV,
+                                             trace, sc);
   if (kind == 1)
-    densityFor<1, Images, Velocity>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+    densityFor<1, Images, Velocity, Moments>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV,
+                                             trace, sc);
   if (kind == 2)
-    densityFor<2, Images, Velocity>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+    densityFor<2, Images, Velocity, Moments>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV,
+                                             trace, sc);
+}
+
+template <bool Images>
+void densityImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
+                   double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
+                   double* lapU, double* lapV, double trace, const Scratch& sc) {
+  // Moved particles' lap rho: never with lap u (deconvolveAdvection is Eulerian only).
+  if (trace > 0 && lap)
+    densityKind<Images, false, true>(n, s, nb, w, gradX, gradY, lap, b, shift, nullptr, nullptr,
+                                     trace, sc);
+  else if (lapU)
+    densityKind<Images, true, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace,
+                                     sc);
+  else
+    densityKind<Images, false, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace,
+                                      sc);
 }
 
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                         double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                        double* lapU, double* lapV, const Scratch& sc) {
-  if (nb.images && lapU)
-    densityKind<true, true>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
-  else if (nb.images)
-    densityKind<true, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
-  else if (lapU)
-    densityKind<false, true>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+                        double* lapU, double* lapV, double trace, const Scratch& sc) {
+  if (nb.images)
+    densityImages<true>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace, sc);
   else
-    densityKind<false, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, sc);
+    densityImages<false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace, sc);
 }
 
 template <bool Fourth, bool Images>

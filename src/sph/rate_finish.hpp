@@ -18,7 +18,32 @@ struct RateSums {
   double grx = 0, gry = 0;  // sum rho_ji grad W V, the ALE term's (unless given)
   // The ALE term's velocity sums: g's u_ji (x) grad W V or, with t.tildeU, u~_ji's.
   double aux = 0, auy = 0, avx = 0, avy = 0;
+  double mx = 0, my = 0;  // the viscous sums' first moment sum (x_i - x_j) kv V (t.latticeTrace)
 };
+
+// The viscous sums (vx, vy) of moved particles on their own neighbourhood: u_ji less its linear
+// part r_ji . <grad u>_i, so that a linear field gives zero whatever the particles' arrangement
+// (the lattice's symmetry gave it before), and scaled by the second moment's tr B, which on the
+// lattice is latticeTrace. `static` as finishRates below.
+static inline void particleMoments(const RateSums& s, double latticeTrace, double& vx, double& vy) {
+  const VelocityGradient& g = s.g;
+  double ux, uy, wx, wy;
+  g.b.solve(g.gux, g.guy, ux, uy);
+  g.b.solve(g.gvx, g.gvy, wx, wy);
+  const double scale = latticeTrace / (g.b.xx + g.b.yy);
+  vx = (s.vx + ux * s.mx + uy * s.my) * scale;
+  vy = (s.vy + wx * s.mx + wy * s.my) * scale;
+}
+
+// Brookshaw's Laplacian lap = -2 sum f_ji F V of moved particles on their own neighbourhood:
+// f_ji less r_ji . <grad f>_i (<grad f> = B^-1 (gX, gY), the renormalised gradient of the same
+// pass; m = sum (x_i - x_j) F V the first moment), scaled by latticeTrace / tr B.
+static inline double particleLaplacian(double lap, const RenormalisationMatrix& b, double gX,
+                                       double gY, double mX, double mY, double latticeTrace) {
+  double fx, fy;
+  b.solve(gX, gY, fx, fy);
+  return (lap - 2.0 * (fx * mX + fy * mY)) * latticeTrace / (b.xx + b.yy);
+}
 
 struct ParticleRate {
   double rho, u, v, x, y;
@@ -39,7 +64,9 @@ static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTer
   double fx = s.ax, fy = s.ay;
   // -B^-1 sum (p~_j - p~_i) grad W V_j: exact for linear p on any particle distribution.
   if (t.consistent) g.b.solve(fx, fy, fx, fy);
-  double dudt = (fx + t.K * s.vx) / rhoi, dvdt = (fy + t.K * s.vy) / rhoi;
+  double vx = s.vx, vy = s.vy;
+  if (t.latticeTrace > 0) particleMoments(s, t.latticeTrace, vx, vy);
+  double dudt = (fx + t.K * vx) / rhoi, dvdt = (fy + t.K * vy) / rhoi;
   double xdot = ui, ydot = vi;
   if (t.shifting) {
     // The particle moves with u + du; each field f it carries changes by du . grad f on top of

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
@@ -44,10 +45,18 @@ Solver::Solver(const Scene& scene, Engine engine)
   const std::size_t count = n * n;
   resize(count, p_.x, p_.y, p_.u, p_.v, p_.rho);
   p_.m.assign(count, 0.0);
+  // A disordered start (sph.disorder): the same bits on every platform, so the generator's raw
+  // output is mapped to [-1, 1) here rather than by a library distribution.
+  std::mt19937_64 random(static_cast<std::uint64_t>(scene.sph.seed));
+  const double jitter = scene.sph.disorder * dx;
+  auto offset = [&] {
+    return jitter == 0 ? 0.0 : jitter * (static_cast<double>(random() >> 11) * 0x1p-52 - 1.0);
+  };
   for (std::size_t j = 0; j < n; ++j)
     for (std::size_t i = 0; i < n; ++i) {
-      p_.x[j * n + i] = (static_cast<double>(i) + 0.5) * dx;
-      p_.y[j * n + i] = (static_cast<double>(j) + 0.5) * dx;
+      const double ox = offset(), oy = offset();
+      p_.x[j * n + i] = (static_cast<double>(i) + 0.5) * dx + ox;
+      p_.y[j * n + i] = (static_cast<double>(j) + 0.5) * dx + oy;
     }
   const analytic::Solution exact(analytic::Parameters{
       scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
@@ -96,6 +105,9 @@ Solver::Solver(const Scene& scene, Engine engine)
       m41 -= x * x * x * x * g1;
       m42 -= x * x * x * x * g2;
     }
+  // Moved particles take every normalisation on their own neighbourhood (the lattice's b scaled by
+  // tr B_i / tr B_lattice, first moments subtracted): the constants below are the lattice's.
+  if (!eulerian()) latticeTrace_ = 2.0 * b;
   if (scene.sph.pressureGradient == PressureGradient::Consistent && scene.sph.deconvolution) {
     deconvolution_ = m4 / (6.0 * b * b) * c0_ * c0_;
     lapRho_.assign(count, 0.0);
@@ -136,7 +148,7 @@ Solver::Solver(const Scene& scene, Engine engine)
   if (scene.sph.shifting || scene.sph.motion == ParticleMotion::Eulerian) {
     shiftU_.assign(count, 0.0);
     shiftV_.assign(count, 0.0);
-    if (scene.sph.deconvolveAdvection && deconvolution_ > 0)
+    if (eulerian() && scene.sph.deconvolveAdvection && deconvolution_ > 0)
       for (std::vector<double>* a : {&lapU_, &lapV_, &tildeU_, &tildeV_}) a->assign(count, 0.0);
   }
   if (scene.sph.diffusion == DensityDiffusion::Antuono && scene.sph.delta > 0) {
@@ -151,7 +163,7 @@ void Solver::densityGradients(const Particles& s) {
   const bool velocity = !lapU_.empty();
   cells_.forEachParticle([&](std::size_t i) {
     RenormalisationMatrix b;
-    double gx = 0, gy = 0, lap = 0, lu = 0, lv = 0;
+    double gx = 0, gy = 0, lap = 0, lu = 0, lv = 0, mx = 0, my = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       const double f = kernel_.gradientOverR(std::sqrt(r2)) * volume_[j];
       const double wx = dx * f, wy = dy * f;  // grad_i W_ij V_j
@@ -160,6 +172,8 @@ void Solver::densityGradients(const Particles& s) {
       gx += d * wx;
       gy += d * wy;
       lap -= 2.0 * d * f;  // Brookshaw: 2 sum (rho_i - rho_j) r_ij . grad W / r^2 V_j
+      mx += wx;
+      my += wy;
       if (velocity) {
         lu -= 2.0 * (s.u[j] - s.u[i]) * f;
         lv -= 2.0 * (s.v[j] - s.v[i]) * f;
@@ -167,7 +181,9 @@ void Solver::densityGradients(const Particles& s) {
     });
     // <grad rho>^L = B^-1 sum (rho_j - rho_i) grad W V_j: exact for linear fields.
     if (gradient) b.solve(gx, gy, gradRhoX_[i], gradRhoY_[i]);
-    if (laplacian) lapRho_[i] = lap;
+    if (laplacian)
+      lapRho_[i] =
+          latticeTrace_ > 0 ? particleLaplacian(lap, b, gx, gy, mx, my, latticeTrace_) : lap;
     if (velocity) {
       lapU_[i] = lu;
       lapV_[i] = lv;
@@ -252,6 +268,8 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
         kv *= V[j];
         sums.vx += du * kv;
         sums.vy += dv * kv;
+        sums.mx += dx * kv;
+        sums.my += dy * kv;
       }
       if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
         sums.diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2
@@ -392,7 +410,8 @@ kernels::RateTerms Solver::rateTerms() const {
                             shiftU_.data(),
                             shiftV_.data(),
                             tildeU_.empty() ? nullptr : tildeU_.data(),
-                            tildeV_.empty() ? nullptr : tildeV_.data()};
+                            tildeV_.empty() ? nullptr : tildeV_.data(),
+                            viscous_ ? latticeTrace_ : 0.0};
 }
 
 DensityDiffusion Solver::diffusion() const {
@@ -521,7 +540,7 @@ void Solver::vectorRates(const Particles& s, Rate& r) {
                          grad ? gradRhoY_.data() : nullptr,
                          deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
                          shiftNow ? &shift : nullptr, lapU_.empty() ? nullptr : lapU_.data(),
-                         lapV_.empty() ? nullptr : lapV_.data(), sc);
+                         lapV_.empty() ? nullptr : lapV_.data(), latticeTrace_, sc);
     shifted = shiftNow;
   }
   deconvolve(s);

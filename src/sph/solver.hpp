@@ -118,6 +118,9 @@ class Solver {
   WendlandC2 kernel_;
   // The consistent pressure gradient's p~ = p - a c0^2 lap rho (deconvolution_ = a c0^2).
   double deconvolution_ = 0;
+  // tr B of the lattice, for moved particles' own normalisations (kernels::RateTerms); 0 when
+  // the particles stay on the lattice (Eulerian).
+  double latticeTrace_ = 0;
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
   double viscousQuarter_ = 0;  // and t2^3 (W_{h/2}, t2 = 1 - q): the sixth-order filter's

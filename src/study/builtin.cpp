@@ -160,8 +160,7 @@ figures (workPrecision convergence);
 )"},
       {"stability",
        R"(// Stress: acoustic Courant number, Mach up to 0.3, long inviscid runs to t = 20, SPH
-// particles moving (Lagrangian, with shifting: the scheme before issue 23) or fixed (Eulerian,
-// the default). A run that blows up is a result: its time of blow-up is recorded.
+// particles moving (sph (lagrangian), its preset) or fixed (sph (eulerian), the default). A run that blows up is a result: its time of blow-up is recorded.
 name    stability;
 title   "Stability under stress: Courant number, Mach number, particle motion, t = 20";
 scene

@@ -74,8 +74,15 @@ Spec parseSpec(std::string_view text, const std::string& file) {
   s.scene = Dictionary::parse(foam::sceneDictText(Scene{}), file);
   const std::vector<std::string> topKeys = keysOf(s.scene);
   std::string blockKeys;  // for the message on an unknown key
-  for (const auto& b : sceneBlocks())
-    blockKeys += ", or " + b.name + ".<key> with <key> one of: " + list(keysOf(s.scene.subDict(b.name)));
+  for (const auto& b : sceneBlocks()) {
+    std::vector<std::string> keys;
+    for (const auto& f : b.fields) keys.push_back(f.key);
+    blockKeys += ", or " + b.name + ".<key> with <key> one of: " + list(keys);
+    // A preset block holds only its preset key: the others take the preset of the value the
+    // spec or an axis gives it (`vary { sph.motion (lagrangian eulerian); }` runs two schemes,
+    // not one scheme's keys under the other's motion).
+    if (!b.presetKey.empty()) s.scene.subDictToChange(b.name).keepOnly({b.presetKey});
+  }
   if (d.find("scene")) {
     const Dictionary& given = d.subDict("scene");
     for (const auto& e : given.entries()) {

@@ -192,8 +192,8 @@ std::vector<Row> table(const std::string& dictText) {
       {"format", false, false, false},       {"delta", true, true, false},
       {"diffusion", true, false, false},     {"continuity", true, false, false},
       {"hOverDx", true, true, false},        {"courant", true, true, false},
-      {"shifting", true, false, false},      {"shiftR", true, true, false},
-      {"shiftN", true, true, false},         {"densityBand", true, true, false},
+      {"filter", true, true, false},         {"densityBand", true, true, false},
+      {"disorder", true, true, false},       {"motion", true, false, false},
   };
   for (const Key& k : keys) {
     const std::string at =
@@ -213,18 +213,25 @@ std::vector<Row> table(const std::string& dictText) {
                       {at, "{...}"}});
       if (!k.negativeValid) dict.push_back({tag + " negative", set("-1"), kInput, {at}});
       // Zero is valid for these: gauge pressure, no density diffusion, plain shifting.
-      if (k.key != "pRef" && k.key != "delta" && k.key != "shiftR")
+      if (k.key != "pRef" && k.key != "delta" && k.key != "filter" && k.key != "disorder")
         dict.push_back({tag + " zero", set("0"), kInput, {at}});
     } else {
       dict.push_back({tag + " bad word", set("bogus"), kInput, {at, "'bogus'"}});
       dict.push_back({tag + " number", set("1"), kInput, {at}});
       dict.push_back({tag + " string list", set("(a b)"), kInput, {at}});
     }
-    dict.push_back({tag + " missing",
-                    dictLine(k.key, k.inSph, ""),
-                    kInput,
-                    {D + ":", "missing entry '" + k.key + "'"}});
+    // An sph key left out takes its motion's preset: not an error.
+    if (!k.inSph)
+      dict.push_back({tag + " missing",
+                      dictLine(k.key, k.inSph, ""),
+                      kInput,
+                      {D + ":", "missing entry '" + k.key + "'"}});
   }
+  dict.push_back({"sph.shiftR under motion eulerian",
+                  dictLine("delta", true, "delta 0.1;\n    shiftR 0.3;"),
+                  kInput,
+                  {D + ":" + std::to_string(lineOf(dictText, "delta", true) + 1) +
+                       ": entry 'shiftR': sph.shiftR means nothing for motion eulerian"}});
   for (const std::string& w : {std::string("cells 6.5"), std::string("cells 1e9")})
     dict.push_back(
         {w,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -32,6 +33,7 @@ Scene sample() {
   s.endTime = 2.5;
   s.writeInterval = 0.125;
   s.courant = 0.3;
+  s.sph = sphPreset(ParticleMotion::Lagrangian);  // whose block has the shifting's keys
   s.sph.delta = 0.05;
   s.sph.diffusion = DensityDiffusion::Antuono;
   s.sph.continuity = Continuity::Standard;
@@ -72,6 +74,7 @@ TEST(SceneDict, RoundTripIsExact) {
   EXPECT_EQ(a.sph.shiftR, b.sph.shiftR);
   EXPECT_EQ(a.sph.shiftN, b.sph.shiftN);
   EXPECT_EQ(a.sph.densityBand, b.sph.densityBand);
+  EXPECT_EQ(a.sph.motion, b.sph.motion);
 }
 
 TEST(SceneDict, InviscidIsWrittenAsInf) {
@@ -206,8 +209,12 @@ TEST(SceneFields, EveryKeyRoundTripsThroughWctgvDict) {
   for (const auto& block : sceneBlocks())
     for (const auto& f : block.fields) {
       Scene a;
+      // A key the default motion ignores, under the motion that reads it.
+      if (block.ignored && !block.ignored(a, f.key).empty())
+        a.sph = sphPreset(ParticleMotion::Lagrangian);
+      const Scene base = a;
       changeField(f, a);
-      ASSERT_NE(f.text(a), f.text(Scene{})) << block.name << "." << f.key;
+      ASSERT_NE(f.text(a), f.text(base)) << block.name << "." << f.key;
       const Scene b = sceneFromDict(Dictionary::parse(sceneDictText(a), "wctgvDict"));
       EXPECT_EQ(f.text(b), f.text(a)) << block.name << "." << f.key;
       EXPECT_EQ(sceneDictText(b), sceneDictText(a)) << block.name << "." << f.key;
@@ -220,8 +227,17 @@ TEST(SceneFields, TheDefaultsAreTheScenesAndWhatTheDictWrites) {
   const std::string text = sceneDictText(Scene{});
   for (const auto& f : sceneFields())
     EXPECT_NE(text.find("\n" + f.key), std::string::npos) << f.key;
+  // The sph block holds the keys of its motion, eulerian by default, and not the others.
   for (const auto& f : sphFields())
-    EXPECT_NE(text.find("\n    " + f.key), std::string::npos) << f.key;
+    EXPECT_EQ(text.find("\n    " + f.key + " ") != std::string::npos,
+              sphKeyIgnored(f.key, ParticleMotion::Eulerian).empty())
+        << f.key;
+  Scene moving;
+  moving.sph = sphPreset(ParticleMotion::Lagrangian);
+  const std::string lagrangian = sceneDictText(moving);
+  for (const char* key : {"shifting", "shiftStrength", "shiftR", "shiftN"})
+    EXPECT_NE(lagrangian.find(std::string("\n    ") + key + " "), std::string::npos) << key;
+  EXPECT_EQ(lagrangian.find("\n    deconvolveAdvection "), std::string::npos);
 }
 
 TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
@@ -237,7 +253,7 @@ TEST(SceneFields, AnUnknownKeyIsRejectedAtItsLine) {
   // The keys listed are the table's, in its order.
   std::string sphKeys;
   for (const auto& f : sphFields()) sphKeys += (sphKeys.empty() ? "" : ", ") + f.key;
-  ASSERT_EQ(sphKeys.rfind("delta, diffusion, continuity, hOverDx", 0), 0u) << sphKeys;
+  ASSERT_EQ(sphKeys.rfind("motion, delta, diffusion, continuity, hOverDx", 0), 0u) << sphKeys;
   expectError<InputError>([&] { sceneFromDict(Dictionary::parse(sph, "wctgvDict")); },
                           "entry 'bogus': unknown entry; expected one of: " + sphKeys);
   std::string external = text;
@@ -257,18 +273,53 @@ TEST(SceneFields, TheExternalBlockIsOptionalAndChecked) {
                           "'.', got 'my code'");
 }
 
-TEST(SceneFields, AnOptionalKeyMayBeAbsentAndTakesItsDefault) {
-  for (const auto& f : sphFields()) {
-    if (!f.optional) continue;
-    Scene a;
-    changeField(f, a.sph);
-    std::string text = sceneDictText(a);
-    const auto at = text.find("\n    " + f.key + " ");
-    ASSERT_NE(at, std::string::npos) << f.key;
-    text.erase(at + 1, text.find('\n', at + 1) - at);
-    const Scene b = sceneFromDict(Dictionary::parse(text, "wctgvDict"));
-    EXPECT_EQ(f.text(b.sph), f.text(SphParams{})) << f.key;
+// `motion` selects a scheme: every other key of the sph block that is absent takes its preset.
+TEST(SceneFields, AnAbsentSphKeyTakesItsMotionsPreset) {
+  for (const ParticleMotion m : {ParticleMotion::Eulerian, ParticleMotion::Lagrangian}) {
+    const SphParams preset = sphPreset(m);
+    for (const auto& f : sphFields()) {
+      if (f.key == "motion" || !sphKeyIgnored(f.key, m).empty()) continue;
+      Scene a;
+      a.sph = preset;
+      changeField(f, a.sph);
+      std::string text = sceneDictText(a);
+      const auto at = text.find("\n    " + f.key + " ");
+      ASSERT_NE(at, std::string::npos) << f.key;
+      text.erase(at + 1, text.find('\n', at + 1) - at);
+      const Scene b = sceneFromDict(Dictionary::parse(text, "wctgvDict"));
+      EXPECT_EQ(f.text(b.sph), f.text(preset)) << toString(m) << " " << f.key;
+    }
   }
+  // The whole block as a new user writes it.
+  std::string text = sceneDictText(Scene{});
+  const auto open = text.find("\nsph\n{");
+  text.replace(open, text.find("\n}", open) + 2 - open, "\nsph\n{\n    motion lagrangian;\n}");
+  const Scene b = sceneFromDict(Dictionary::parse(text, "wctgvDict"));
+  for (const auto& f : sphFields())
+    EXPECT_EQ(f.text(b.sph), f.text(sphPreset(ParticleMotion::Lagrangian))) << f.key;
+}
+
+// A key that means nothing under the block's motion is refused, naming it, unless it says what
+// the preset has anyway (a case written before the presets, with every key).
+TEST(SceneFields, AKeyTheMotionIgnoresIsRefusedAtItsLine) {
+  std::string text = sceneDictText(Scene{});
+  const auto motion = text.find("\n    motion ");
+  const long line = std::count(text.begin(), text.begin() + static_cast<long>(motion), '\n') + 3;
+  text.insert(text.find('\n', motion + 1) + 1, "    shiftStrength 4;\n");
+  expectError<InputError>(
+      [&] { sceneFromDict(Dictionary::parse(text, "wctgvDict")); },
+      "wctgvDict:" + std::to_string(line) +
+          ": entry 'shiftStrength': sph.shiftStrength means nothing for motion eulerian (the "
+          "particles do not move); remove it, or set motion lagrangian");
+  std::string same = sceneDictText(Scene{});
+  same.insert(same.find('\n', same.find("\n    motion ") + 1) + 1, "    shiftStrength 16;\n");
+  EXPECT_EQ(sceneFromDict(Dictionary::parse(same, "wctgvDict")).sph.shiftStrength, 16);
+  // An Eulerian case's block with its motion switched: its deconvolveAdvection is refused.
+  std::string switched = sceneDictText(Scene{});
+  switched.replace(switched.find("motion          eulerian"), 24, "motion          lagrangian");
+  expectError<InputError>([&] { sceneFromDict(Dictionary::parse(switched, "wctgvDict")); },
+                          "entry 'deconvolveAdvection': sph.deconvolveAdvection means nothing for "
+                          "motion lagrangian");
 }
 
 }  // namespace

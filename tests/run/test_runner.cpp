@@ -41,7 +41,10 @@ TEST(Runners, EachIsFoundByItsNameAndHasItsOwnResults) {
   Scene s;
   s.solver = FoamSolver::RhoPimpleFoam;
   EXPECT_EQ(runner("openfoam", "x").solverName(s), "rhoPimpleFoam");
-  EXPECT_EQ(runner("sph", "x").solverName(s), "sph");
+  // The particle solver's results name its scheme.
+  EXPECT_EQ(runner("sph", "x").solverName(s), "sph (eulerian)");
+  s.sph = sphPreset(ParticleMotion::Lagrangian);
+  EXPECT_EQ(runner("sph", "x").solverName(s), "sph (lagrangian)");
 }
 
 TEST(Runners, AnUnknownNameIsAUsageErrorListingTheKnownOnes) {

@@ -167,28 +167,136 @@ TEST(Solver, ConsistentPressureGradientConvergesAtFourthOrderOnTheLattice) {
   EXPECT_GT(std::log(coarse / fine) / std::log(2.0), 3.5) << coarse << " -> " << fine;
 }
 
-TEST(Solver, MassIsExactAndMomentumConservedToRoundOff) {
+// Moved particles take every normalisation on their own neighbourhood (kernels::RateTerms::
+// latticeTrace): a disordered set, each particle up to 0.2 dx off its site, against the exact
+// field. The viscous Laplacian: du/dt / nu with no pressure (rho = 1), no shifting, diffusion or
+// filter, of u = sin 2 pi x sin 2 pi y, whose Laplacian is -8 pi^2 u. RMS error over the RMS.
+double disorderedLaplacianError(int n, double disorder) {
+  Scene s = scene(n, 100);
+  s.sph = sphPreset(ParticleMotion::Lagrangian);
+  s.sph.delta = 0;
+  s.sph.shiftStrength = 0;
+  s.sph.filter = 0;
+  s.sph.disorder = disorder;
+  s.sph.seed = 3;
+  Solver solver(s);
+  Particles p = solver.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.u[i] = std::sin(2 * M_PI * p.x[i]) * std::sin(2 * M_PI * p.y[i]);
+    p.v[i] = 0;
+    p.rho[i] = 1;
+    p.m[i] = 1.0 / (n * n);
+  }
+  solver.setState(p);
+  std::vector<double> drho, du, dv;
+  solver.derivatives(drho, du, dv);
+  const double nu = s.scales.nu();
+  double e2 = 0, n2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double exact = -8 * M_PI * M_PI * p.u[i];
+    e2 += std::pow(du[i] / nu - exact, 2) + std::pow(dv[i] / nu, 2);
+    n2 += exact * exact;
+  }
+  return std::sqrt(e2 / n2);
+}
+
+// The inviscid acceleration -grad p / rho of the vortex's initial state on a disordered set: the
+// consistent gradient of p~ = p - a lap p, lap p on the particle's own neighbourhood.
+double disorderedAccelerationError(int n, double disorder) {
+  Scene s = scene(n, std::numeric_limits<double>::infinity());
+  s.sph = sphPreset(ParticleMotion::Lagrangian);
+  s.sph.delta = 0;
+  s.sph.shiftStrength = 0;
+  s.sph.filter = 0;
+  s.sph.disorder = disorder;
+  s.sph.seed = 3;
+  Solver solver(s);
+  std::vector<double> drho, du, dv;
+  solver.derivatives(drho, du, dv);
+  const analytic::Solution exact(s.solutionParameters());
+  const auto& p = solver.particles();
+  double e2 = 0, n2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double h = 1e-6;
+    const double px =
+        (exact.at(p.x[i] + h, p.y[i], 0).p - exact.at(p.x[i] - h, p.y[i], 0).p) / (2 * h);
+    const double ax = -px / exact.at(p.x[i], p.y[i], 0).rho;
+    e2 += (du[i] - ax) * (du[i] - ax);
+    n2 += ax * ax;
+  }
+  return std::sqrt(e2 / n2);
+}
+
+TEST(Solver, MovedParticlesOperatorsConvergeOnADisorderedSet) {
+  const double lattice32 = disorderedLaplacianError(32, 0), lattice64 = disorderedLaplacianError(64, 0);
+  const double lap32 = disorderedLaplacianError(32, 0.2), lap64 = disorderedLaplacianError(64, 0.2);
+  const double acc32 = disorderedAccelerationError(32, 0.2),
+               acc64 = disorderedAccelerationError(64, 0.2);
+  std::cout << "disordered 0.2 dx: lap u error 32^2 " << lap32 << ", 64^2 " << lap64
+            << " (lattice " << lattice32 << ", " << lattice64 << "); acceleration " << acc32
+            << ", " << acc64 << "\n";
+  // On the lattice Richardson's Laplacian is O((kh)^4): measured 3.6e-4, 2.6e-5.
+  EXPECT_LT(lattice64, 5e-5);
+  EXPECT_GT(std::log2(lattice32 / lattice64), 3.5);
+  // Disordered, measured 6.8e-2 at both: the linear part is cancelled (with the lattice's
+  // constants the error grew as N, 0.44 then 0.94, the first moment over h^2), what is left is
+  // the second moment's anisotropy, which the scalar tr B normalisation cannot see: zeroth order,
+  // bounded. A full second-moment correction would make it converge (docs/sph.md).
+  EXPECT_LT(lap32, 0.1);
+  EXPECT_LT(lap64, 0.1);
+  EXPECT_LT(lap64, 1.05 * lap32) << "it must not grow with N";
+  // The pressure gradient (exact for linear p) of p~ with lap p on the particle's own
+  // neighbourhood: measured 2.0e-2 -> 5.3e-3, order 1.9 (with the lattice's constants 2.1e-2
+  // -> 9.1e-3, order 1.2).
+  EXPECT_LT(acc64, 7e-3);
+  EXPECT_GT(std::log2(acc32 / acc64), 1.7) << acc32 << " -> " << acc64;
+}
+
+// Lagrangian particles carry their mass: each keeps the mass it started with (a solver that reset
+// or rescaled them fails), and momentum is conserved to the consistency the moved particles'
+// normalisations cost. Eulerian particles do not carry mass: the
+// field's mass sum rho_i / N^2 is what their conservative-enough ALE continuity must keep.
+TEST(Solver, MassIsCarriedAndMomentumConserved) {
   Scene s = scene(24, 100);
-  // The symmetric pressure sum conserves momentum pair by pair; the consistent one only to
-  // O(h^4) in general (on the vortex, whose momentum is zero by symmetry, also to round-off).
+  s.sph = sphPreset(ParticleMotion::Lagrangian);
   s.sph.pressureGradient = PressureGradient::Symmetric;
   s.writeInterval = 0.02;
   Solver solver(s);
-  const auto& p = solver.particles();
-  double mass0 = 0;
-  for (double m : p.m) mass0 += m;
+  Particles start = solver.particles();
+  for (std::size_t i = 0; i < start.size(); ++i) start.m[i] *= 1.0 + 1e-3 * std::sin(double(i));
+  solver.setState(start);
   solver.advance(0.02);
   EXPECT_GE(solver.steps(), 5);
-  double mass = 0, mx = 0, my = 0, scale = 0;
+  const auto& p = solver.particles();
+  double mx = 0, my = 0, scale = 0, moved = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    mass += p.m[i];
+    ASSERT_EQ(p.m[i], start.m[i]) << "particle " << i;
+    moved = std::max(moved, std::hypot(p.x[i] - start.x[i], p.y[i] - start.y[i]));
     mx += p.m[i] * p.u[i];
     my += p.m[i] * p.v[i];
     scale += p.m[i] * std::abs(p.u[i]);
   }
-  EXPECT_EQ(mass, mass0);
-  EXPECT_LT(std::abs(mx) / scale, 1e-13);
-  EXPECT_LT(std::abs(my) / scale, 1e-13);
+  EXPECT_GT(moved, 0.1 / s.cells) << "the particles moved";
+  // Measured 1.3e-8: the viscous sums normalised on each particle's own neighbourhood are not
+  // antisymmetric pair by pair (consistency bought with conservation, to O(h^2)).
+  EXPECT_LT(std::abs(mx) / scale, 1e-7);
+  EXPECT_LT(std::abs(my) / scale, 1e-7);
+
+  Scene e = scene(24, std::numeric_limits<double>::infinity());  // the Eulerian defaults
+  e.writeInterval = 0.1;
+  Solver fixed(e);
+  auto fieldMass = [](const Particles& q) {
+    double m = 0;
+    for (double r : q.rho) m += r;
+    return m / static_cast<double>(q.size());
+  };
+  const double mass0 = fieldMass(fixed.particles());
+  fixed.advance(0.1);
+  const double drift = fieldMass(fixed.particles()) / mass0 - 1.0;
+  // Measured 4.5e-7 (the density diffusion and the ALE terms are conservative only to O(h^2));
+  // a continuity that lost mass would show 1e-4 and more.
+  EXPECT_LT(std::abs(drift), 1e-6);
+  EXPECT_GT(std::abs(drift), 0.0) << "the measure can fail";
 }
 
 TEST(Solver, KineticEnergyDecayAtRe100) {
@@ -487,6 +595,40 @@ TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
   EXPECT_EQ(back.sph.diffusion, DensityDiffusion::MolteniColagrossi);
   EXPECT_EQ(back.sph.hOverDx, s.sph.hOverDx) << "the rest of the scene as it was";
   EXPECT_EQ(back.scales.reynolds, 100);
+}
+
+// A disordered start from the command line: written into the case, each particle within
+// disorder dx of its site, the same positions for the same seed and others for another.
+TEST(SphCommand, DisorderAndSeedFlagsStartOffTheLattice) {
+  TempDir tmp;
+  Scene s = scene(12, 100);
+  s.endTime = 0.01;
+  s.writeInterval = 0.01;
+  foam::writeCase(tmp / "c", s, false);
+  cli::SphOptions o;
+  o.casePath = tmp / "c";
+  o.disorder = 0.2;
+  o.seed = 7;
+  std::ostringstream out, err;
+  cli::runSph(o, out, err);
+  const Scene back = foam::readScene(tmp / "c");
+  EXPECT_EQ(back.sph.disorder, 0.2);
+  EXPECT_EQ(back.sph.seed, 7);
+  const Particles p = Solver(back).particles();
+  const double dx = 1.0 / s.cells;
+  double largest = 0;
+  for (int j = 0; j < s.cells; ++j)
+    for (int i = 0; i < s.cells; ++i) {
+      const auto k = static_cast<std::size_t>(j * s.cells + i);
+      const double ox = p.x[k] - (i + 0.5) * dx, oy = p.y[k] - (j + 0.5) * dx;
+      ASSERT_LE(std::max(std::abs(ox), std::abs(oy)), 0.2 * dx) << k;
+      largest = std::max(largest, std::max(std::abs(ox), std::abs(oy)));
+    }
+  EXPECT_GT(largest, 0.15 * dx) << "uniform in [-0.2, 0.2] dx: 288 draws reach past 0.15";
+  Scene other = back;
+  other.sph.seed = 8;
+  EXPECT_EQ(Solver(back).particles().x, p.x);
+  EXPECT_NE(Solver(other).particles().x, p.x);
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ for run in summary["runs"]:
         assert (got is None and not math.isfinite(want)) or got == want, (run["case"], key, got, want)
 results = list(csv.DictReader(open(os.path.join(d, "results.csv"))))
 assert len(results) == rows, (len(results), rows)
-assert any(o["solver"] == "sph" for o in summary["orders"]), "no SPH orders"
+assert any(o["solver"] == "sph (eulerian)" for o in summary["orders"]), "no SPH orders (its scheme named)"
 assert any(o["solver"] == "sonicLiquidFoam" for o in summary["orders"]), "no OpenFOAM orders"
 print(f"{len(summary['runs'])} runs, {rows} rows, {len(summary['figures'])} figures checked")
 EOF

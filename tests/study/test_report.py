@@ -568,7 +568,7 @@ class HistoryStudyTest(unittest.TestCase):
     def test_the_loudest_mode_finding(self):
         found = {f["where"]: f for f in self.summary["keyFindings"]
                  if f["measure"] == "loudest mode"}
-        self.assertEqual(sorted(found), ["sonicLiquidFoam, classic", "sph, classic"])
+        self.assertEqual(sorted(found), ["sonicLiquidFoam, classic", "sph (eulerian), classic"])
         for f in found.values():
             solver = f["where"].split(",")[0]
             runs = sorted((r for r in self.study.runs if r.solver == solver and

@@ -54,6 +54,36 @@ TEST(Spec, ExpandsEveryCombinationAndRunsEachSolverOnlyOncePerDistinctScene) {
   EXPECT_EQ(cases.back().scene.cells, 32);
 }
 
+// `vary { sph.motion (...); }` runs each motion's preset, with the spec's own sph keys laid over
+// both: not the Eulerian keys under Lagrangian motion.
+TEST(Spec, VaryingTheMotionRunsEachPreset) {
+  const Spec s = parseSpec(
+      "scene { cells 16; sph { delta 0.05; } }\nvary { sph.motion (lagrangian eulerian); }\n"
+      "solvers (sph);\n",
+      "m.dict");
+  const auto cases = expand(s);
+  ASSERT_EQ(cases.size(), 2u);
+  const SphParams& l = cases[0].scene.sph;
+  EXPECT_EQ(l.motion, ParticleMotion::Lagrangian);
+  EXPECT_EQ(l.filter, sphPreset(ParticleMotion::Lagrangian).filter);
+  EXPECT_FALSE(l.deconvolveAdvection);
+  EXPECT_EQ(l.delta, 0.05) << "the spec's own key";
+  const SphParams& e = cases[1].scene.sph;
+  EXPECT_EQ(e.motion, ParticleMotion::Eulerian);
+  EXPECT_EQ(e.filter, SphParams{}.filter);
+  EXPECT_TRUE(e.deconvolveAdvection);
+  EXPECT_EQ(e.delta, 0.05);
+  // A spec that sets an Eulerian-only key under Lagrangian motion is refused at its line.
+  expectError<InputError>(
+      [] {
+        parseSpec("scene\n{\n    sph\n    {\n        motion lagrangian;\n"
+                  "        deconvolveAdvection true;\n    }\n}\n",
+                  "bad.dict");
+      },
+      "bad.dict:6: entry 'deconvolveAdvection': sph.deconvolveAdvection means nothing for motion "
+      "lagrangian");
+}
+
 TEST(Spec, WithoutVaryIsOneCaseOfTheDefaults) {
   const auto cases = expand(parseSpec("solvers (sph);", "one.dict"));
   ASSERT_EQ(cases.size(), 1u);
