@@ -7,21 +7,12 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "sph/lattice.hpp"
 #include "sph/solution.hpp"
 
 namespace wctgv::particles {
 namespace {
 
-// Into [0, 1): a position just below 0 comes back as 1 - tiny, which may round to 1.
-double wrap(double x) {
-  x -= std::floor(x);
-  return x >= 1.0 ? 0.0 : x;
-}
-
-// uniform_real_distribution's algorithm is the library's own; this is the same on every one.
-double uniformFraction(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1p-53;
-}
 
 struct Fields {
   std::vector<double> x, y, u, v, p, rho, mass, volume, h;
@@ -78,21 +69,7 @@ Frame latticeState(const Scene& scene, const ExportOptions& o) {
   const std::size_t count = n * n;
   Fields f;
   resizeAll(f, count);
-  for (std::size_t j = 0; j < n; ++j)
-    for (std::size_t i = 0; i < n; ++i) {
-      f.x[j * n + i] = (static_cast<double>(i) + 0.5) * dx;
-      f.y[j * n + i] = (static_cast<double>(j) + 0.5) * dx;
-    }
-  if (o.perturb > 0.0) {
-    std::mt19937_64 rng(o.seed);
-    const double reach = o.perturb * dx;
-    for (std::size_t k = 0; k < count; ++k) {
-      const double ox = reach * (2.0 * uniformFraction(rng) - 1.0);
-      const double oy = reach * (2.0 * uniformFraction(rng) - 1.0);
-      f.x[k] = wrap(f.x[k] + ox);
-      f.y[k] = wrap(f.y[k] + oy);
-    }
-  }
+  sph::latticePositions(scene.cells, o.perturb, o.seed, f.x, f.y);
   const analytic::Solution exact(sph::solutionParameters(scene));
   exact.evaluate(0.0, f.x.data(), f.y.data(), count,
                  {f.u.data(), f.v.data(), f.p.data(), f.rho.data(), nullptr});

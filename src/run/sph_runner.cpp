@@ -31,8 +31,10 @@
 namespace wctgv::run {
 namespace {
 
-// What the errors files call the solver (summary.json's "solver").
-const char* const summaryName = "wctgv sph";
+// What the errors files call the solver (summary.json's "solver"), its scheme named.
+std::string summaryName(const Scene& scene) {
+  return "wctgv sph (" + sphScheme(scene.sph) + ")";
+}
 
 metrics::ParticleSamples samples(const Scene& scene, const sph::Particles& p) {
   metrics::ParticleSamples s{
@@ -196,7 +198,7 @@ class SphRunner : public Runner {
       observer.step(solver.time(), scene.endTime, solver.steps(), totalSteps);
     };
     auto writeErrors = [&] {
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, scene, times, *exact,
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName(scene), scene, times, *exact,
                                sampling ? &history : nullptr);
     };
     removeEarlierRun(outDir);
@@ -273,9 +275,9 @@ class SphRunner : public Runner {
     }
     const auto history = metrics::readCentreHistory(resultsDir(casePath, o.against));
     if (!r.times.empty())
-      metrics::writeErrorFiles(casePath, resultsName(), summaryName, r.scene, r.times, *exact,
+      metrics::writeErrorFiles(casePath, resultsName(), summaryName(r.scene), r.scene, r.times, *exact,
                                history ? &*history : nullptr);
-    out << casePath << ": sph, " << r.times.size() << " times -> "
+    out << casePath << ": " << solverName(r.scene) << ", " << r.times.size() << " times -> "
         << resultsDir(casePath, o.against) << "/errors.csv\n";
     return r;
   }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "sph/lattice.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/rate_finish.hpp"
 #include "sph/renormalisation.hpp"
@@ -45,19 +45,8 @@ Solver::Solver(const Scene& scene, Engine engine)
   const std::size_t count = n * n;
   resize(count, p_.x, p_.y, p_.u, p_.v, p_.rho);
   p_.m.assign(count, 0.0);
-  // A disordered start (sph.disorder): the same bits on every platform, so the generator's raw
-  // output is mapped to [-1, 1) here rather than by a library distribution.
-  std::mt19937_64 random(static_cast<std::uint64_t>(scene.sph.seed));
-  const double jitter = scene.sph.disorder * dx;
-  auto offset = [&] {
-    return jitter == 0 ? 0.0 : jitter * (static_cast<double>(random() >> 11) * 0x1p-52 - 1.0);
-  };
-  for (std::size_t j = 0; j < n; ++j)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ox = offset(), oy = offset();
-      p_.x[j * n + i] = (static_cast<double>(i) + 0.5) * dx + ox;
-      p_.y[j * n + i] = (static_cast<double>(j) + 0.5) * dx + oy;
-    }
+  latticePositions(scene.cells, scene.sph.disorder, static_cast<std::uint64_t>(scene.sph.seed),
+                   p_.x, p_.y);
   const analytic::Solution exact(analytic::Parameters{
       scene.scales.eps(), scene.scales.nu(), analytic::ViscousForm::D, scene.initialState});
   exact.evaluate(0.0, p_.x.data(), p_.y.data(), count,
