@@ -58,7 +58,10 @@ add_library(wctgv_core
   sph/pair_kernels_avx2.cpp
   sph/pair_kernels_generic.cpp
   sph/output.cpp
+  sph/reference_engine.cpp
   sph/solver.cpp
+  sph/stage.cpp
+  sph/vector_engine.cpp
   study/builtin.cpp
   study/report.cpp
   study/spec.cpp

@@ -114,9 +114,13 @@ SphParams sphPreset(ParticleMotion motion) {
   if (motion == ParticleMotion::Lagrangian) {
     // The Eulerian advection's deconvolution has nothing to correct when the particles carry the
     // fields. The filter damps the particle-scale noise of the rearranging lattice: 32^2,
-    // inviscid, to t = 5, ke -41% without it, -7.6% at 0.05, -19% at 0.2 (docs/sph.md).
+    // inviscid, to t = 5, ke -41% without it, -7.6% at 0.05, -19% at 0.2. A weaker tensile term
+    // (R 0.05 for 0.2) halves the Re 100 error at 64^2 (U_L2 1.6e-4 for 3.8e-4 against the
+    // spectral reference, filter 0) and the long run's loss a little (-6.5% for -7.6%): the
+    // shifting's rearrangement sets the Lagrangian scheme's error (docs/sph.md).
     p.deconvolveAdvection = false;
     p.filter = 0.05;
+    p.shiftR = 0.05;
   }
   return p;
 }

@@ -55,6 +55,9 @@ struct Particles {
 // the engine the vector one is tested against, and the benchmark's baseline).
 enum class Engine { Vector, Reference };
 
+// Its members are defined along the solver's seams: solver.cpp (the lattice, its calibration,
+// RK4 and the health check), stage.cpp (each stage's fields and terms), reference_engine.cpp and
+// vector_engine.cpp (the passes of each engine).
 class Solver {
  public:
   // Particles on the N x N lattice of the scene's mesh (cell centres), initial state from the
@@ -113,6 +116,13 @@ class Solver {
   void check(const Particles& s, double t) const;
   // Puts every per-particle array that outlives a stage into the list's new order.
   void reorder(const std::vector<std::int32_t>& order);
+
+  // The shifting velocity is at most U0 / 2 (Sun et al. 2019), in both engines.
+  static constexpr double shiftBound = 0.5;
+  // The neighbour list's skin: a particle moves at most ~1.5 U0 dt = 0.07 h a step, so the list
+  // is rebuilt every one or two steps; a thinner skin leaves fewer particles beyond the radius in
+  // the ranges, which saves more than the rebuilds cost (docs/performance.md).
+  static constexpr double skinOverH = 0.125;
 
   Scene scene_;
   WendlandC2 kernel_;

@@ -51,7 +51,8 @@ figures (convergence ke workPrecision contours);
       {"mach",
        R"(// The benchmark's headline figure with real solvers: the centre pressure's relative error
 // over time from the classic and the wc initial state, at three Mach numbers, inviscid and
-// at Re 1000; the spectral reference shows it with no discretisation error.
+// at Re 1000; the spectral reference shows it with no discretisation error; the SPH with its
+// particles fixed (eulerian) and moving (lagrangian).
 name    mach;
 title   "Classic against weakly-compressible initial state across Mach numbers";
 scene
@@ -65,6 +66,7 @@ vary
     reynolds        (inf 1000);
     mach            (0.05 0.1 0.2);
     initialState    (classic wc);
+    sph.motion      (eulerian lagrangian);
 }
 solvers (openfoam sph spectral);
 figures (centrePressure centreSpectrum ke);
@@ -157,6 +159,35 @@ vary
 }
 solvers (openfoam sph spectral);
 figures (workPrecision convergence);
+)"},
+      {"sph-schemes",
+       R"(// The particle solver's two schemes side by side, with PySPH's EDAC-TVF where it is installed
+// (a spec whose external command is missing fails that run, the others go on): the headline
+// (classic against wc start, t <= 1 from every step), and 32^2 to 64^2 for the convergence. The
+// long run and Re 100 are the same spec with `endTime 10` or `reynolds 100` (docs/sph.md).
+name    sph-schemes;
+title   "SPH schemes: Eulerian (particles fixed), Lagrangian (particles moving), PySPH EDAC-TVF";
+scene
+{
+    mach            0.1;
+    reynolds        inf;
+    endTime         1;
+    writeInterval   0.02;
+    external
+    {
+        label       pysph-edac-tvf;
+        command     "/usr/bin/python3 {examples}/pysph/wctgv_pysph.py --scheme edac-tvf --state {state} --output {output} --mach {mach} --reynolds {reynolds} --end-time {endTime} --write-interval {writeInterval}";
+        format      pysph;
+    }
+}
+vary
+{
+    cells           (32 64);
+    initialState    (classic wc);
+    sph.motion      (eulerian lagrangian);
+}
+solvers (sph external);
+figures (centrePressure ke convergence);
 )"},
       {"stability",
        R"(// Stress: acoustic Courant number, Mach up to 0.3, long inviscid runs to t = 20, SPH

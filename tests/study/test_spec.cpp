@@ -147,7 +147,8 @@ TEST(Spec, TheExternalSolverRunsWhereTheSceneGivesItsCommand) {
 TEST(Spec, EveryBuiltInParsesAndExpands) {
   std::set<std::string> names(builtinNames().begin(), builtinNames().end());
   for (const char* n :
-       {"default", "convergence", "mach", "model-error", "reynolds", "work-precision", "stability"})
+       {"default", "convergence", "mach", "model-error", "reynolds", "work-precision", "stability",
+        "sph-schemes"})
     EXPECT_EQ(names.count(n), 1u) << n;
   for (const auto& n : builtinNames()) {
     const Spec s = loadSpec(n);
@@ -155,8 +156,13 @@ TEST(Spec, EveryBuiltInParsesAndExpands) {
     EXPECT_FALSE(s.figures.empty()) << n;
     EXPECT_FALSE(expand(s).empty()) << n;
   }
-  // The headline study runs both initial states at every Mach and Reynolds number: 12 cases.
-  EXPECT_EQ(expand(loadSpec("mach")).size(), 12u);
+  // The headline study runs both initial states at every Mach and Reynolds number, the SPH with
+  // both schemes: 24 cases, OpenFOAM's and the spectral runs in the 12 of the first scheme.
+  const auto mach = expand(loadSpec("mach"));
+  EXPECT_EQ(mach.size(), 24u);
+  int openfoam = 0;
+  for (const auto& c : mach) openfoam += c.runs("openfoam");
+  EXPECT_EQ(openfoam, 12);
 }
 
 }  // namespace
