@@ -5,7 +5,8 @@
 //                       [--time T] [--interval dt] [--eps E] [--seed S] [--disorder D]
 //                       [--mode twin|mirror] [key=value ...]
 //
-// key=value sets an `sph` parameter of wctgvDict (shiftStrength=2, diffusion=none, ...).
+// key=value sets an `sph` parameter of wctgvDict (shiftStrength=2, diffusion=none, ...); as in
+// the sph block, motion=M selects that motion's preset and the other keys are laid over it.
 // twin: a second solver started with a seeded random perturbation of size E in u, v and rho
 // (and E dx in x, y); prints, at every interval, the difference's norm over E (velocity and
 // c0 rho: the acoustic energy norm; positions over dx), the growth rate over the interval per
@@ -44,6 +45,7 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
+  std::vector<std::pair<std::string, std::string>> settings;
   o.scene.cells = 32;
   o.scene.scales.mach = 0.1;
   o.scene.scales.reynolds = std::numeric_limits<double>::infinity();
@@ -79,18 +81,24 @@ Options parse(int argc, char** argv) {
       if (m != "twin" && m != "mirror") throw wctgv::UsageError("--mode: twin or mirror");
       o.twin = m == "twin";
     } else if (arg.find('=') != std::string::npos) {
-      const std::string key = arg.substr(0, arg.find('=')), value = arg.substr(arg.find('=') + 1);
-      const auto* f = wctgv::findField(wctgv::sphFields(), key);
-      if (!f) throw wctgv::UsageError(arg + ": no sph parameter " + key);
-      if (f->kind == wctgv::FieldKind::Choice)
-        f->setWord(o.scene.sph, value, key);
-      else if (f->kind == wctgv::FieldKind::Switch)
-        f->setNumber(o.scene.sph, value == "true" || value == "on" || value == "1" ? 1.0 : 0.0);
-      else
-        f->setNumber(o.scene.sph, std::stod(value));
+      settings.emplace_back(arg.substr(0, arg.find('=')), arg.substr(arg.find('=') + 1));
     } else {
       throw wctgv::UsageError("unknown argument " + arg);
     }
+  }
+  // As the sph block reads them: motion=... selects its preset, the other keys are laid over it.
+  for (const auto& [key, value] : settings)
+    if (key == "motion")
+      o.scene.sph = wctgv::sphPreset(wctgv::parseParticleMotion(value, key));
+  for (const auto& [key, value] : settings) {
+    const auto* f = wctgv::findField(wctgv::sphFields(), key);
+    if (!f) throw wctgv::UsageError(key + "=" + value + ": no sph parameter " + key);
+    if (f->kind == wctgv::FieldKind::Choice)
+      f->setWord(o.scene.sph, value, key);
+    else if (f->kind == wctgv::FieldKind::Switch)
+      f->setNumber(o.scene.sph, value == "true" || value == "on" || value == "1" ? 1.0 : 0.0);
+    else
+      f->setNumber(o.scene.sph, std::stod(value));
   }
   o.scene.endTime = o.time;
   o.scene.writeInterval = o.interval;

@@ -115,12 +115,13 @@ SphParams sphPreset(ParticleMotion motion) {
     // The Eulerian advection's deconvolution has nothing to correct when the particles carry the
     // fields. The filter damps the particle-scale noise of the rearranging lattice: 32^2,
     // inviscid, to t = 5, ke -41% without it, -7.6% at 0.05, -19% at 0.2. A weaker tensile term
-    // (R 0.05 for 0.2) halves the Re 100 error at 64^2 (U_L2 1.6e-4 for 3.8e-4 against the
-    // spectral reference, filter 0) and the long run's loss a little (-6.5% for -7.6%): the
-    // shifting's rearrangement sets the Lagrangian scheme's error (docs/sph.md).
+    // trades the headline for the viscous accuracy (64^2, Mach 0.1: noise ratio wc/classic
+    // 0.28 / 0.30 / 0.36 at R 0.2 / 0.1 / 0.05; Re 100, t = 0.5, U_L2 against the spectral
+    // reference 3.8e-4 / 2.1e-4 / 1.6e-4): the shifting's rearrangement sets the Lagrangian
+    // scheme's error (docs/sph.md).
     p.deconvolveAdvection = false;
     p.filter = 0.05;
-    p.shiftR = 0.05;
+    p.shiftR = 0.1;
   }
   return p;
 }

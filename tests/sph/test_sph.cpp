@@ -128,12 +128,9 @@ Scene dimensionalScene() {
   return s;
 }
 
-// RMS error of du/dt at t = 0 against the inviscid Lagrangian acceleration -grad p / rho.
-double accelerationError(int n, PressureGradient gradient = PressureGradient::Consistent) {
-  // Lagrangian: the Eulerian du/dt has -u . grad u too.
-  Scene s = lagrangian(scene(n, std::numeric_limits<double>::infinity()));
-  s.sph.delta = 0.0;
-  s.sph.pressureGradient = gradient;
+// RMS error of du/dt at t = 0 against the inviscid Lagrangian acceleration -grad p / rho (the
+// Eulerian du/dt has -u . grad u too), at the scene's particles.
+double accelerationError(const Scene& s) {
   Solver solver(s);
   std::vector<double> drho, du, dv;
   solver.derivatives(drho, du, dv);
@@ -149,6 +146,13 @@ double accelerationError(int n, PressureGradient gradient = PressureGradient::Co
     n2 += ax * ax;
   }
   return std::sqrt(e2 / n2);
+}
+
+double accelerationError(int n, PressureGradient gradient = PressureGradient::Consistent) {
+  Scene s = lagrangian(scene(n, std::numeric_limits<double>::infinity()));
+  s.sph.delta = 0.0;
+  s.sph.pressureGradient = gradient;
+  return accelerationError(s);
 }
 
 TEST(Solver, SymmetricPressureGradientConvergesAtSecondOrderOnTheLattice) {
@@ -210,21 +214,7 @@ double disorderedAccelerationError(int n, double disorder) {
   s.sph.filter = 0;
   s.sph.disorder = disorder;
   s.sph.seed = 3;
-  Solver solver(s);
-  std::vector<double> drho, du, dv;
-  solver.derivatives(drho, du, dv);
-  const analytic::Solution exact(s.solutionParameters());
-  const auto& p = solver.particles();
-  double e2 = 0, n2 = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double h = 1e-6;
-    const double px =
-        (exact.at(p.x[i] + h, p.y[i], 0).p - exact.at(p.x[i] - h, p.y[i], 0).p) / (2 * h);
-    const double ax = -px / exact.at(p.x[i], p.y[i], 0).rho;
-    e2 += (du[i] - ax) * (du[i] - ax);
-    n2 += ax * ax;
-  }
-  return std::sqrt(e2 / n2);
+  return accelerationError(s);
 }
 
 TEST(Solver, MovedParticlesOperatorsConvergeOnADisorderedSet) {
