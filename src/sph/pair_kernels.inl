@@ -391,7 +391,7 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
           r.avx = r.g.gvx;
           r.avy = r.g.gvy;
         }
-        const ParticleRate q = finishRates<decltype(renormalised)::value>(
+        const ParticleRate q = finishRates<decltype(renormalised)::value, Moments && (Viscous > 0)>(
             r, t, i, u[i], v[i], rho[i], antuono ? gX : nullptr, antuono ? gY : nullptr);
         out.rho[i] = q.rho;
         out.u[i] = q.u;

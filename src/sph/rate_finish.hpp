@@ -53,8 +53,11 @@ struct ParticleRate {
 // then B^-1 (grx, gry). Renormalised: t.renormalised, a template parameter so that the vector
 // engine's finishing loop is one loop per value (as GCC unswitched it before). `static`: the vector
 // engine's copies are compiled for their own instruction sets (pair_kernels_*.cpp) and must not be
-// merged with the baseline one.
-template <bool Renormalised>
+// merged with the baseline one. Moments: moved particles' viscous sums (particleMoments), a
+// template parameter too, so that the Eulerian loop is the code it was (GCC contracts the
+// vector engine's arithmetic into FMAs by the shape of the whole loop: a run-time branch moved
+// the Eulerian results by round-off).
+template <bool Renormalised, bool Moments = false>
 static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTerms& t,
                                        std::size_t i, double ui, double vi, double rhoi,
                                        const double* gradRhoX, const double* gradRhoY) {
@@ -65,7 +68,7 @@ static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTer
   // -B^-1 sum (p~_j - p~_i) grad W V_j: exact for linear p on any particle distribution.
   if (t.consistent) g.b.solve(fx, fy, fx, fy);
   double vx = s.vx, vy = s.vy;
-  if (t.latticeTrace > 0) particleMoments(s, t.latticeTrace, vx, vy);
+  if constexpr (Moments) particleMoments(s, t.latticeTrace, vx, vy);
   double dudt = (fx + t.K * vx) / rhoi, dvdt = (fy + t.K * vy) / rhoi;
   double xdot = ui, ydot = vi;
   if (t.shifting) {

@@ -90,6 +90,16 @@ void Solver::shiftingVelocity(const Particles& s) {
   });
 }
 
+namespace {
+template <bool Renormalised>
+ParticleRate finish(const RateSums& s, const kernels::RateTerms& t, std::size_t i, double ui,
+                    double vi, double rhoi) {
+  return t.latticeTrace > 0
+             ? finishRates<Renormalised, true>(s, t, i, ui, vi, rhoi, nullptr, nullptr)
+             : finishRates<Renormalised, false>(s, t, i, ui, vi, rhoi, nullptr, nullptr);
+}
+}  // namespace
+
 template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
 void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) {
   const double R2 = kernel_.radius() * kernel_.radius();
@@ -155,8 +165,8 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
       sums.avy = sums.g.gvy;
     }
     const ParticleRate q = t.renormalised
-                               ? finishRates<true>(sums, t, i, ui, vi, rhoi, nullptr, nullptr)
-                               : finishRates<false>(sums, t, i, ui, vi, rhoi, nullptr, nullptr);
+                               ? finish<true>(sums, t, i, ui, vi, rhoi)
+                               : finish<false>(sums, t, i, ui, vi, rhoi);
     r.rho[i] = q.rho;
     r.u[i] = q.u;
     r.v[i] = q.v;
