@@ -233,7 +233,8 @@ class SphRunner : public Runner {
     writeErrors();
     const double seconds = stepping.wall();
     const double pairs = static_cast<double>(solver.pairInteractions());
-    out << casePath << ": sph " << scene.cells << "x" << scene.cells << " particles, h/dx "
+    out << casePath << ": " << solverName(scene) << " " << scene.cells << "x" << scene.cells
+        << " particles, h/dx "
         << formatNumber(scene.sph.hOverDx) << ", delta " << formatNumber(scene.sph.delta) << " ("
         << toString(scene.sph.diffusion) << "), " << solver.steps() << " steps of dt "
         << fourDigits(solver.timeStep()) << " in " << fourDigits(seconds) << " s ("

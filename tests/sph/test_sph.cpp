@@ -535,7 +535,7 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
   o.casePath = tmp / "c";
   std::ostringstream out, err;
   cli::runSph(o, out, err);
-  EXPECT_NE(out.str().find("sph 16x16 particles, h/dx 2.5, delta 0.1 (antuono)"), std::string::npos)
+  EXPECT_NE(out.str().find("sph (eulerian) 16x16 particles, h/dx 2.5, delta 0.1 (antuono)"), std::string::npos)
       << out.str();
   for (const char* f : {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
                         "postProcessing/wctgv-sph/errors.csv",
