@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "study/lock.hpp"
 #include "study/report.hpp"
 
 namespace wctgv::cli {
@@ -19,10 +20,20 @@ void setupReport(CLI::App& app) {
   sub->add_option("--contour-case", o->contourCase,
                   "the case whose fields the contours show (default: the finest case both "
                   "solvers ran, wc preferred)");
-  sub->callback([o]() { runReport(*o, std::cout); });
+  sub->callback([o]() { runReport(*o, std::cout, std::cerr); });
 }
 
-void runReport(const ReportOptions& o, std::ostream& out) {
+void runReport(const ReportOptions& o, std::ostream& out, std::ostream& err) {
+  // A study writing the directory: what it has collected so far is complete (summary.json is
+  // replaced whole), so the report is made, of those runs, rather than refused.
+  const auto writer = study::lockHolder(o.studyDir);
+  if (writer && !std::filesystem::exists(o.studyDir + "/summary.json"))
+    throw IoError(o.studyDir + "/summary.json: not written yet: a study is writing " + o.studyDir +
+                  " (" + writer->text() + "); report when it has finished");
+  if (writer)
+    err << "wctgv: warning: " << o.studyDir << ": a study is writing it (" << writer->text()
+        << "); this report is of the runs its summary.json had when it started, not of those it is "
+           "making\n";
   if (!std::filesystem::exists(o.studyDir + "/summary.json"))
     throw IoError(o.studyDir + "/summary.json: not found; run `wctgv study SPEC " + o.studyDir +
                   "` first");

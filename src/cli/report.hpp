@@ -18,6 +18,7 @@ struct ReportOptions {
 };
 
 void setupReport(CLI::App& app);
-void runReport(const ReportOptions& options, std::ostream& out);
+// A warning on `err` when a study is writing the directory (study/lock.hpp).
+void runReport(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace wctgv::cli

@@ -16,6 +16,7 @@
 #include "metrics/norm_table.hpp"
 #include "run/runner.hpp"
 #include "study/builtin.hpp"
+#include "study/lock.hpp"
 #include "study/spec.hpp"
 #include "study/study.hpp"
 
@@ -106,6 +107,8 @@ void runStudy(const StudyOptions& o, std::ostream& out, std::ostream& err) {
   const bool terminal = ::isatty(2) != 0;
   so.progress = o.progress || terminal ? &err : nullptr;
   so.redraw = terminal;
+  // Held until the study returns or throws (an interrupt included); see study/lock.hpp.
+  const study::StudyLock lock(o.dir, err);
   const auto cases = study::prepare(spec, o.dir, so, out);
   const auto jobs = study::pendingJobs(spec, cases, o.dir, so);
   if (o.emitJobs) {

@@ -25,6 +25,7 @@
 #include "metrics/convergence.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/norm_table.hpp"
+#include "study/lock.hpp"
 
 namespace wctgv::study {
 namespace {
@@ -320,6 +321,25 @@ void adopt(const std::vector<Case>& cases, const std::string& dir, bool keep, st
       << (keep ? " moved to " + dir + "/kept/" : std::string(" removed")) << "\n";
 }
 
+// Whether DIR holds nothing but a study's lock (study/lock.hpp).
+bool emptyButTheLock(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != kLockFile) return false;
+  return true;
+}
+
+// --force: everything in DIR but the lock, which the study holding it keeps.
+void removeAllButTheLock(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir)) {
+    fs::remove(dir, ec);
+  } else {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename() != kLockFile) fs::remove_all(e.path(), ec);
+  }
+  if (ec) throw IoError(dir + ": cannot remove: " + ec.message());
+}
+
 }  // namespace
 
 std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& o,
@@ -331,15 +351,15 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
   const std::string specCopy = dir + "/study.dict";
   if (fs::exists(specCopy)) {
     if (o.force) {
-      fs::remove_all(dir);
+      removeAllButTheLock(dir);
     } else if (readFile(specCopy) != spec.text) {
       adopt(cases, dir, o.keep, out);
       writeFileAtomic(specCopy, spec.text);  // last: a stopped adoption is made again
     }
-  } else if (fs::exists(dir) && !fs::is_empty(dir)) {
+  } else if (fs::exists(dir) && !(fs::is_directory(dir) && emptyButTheLock(dir))) {
     if (!o.force)
       throw UsageError(dir + ": exists and is not a study (no study.dict); --force replaces it");
-    fs::remove_all(dir);
+    removeAllButTheLock(dir);
   }
   std::error_code ec;
   fs::create_directories(casesDir(dir), ec);

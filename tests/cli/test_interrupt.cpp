@@ -1,5 +1,6 @@
 // Interrupt safety through the real executable: SIGINT/SIGTERM during `wctgv init` and
-// `wctgv sph`, and SIGKILL during init. The signal is sent once the run has visibly started
+// `wctgv sph`, SIGKILL during init and during a study (whose lock the rerun takes over), and a
+// second study on a directory being written. The signal is sent once the run has visibly started
 // (its staging directory or first time directory exists), never after a fixed delay.
 #include <gtest/gtest.h>
 
@@ -7,11 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "core/fs.hpp"
 #include "foam/scene_dict.hpp"
 #include "sph/output.hpp"
+#include "study/lock.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -98,6 +101,101 @@ TEST(InterruptKill, AStaleStagingDirectoryIsSweptByTheNextInit) {
   EXPECT_EQ(again.exitCode, 0) << again.err;
   EXPECT_TRUE(hiddenIn(dir).empty()) << "not swept: " << hiddenIn(dir)[0];
   EXPECT_EQ(foam::readScene(dir + "/big").cells, 8);
+}
+
+std::string host() {
+  char name[256] = {};
+  ::gethostname(name, sizeof name - 1);
+  return name;
+}
+
+// Two SPH runs of about half a second each (more under a sanitizer), one after the other.
+std::string writeStudySpec(const std::string& dir) {
+  const std::string spec = dir + "/k.dict";
+  writeFileAtomic(spec,
+                  "name k;\nscene { mach 0.1; reynolds 100; endTime 1; writeInterval 0.25; }\n"
+                  "vary { cells (32); initialState (classic wc); }\nsolvers (sph);\n"
+                  "figures (ke);\n");
+  return spec;
+}
+
+std::string sphRecord(const std::string& study, const std::string& name) {
+  return study + "/cases/cells-32_initialState-" + name + "/postProcessing/wctgv-sph/run";
+}
+
+// results.csv without its wall and CPU times (columns 4 and 5): what a rerun must reproduce.
+std::string resultsWithoutTimes(const std::string& study) {
+  std::istringstream in(readFile(study + "/results.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string c; std::getline(fields, c, ',');) cells.push_back(c);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i != 3 && i != 4) out += cells[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(StudyLockCli, ASecondStudyOnTheDirectoryIsRefusedAndTheFirstFinishes) {
+  TempDir tmp, logs, logs2;
+  const std::string spec = writeStudySpec(tmp.path()), dir = tmp / "s";
+  Child first({WCTGV_EXECUTABLE, "study", spec, dir, "--cores", "1"}, logs.path());
+  ASSERT_TRUE(waitFor(first, [&] { return study::lockHolder(dir).has_value(); }))
+      << "the study ended before its lock was seen";
+  const std::string holder = "pid " + std::to_string(first.pid()) + " on host " + host();
+  const auto second = runProcess({WCTGV_EXECUTABLE, "study", spec, dir}, logs2.path());
+  const auto report = runProcess({WCTGV_EXECUTABLE, "report", dir}, logs2.path());
+  ASSERT_TRUE(first.running()) << "the first study ended before the second was refused";
+  EXPECT_EQ(second.exitCode, 4) << second.err;
+  EXPECT_EQ(second.err, "wctgv: error: " + dir + ": being written by another study (" + holder +
+                            "); wait until it finishes, or stop it\n");
+  EXPECT_EQ(second.out, "");
+  EXPECT_EQ(report.exitCode, 4) << report.err;
+  EXPECT_EQ(report.err, "wctgv: error: " + dir +
+                            "/summary.json: not written yet: a study is "
+                            "writing " +
+                            dir + " (" + holder + "); report when it has finished\n");
+  const auto r = first.wait();
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(dir + ": 2 runs (2 ok, 0 failed, 0 not run)"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/.lock"));
+}
+
+// SIGKILL (the OOM killer, a lost node) to the study and its runs between two runs: the lock
+// file stays with nobody holding it, and the rerun takes it over, makes just the run that did
+// not finish, and ends with results equal, bit for bit, to those of a study never stopped.
+TEST(InterruptKill, AStudyKilledOutrightIsTakenOverAndResumesToTheSameResults) {
+  TempDir tmp, logs;
+  const std::string spec = writeStudySpec(tmp.path()), dir = tmp / "killed";
+  long pid = 0;
+  {
+    Child child({WCTGV_EXECUTABLE, "study", spec, dir, "--cores", "1"}, logs.path(), true);
+    pid = child.pid();
+    ASSERT_TRUE(waitFor(child, [&] { return fs::exists(sphRecord(dir, "classic")); }))
+        << "the study ended before its first run did";
+    child.signalGroup(SIGKILL);
+    EXPECT_EQ(child.wait().signal, SIGKILL);
+  }
+  ASSERT_FALSE(fs::exists(sphRecord(dir, "wc"))) << "the second run finished before the kill";
+  EXPECT_EQ(readFile(dir + "/.lock"), "pid " + std::to_string(pid) + "\nhost " + host() + "\n");
+  EXPECT_FALSE(study::lockHolder(dir));
+
+  const auto rerun = runProcess({WCTGV_EXECUTABLE, "study", spec, dir}, logs.path());
+  EXPECT_EQ(rerun.exitCode, 0) << rerun.err;
+  EXPECT_EQ(rerun.err, "wctgv: warning: " + dir + ": taking over the lock of pid " +
+                           std::to_string(pid) + " on host " + host() +
+                           ", which ended without releasing it\n");
+  EXPECT_NE(rerun.out.find(dir + ": 2 cases, 1 runs to make"), std::string::npos) << rerun.out;
+  EXPECT_FALSE(fs::exists(dir + "/.lock"));
+
+  const std::string whole = tmp / "whole";
+  const auto once = runProcess({WCTGV_EXECUTABLE, "study", spec, whole}, logs.path());
+  ASSERT_EQ(once.exitCode, 0) << once.err;
+  const std::string a = resultsWithoutTimes(dir), b = resultsWithoutTimes(whole);
+  EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 8) << a;
+  EXPECT_EQ(a, b);
 }
 
 std::vector<std::string> timeDirs(const std::string& sphDir) {

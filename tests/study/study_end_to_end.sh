@@ -139,6 +139,7 @@ wait "$pid"
 rc=$?
 [ "$rc" -eq 130 ] || fail "interrupted study: exit $rc (expected 130): $(cat "$tmp/int.log")"
 grep -q "study: interrupted by SIGINT" "$tmp/int.log" || fail "interrupted study said: $(cat "$tmp/int.log")"
+[ ! -e "$tmp/i/.lock" ] || fail "the interrupted study left its lock: $(cat "$tmp/i/.lock")"
 unfinished=$(for c in "$tmp"/i/cases/*; do for r in wctgv wctgv-sph; do
   [ -e "$c/postProcessing/$r/run" ] || echo "$c $r"; done; done | wc -l)
 [ "$unfinished" -ge 1 ] || fail "every run finished before the interrupt"

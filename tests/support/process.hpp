@@ -23,11 +23,18 @@ struct Outcome {
   std::string out, err;
 };
 
-// Started child: stdout and stderr go to files under `scratch`.
+// Started child: stdout and stderr go to files under `scratch`. With `ownGroup` it leads a
+// process group of its own, so that signalGroup reaches what it starts too (a study's runs).
 class Child {
  public:
-  Child(const std::vector<std::string>& args, const std::string& scratch)
-      : outFile_(scratch + "/.stdout"), errFile_(scratch + "/.stderr") {
+  Child(const std::vector<std::string>& args, const std::string& scratch, bool ownGroup = false)
+      : outFile_(scratch + "/.stdout"), errFile_(scratch + "/.stderr"), ownGroup_(ownGroup) {
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    if (ownGroup) {
+      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+      posix_spawnattr_setpgroup(&attr, 0);
+    }
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, outFile_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
@@ -37,10 +44,12 @@ class Child {
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    if (posix_spawn(&pid_, argv[0], &actions, &attr, argv.data(), environ) != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
   }
   ~Child() {
+    if (pid_ > 0 && ownGroup_) ::kill(-pid_, SIGKILL);
     if (pid_ > 0 && !waited_) {
       ::kill(pid_, SIGKILL);
       ::waitpid(pid_, nullptr, 0);
@@ -58,6 +67,9 @@ class Child {
   }
   void signal(int signo) {
     if (pid_ > 0) ::kill(pid_, signo);
+  }
+  void signalGroup(int signo) {
+    if (pid_ > 0 && ownGroup_) ::kill(-pid_, signo);
   }
   Outcome wait() {
     if (pid_ <= 0) {
@@ -87,6 +99,7 @@ class Child {
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
   std::string outFile_, errFile_;
+  bool ownGroup_ = false;
   pid_t pid_ = -1;
   bool waited_ = false;
   Outcome outcome_;
