@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <vector>
 
 #include "analytic/wctgv_solution.hpp"
@@ -40,6 +42,7 @@ std::map<std::string, std::string> templateValues(const Scene& scene) {
       {"WRITE_INTERVAL", number(s.toTime(scene.writeInterval))},
       {"WRITE_FORMAT", toString(scene.format)},
       {"WRITE_PRECISION", "17"},
+      {"TIME_PRECISION", std::to_string(timePrecision(scene))},
       {"RHO0", number(s.density)},
       {"P0", number(s.pRef)},
       {"PSI", number(psi)},
@@ -148,6 +151,59 @@ double timeStep(const Scene& scene) {
   if (!s.isInviscid()) dt = std::min(dt, 0.25 * dx * dx / s.nu());
   const double steps = std::ceil(scene.writeInterval / dt - 1e-9);
   return scene.writeInterval / steps;
+}
+
+namespace {
+
+// A time's name as OpenFOAM's Time::timeName makes it with `timeFormat general`.
+std::string timeName(double t, int precision) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", precision, t);
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> writtenTimeNames(const Scene& scene, int precision) {
+  const auto& s = scene.scales;
+  // As controlDict gives them: number() writes the shortest text that reads back to the double.
+  const double dt = s.toTime(timeStep(scene)), interval = s.toTime(scene.writeInterval);
+  const double end = s.toTime(scene.endTime);
+  constexpr double kSmall = 1e-15;   // OpenFOAM's SMALL
+  constexpr int kMaxPrecision = 18;  // Time::maxPrecision_, 3 + digits10
+  std::vector<std::string> names{"0"};
+  double t = 0;
+  long written = 0;
+  int p = precision;
+  while (t < end - 0.5 * dt) {
+    t += dt;
+    const auto index = static_cast<long>((t + 0.5 * dt) / interval);
+    if (index <= written) continue;
+    written = index;
+    const double tolerance = std::max(std::min(std::pow(10.0, -p), 0.1 * dt), kSmall);
+    std::string name = timeName(t, p);
+    while (p < kMaxPrecision && std::abs(std::strtod(name.c_str(), nullptr) - t) > tolerance)
+      name = timeName(t, ++p);
+    names.push_back(name);
+  }
+  return names;
+}
+
+int timePrecision(const Scene& scene) {
+  const auto& s = scene.scales;
+  const double dt = s.toTime(timeStep(scene));
+  const double end = s.toTime(scene.endTime);
+  // 10 digits at least: the function objects' files give each step's time as its name, and
+  // sameTime (1e-9) must match them with the probes' full-precision times.
+  int fewest = 10;
+  while (fewest < 15 && timeName(end, fewest) == timeName(end - dt, fewest)) ++fewest;
+  // More digits only show the sum's round-off sooner (OpenFOAM adds them where a name strays
+  // 10^-digits from the sum): the fewest that give every written time a name of its own.
+  for (int p = fewest; p < 17; ++p) {
+    const auto names = writtenTimeNames(scene, p);
+    if (std::set<std::string>(names.begin(), names.end()).size() == names.size()) return p;
+  }
+  return 17;
 }
 
 long plannedSteps(const Scene& scene) {

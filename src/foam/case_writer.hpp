@@ -51,6 +51,21 @@ double timeStep(const Scene& scene);
 // The steps of timeStep() to endTime: what the OpenFOAM run will take.
 long plannedSteps(const Scene& scene);
 
+// controlDict's timePrecision (timeFormat general): 10 significant digits, or more where the
+// log's "Time =" lines (what a study's progress and a failed run's time are read from) need them
+// to tell one step from the next, and where two written times would share a name. Not more: the
+// written times are then named as the write times themselves (0.5, 6) and not as the sum of
+// deltaT OpenFOAM accumulates (5.99999999999894, which 12 digits named 5.999999999999: OpenFOAM
+// adds digits to a write time's name while it is more than 10^-timePrecision from the sum). The
+// function objects' files give each step's time at these digits, which sameTime (1e-9) matches
+// with the probes' 17. Past ~5e5 steps the sum's round-off outgrows 10^-10 and names show it.
+int timePrecision(const Scene& scene);
+// The names the solver gives the written times with `precision`, from OpenFOAM's own arithmetic
+// (Time::operator++ of v1912: the time the sum of deltaT, a write where the step count passes a
+// multiple of writeInterval, the precision raised until the name is within min(10^-precision,
+// deltaT/10) of the sum), with controlDict's numbers as it reads them. "0" first.
+std::vector<std::string> writtenTimeNames(const Scene& scene, int precision);
+
 // Above this many time steps a case is refused unless asked for (`--allow-long`): 1e6 steps of a
 // 64^2 case are hours, and a slip such as reynolds 0.001 plans millions.
 constexpr long kMaxSteps = 1000000;
@@ -61,7 +76,6 @@ void requireFewSteps(const Scene& scene, bool allowLong);
 
 // Writes the whole case (see above), refused by requireFewSteps unless `allowLong`. IoError when
 // `casePath` exists and is not empty and `force` is false, or cannot be written.
-void writeCase(const std::string& casePath, const Scene& scene, bool force,
-               bool allowLong = false);
+void writeCase(const std::string& casePath, const Scene& scene, bool force, bool allowLong = false);
 
 }  // namespace wctgv::foam

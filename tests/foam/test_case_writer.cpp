@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/time.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_reader.hpp"
 #include "foam/scene_dict.hpp"
@@ -164,6 +167,72 @@ TEST(CaseWriter, UnknownPlaceholderNamesTemplateFileAndLine) {
   expectError<InputError>(
       [&] { instantiateTemplate(tmp / "tpl", tmp / "out", templateValues(small())); },
       "tpl/system/controlDict:3: placeholder '@BOGUS@' has no value");
+}
+
+Scene longRun(int cells, double courant, double mach, double endTime, double writeInterval) {
+  Scene s;
+  s.cells = cells;
+  s.courant = courant;
+  s.scales.mach = mach;
+  s.scales.reynolds = 100;
+  s.endTime = endTime;
+  s.writeInterval = writeInterval;
+  return s;
+}
+
+std::vector<std::string> multiples(double interval, int count) {
+  std::vector<std::string> names;
+  char text[32];
+  for (int k = 0; k <= count; ++k) {
+    std::snprintf(text, sizeof text, "%.10g", k * interval);  // 0.15, not 0.15000000000000002
+    names.push_back(text);
+  }
+  return names;
+}
+
+// OpenFOAM's names, as its arithmetic gives them: with the former 12 digits the names that
+// sonicLiquidFoam v1912 wrote (measured: 24^2 to t = 6 wrote 5.999999999999 after "Increased the
+// timePrecision from 12 to 13"; 4^2 at Ma 0.5, Courant 0.8 to t = 60 wrote 60.000000000001), and
+// with the chosen digits the write times themselves.
+TEST(CaseWriter, TheWrittenTimesAreNamedAsTheWriteTimes) {
+  const Scene issue = longRun(24, 0.1, 0.1, 6, 0.5);
+  auto former = multiples(0.5, 12);
+  former.back() = "5.999999999999";
+  EXPECT_EQ(writtenTimeNames(issue, 12), former);
+  EXPECT_EQ(timePrecision(issue), 10);
+  EXPECT_EQ(writtenTimeNames(issue, timePrecision(issue)), multiples(0.5, 12));
+
+  const Scene coarse = longRun(4, 0.8, 0.5, 60, 10);
+  EXPECT_EQ(writtenTimeNames(coarse, 12).back(), "60.000000000001");
+  EXPECT_EQ(writtenTimeNames(coarse, timePrecision(coarse)), multiples(10, 6));
+
+  // 48^2 to t = 8 by 0.05: 160 names, none of the sum's round-off.
+  const Scene fine = longRun(48, 0.1, 0.1, 8, 0.05);
+  EXPECT_EQ(writtenTimeNames(fine, timePrecision(fine)), multiples(0.05, 160));
+}
+
+// Write times that are no short decimals (the time scale L/U0 1/3): each name its own, and each
+// the write time to 1e-9, as the case reader matches them.
+TEST(CaseWriter, TimesOfAnotherScaleEachHaveANameOfTheirOwn) {
+  Scene s = longRun(16, 0.2, 0.1, 2, 0.1);
+  s.scales.velocity = 3;
+  const int digits = timePrecision(s);
+  EXPECT_GE(digits, 10);
+  const auto names = writtenTimeNames(s, digits);
+  ASSERT_EQ(names.size(), 21u);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  for (std::size_t k = 0; k < names.size(); ++k)
+    EXPECT_TRUE(sameTime(std::stod(names[k]), s.scales.toTime(0.1 * static_cast<double>(k))))
+        << names[k];
+}
+
+TEST(CaseWriter, ControlDictCarriesTheChosenTimePrecision) {
+  TempDir tmp;
+  const Scene scene = small();
+  writeCase(tmp / "case", scene, false);
+  EXPECT_NE(readFile(tmp / "case/system/controlDict")
+                .find("\ntimePrecision   " + std::to_string(timePrecision(scene)) + ";\n"),
+            std::string::npos);
 }
 
 TEST(CaseWriter, UnwritableParentIsAnIoError) {

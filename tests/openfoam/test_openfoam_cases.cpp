@@ -1,6 +1,6 @@
 // The cases `wctgv init` writes, run through the real OpenFOAM v1912 (Debian): checkMesh passes,
-// the solver runs a few steps and ends cleanly, and OpenFOAM reads our fields and writes back
-// the same values.
+// the solver runs a few steps and ends cleanly, OpenFOAM reads our fields and writes back the
+// same values, and names the written times as the write times.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -268,6 +268,41 @@ TEST(OpenFoamFiles, TheCentreHistoryHasEveryStepAndAgreesWithTheWrittenTimes) {
   EXPECT_NE(readFile(results + "/summary.json").find("\"acousticNoiseFrom\": \"writes\""),
             std::string::npos);
   EXPECT_FALSE(fs::exists(results + "/centre.csv"));
+}
+
+// The names of the written times are the write times: 900 steps of 4^2 (Ma 0.5, Courant 0.8) to
+// t = 60, whose sum of deltaT ends 1.3e-12 past 60, which 12 digits named 60.000000000001 (the
+// cheapest case found to show it; 24^2 to t = 6, 35 s, wrote 5.999999999999). The errors are
+// measured at each of them, the solver's own time (uniform/time) within round-off of the name.
+TEST(OpenFoamFiles, TheWrittenTimesAreNamedAsTheWriteTimes) {
+  TempDir tmp;
+  const std::string dir = tmp / "c";
+  Scene s;
+  s.cells = 4;
+  s.courant = 0.8;
+  s.scales.mach = 0.5;
+  s.endTime = 60;
+  s.writeInterval = 10;
+  writeCase(dir, s, false);
+  ASSERT_EQ(foam(dir, "sonicLiquidFoam", "solver"), 0) << log(dir, "solver");
+  EXPECT_EQ(log(dir, "solver").find("Increased the timePrecision"), std::string::npos)
+      << log(dir, "solver");
+  std::vector<std::string> names;
+  for (const TimeDir& t : listTimes(dir)) names.push_back(t.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"0", "10", "20", "30", "40", "50", "60"}));
+  const std::string time = readFile(dir + "/60/uniform/time");
+  const auto at = time.find("\nvalue");
+  ASSERT_NE(at, std::string::npos) << time;
+  const double solved = std::stod(time.substr(time.find_first_of("0123456789", at)));
+  EXPECT_NE(solved, 60.0) << "the sum of deltaT no longer carries round-off: pick another case";
+  EXPECT_TRUE(sameTime(solved, 60.0)) << solved;
+  std::ostringstream out;
+  const run::Measured m = run::runner("openfoam", "test").measure(dir, {}, out);
+  ASSERT_EQ(m.times.size(), 7u) << out.str();
+  for (std::size_t k = 0; k < m.times.size(); ++k) {
+    EXPECT_EQ(m.times[k].timeName, names[k]);
+    EXPECT_EQ(m.times[k].time, 10.0 * static_cast<double>(k));
+  }
 }
 
 // A classic start rings at the acoustic modes the theory predicts: the strongest peak of the
