@@ -30,7 +30,6 @@ add_library(wctgv_core
   metrics/particle_vorticity.cpp
   particles/csv_reader.cpp
   particles/fields.cpp
-  particles/format.cpp
   particles/hdf5_reader.cpp
   particles/readers.cpp
   particles/series.cpp
@@ -48,6 +47,7 @@ add_library(wctgv_core
   run/spectral_runner.cpp
   scene/external_params.cpp
   scene/openfoam.cpp
+  scene/particle_format.cpp
   scene/scales.cpp
   scene/scene.cpp
   scene/sph_params.cpp

@@ -144,8 +144,8 @@ void setupErrors(CLI::App& app) {
                   "directory (PySPH's output among them), a .pvd, a glob or one file; writes "
                   "CASE/postProcessing/wctgv-particles/");
   sub->add_option("--format", o->format,
-                  "... its format: auto (from the extensions), csv, vtp, vtu, vtk, pvd, h5part, "
-                  "pysph")
+                  "... its format: auto (from the extensions), " +
+                      particles::formatNames(particles::isRead))
       ->capture_default_str();
   sub->add_option("--fields", o->fields,
                   "... its names of the toolkit's fields, e.g. u=Vel.x,v=Vel.y,p=Press,rho=Rhop");

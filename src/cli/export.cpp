@@ -18,18 +18,28 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string extensionOf(particles::Format f) {
-  return f == particles::Format::H5Part ? ".h5part" : "." + particles::toString(f);
+  return particles::info(f).extensions[0];
+}
+
+bool isWrittenCells(const particles::FormatInfo& f) {
+  return f.written && f.cells;
+}
+
+// "csv, vtp, h5part or vti (cells)": what export writes.
+std::string writtenList() {
+  return particles::formatNames(particles::isWrittenParticles) + " or " +
+         particles::formatNames(isWrittenCells) + " (cells)";
 }
 
 // The formats export writes, by name or by --output's extension; the readers' others (vtu,
 // pysph, ...) are refused by name rather than listed as choices.
 particles::Format chosenFormat(const ExportOptions& o, bool cells) {
   using particles::Format;
-  const std::string written = "csv, vtp, h5part or vti (cells)";
+  const std::string written = writtenList();
   Format f = Format::Auto;
   if (!o.format.empty()) {
-    for (const Format g : {Format::Csv, Format::Vtp, Format::H5Part, Format::Vti})
-      if (o.format == particles::toString(g)) f = g;
+    for (const particles::FormatInfo& g : particles::formats())
+      if (g.written && o.format == g.name) f = g.format;
     if (f == Format::Auto)
       throw UsageError("--format: expected " + written + ", got '" + o.format + "'");
   } else if (!o.output.empty()) {
@@ -39,12 +49,13 @@ particles::Format chosenFormat(const ExportOptions& o, bool cells) {
     throw UsageError(
         "--format: required (" + written + ")" +
         (o.output.empty() ? std::string() : " where --output " + o.output + " does not say"));
-  if (f != Format::Csv && f != Format::Vtp && f != Format::H5Part && f != Format::Vti)
+  if (!particles::info(f).written)
     throw UsageError("--output " + o.output + ": export writes " + written + ", not " +
                      particles::toString(f) + "; give --format");
-  if (f == Format::Vti && !cells)
-    throw UsageError(
-        "--format vti: holds cells; pass --mesh centre|average (particles: csv, vtp or h5part)");
+  if (particles::info(f).cells && !cells)
+    throw UsageError("--format " + particles::toString(f) +
+                     ": holds cells; pass --mesh centre|average (particles: " +
+                     particles::formatNames(particles::isWrittenParticles, " or ") + ")");
   return f;
 }
 
@@ -58,7 +69,9 @@ void setupExport(CLI::App& app) {
       "or the mesh's cells (docs/usage.md)");
   sub->add_option("CASE", o->casePath, "a case written by `wctgv init`")->required();
   sub->add_option("--format", o->format,
-                  "csv, vtp or h5part; vti for cells (default: from --output's extension)");
+                  particles::formatNames(particles::isWrittenParticles, " or ") + "; " +
+                      particles::formatNames(isWrittenCells) +
+                      " for cells (default: from --output's extension)");
   sub->add_option("--output", o->output,
                   "the file (default: CASE/export/initial.<ext>, cells initial-cells.<ext>)");
   sub->add_flag("--dimensional", o->dimensional,

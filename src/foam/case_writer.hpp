@@ -76,6 +76,7 @@ void requireFewSteps(const Scene& scene, bool allowLong);
 
 // Writes the whole case (see above), refused by requireFewSteps unless `allowLong`. IoError when
 // `casePath` exists and is not empty and `force` is false, or cannot be written.
-void writeCase(const std::string& casePath, const Scene& scene, bool force, bool allowLong = false);
+void writeCase(const std::string& casePath, const Scene& scene, bool force,
+               bool allowLong = false);
 
 }  // namespace wctgv::foam

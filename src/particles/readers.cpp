@@ -7,11 +7,11 @@ namespace wctgv::particles {
 
 Frame readFrame(const std::string& file, Format format, const std::string& particleArray) {
   if (format == Format::Auto) format = formatOfFile(file);
+  if (format == Format::Auto)
+    throw UsageError(file + ": the extension names no particle format (" + readExtensions() +
+                     "): give the format");
+  if (!info(format).read) throw InputError(file + ": " + info(format).notRead);
   switch (format) {
-    case Format::Auto:
-      throw UsageError(file +
-                       ": the extension names no particle format (.csv, .vtp, .vtu, .vtk, .pvd, "
-                       ".h5part, .h5, .hdf5): give the format");
     case Format::Csv:
       return readCsv(readFile(file), file);
     case Format::Vtp:
@@ -30,15 +30,8 @@ Frame readFrame(const std::string& file, Format format, const std::string& parti
     }
     case Format::Pysph:
       return readPysph(file, particleArray);
-    case Format::Vti:
-      throw InputError(file + ": VTK ImageData (.vti) is what the toolkit writes for mesh codes, "
-                              "not a particle file it reads");
-    case Format::Npz:
-      // numpy.savez of Python dicts: the particle arrays are pickled objects inside the zip,
-      // which only a Python unpickler reads.
-      throw InputError(file +
-                       ": PySPH's .npz output (pickled Python objects) is not read; run PySPH "
-                       "with h5py installed, which writes .hdf5");
+    default:
+      break;
   }
   throw UsageError(file + ": unknown format");
 }

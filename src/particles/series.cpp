@@ -38,9 +38,15 @@ void addFile(const std::string& file, Format format, std::vector<Entry>& out) {
   if (format == Format::Pvd) {
     for (const PvdEntry& p : readPvd(readFile(file), file)) {
       const Format f = formatOfFile(p.file);
-      if (f != Format::Vtp && f != Format::Vtu && f != Format::Vtk)
-        throw InputError(file + ": DataSet file '" + p.file +
-                         "' is not a .vtp, .vtu or .vtk file");
+      if (!info(f).pvdDataSet) {
+        std::vector<std::string> listed;
+        for (const FormatInfo& g : formats())
+          if (g.pvdDataSet) listed.push_back(g.extensions[0]);
+        std::string list;
+        for (std::size_t i = 0; i < listed.size(); ++i)
+          list += (i == 0 ? "" : i + 1 == listed.size() ? " or " : ", ") + listed[i];
+        throw InputError(file + ": DataSet file '" + p.file + "' is not a " + list + " file");
+      }
       out.push_back(Entry{p.file, f, p.time, numberInName(p.file)});
     }
     return;
@@ -67,7 +73,7 @@ std::vector<std::pair<std::string, Format>> pick(const std::string& path,
   bool pysph = false;
   for (const std::string& f : files) {
     Format g = formatOfFile(f);
-    if (g == Format::Auto || g == Format::Vti) {
+    if (g == Format::Auto || info(g).cells) {
       if (directory && fs::path(f).extension() == ".info") pysph = true;
       continue;
     }
@@ -106,7 +112,7 @@ std::vector<std::pair<std::string, Format>> pick(const std::string& path,
                      " .pvd files: name the one to read");
   if (chosen.empty())
     throw InputError(path + ": no particle files" +
-                     (format == Format::Auto ? std::string(" (.csv, .vtp, .vtu, .vtk, .pvd, .h5part, .h5, .hdf5)")
+                     (format == Format::Auto ? " (" + readExtensions() + ")"
                                              : " of format " + toString(format)));
   return chosen;
 }
@@ -125,9 +131,8 @@ std::vector<Entry> findSeries(const std::string& path, Format format) {
   } else if (fs::exists(path, ec)) {
     Format f = format == Format::Auto ? formatOfFile(path) : format;
     if (f == Format::Auto)
-      throw UsageError(path +
-                       ": the extension names no particle format (.csv, .vtp, .vtu, .vtk, .pvd, "
-                       ".h5part, .h5, .hdf5): give the format");
+      throw UsageError(path + ": the extension names no particle format (" + readExtensions() +
+                       "): give the format");
     addFile(path, f, entries);
   } else if (path.find_first_of("*?[") != std::string::npos) {
     glob_t g{};

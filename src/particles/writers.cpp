@@ -262,7 +262,7 @@ std::string h5partImage(const std::string& path, const Frame& f) {
 }  // namespace
 
 std::string writtenFormats() {
-  return "csv, vtp, h5part, vti";
+  return formatNames(isWritten);
 }
 
 void writeFrame(const std::string& path, Format format, const Frame& frame) {

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/error.hpp"
+#include "scene/particle_format.hpp"
 
 namespace wctgv {
 
@@ -12,8 +13,11 @@ const std::vector<Field<ExternalParams>>& externalFields() {
   static const std::vector<Field<P>> table = {
       field::text("label", &P::label, "the solver name its results carry"),
       field::text("command", &P::command, "shell command; {state}, {output}, ... (docs/external.md)"),
-      field::text("state", &P::state, "initial state handed to it: csv, vtp or h5part"),
-      field::text("format", &P::format, "what it writes: auto, csv, vtp, vtu, vtk, pvd, h5part, pysph"),
+      field::text("state", &P::state,
+                  "initial state handed to it: " +
+                      particles::formatNames(particles::isWrittenParticles, " or ")),
+      field::text("format", &P::format,
+                  "what it writes: auto, " + particles::formatNames(particles::isRead)),
       field::text("fields", &P::fields, "its names of x, y, u, v, p, rho, mass: u=Vel.x,..."),
       field::onOff("dimensional", &P::dimensional, "state and output in the scene's units"),
   };
@@ -28,9 +32,20 @@ void ExternalParams::validate() const {
   if (!safe)
     throw InvalidParameter("label", "external.label: expected letters, digits, '-', '_' or '.', got '" +
                                         label + "'");
-  if (state != "csv" && state != "vtp" && state != "h5part")
-    throw InvalidParameter("state",
-                           "external.state: expected csv, vtp or h5part, got '" + state + "'");
+  const auto given = [](const std::string& name, bool (*keep)(const particles::FormatInfo&)) {
+    for (const particles::FormatInfo& f : particles::formats())
+      if (name == f.name) return keep(f);
+    return false;
+  };
+  if (!given(state, particles::isWrittenParticles))
+    throw InvalidParameter(
+        "state", "external.state: expected " +
+                     particles::formatNames(particles::isWrittenParticles, " or ") + ", got '" +
+                     state + "'");
+  if (format != "auto" && !given(format, particles::isRead))
+    throw InvalidParameter("format", "external.format: expected auto, " +
+                                         particles::formatNames(particles::isRead) + ", got '" +
+                                         format + "'");
 }
 
 }  // namespace wctgv

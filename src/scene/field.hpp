@@ -188,7 +188,7 @@ Field<S> within(P S::*m, const Field<P>& f) {
 
 // A free string: a command line, a list of names. Checked by the set's validate(), not here.
 template <class S>
-Field<S> text(const char* key, std::string S::*m, const char* doc) {
+Field<S> text(const char* key, std::string S::*m, const std::string& doc) {
   Field<S> f;
   f.key = key;
   f.doc = doc;

@@ -74,6 +74,35 @@ TEST(SceneFields, OneDefaultFromEveryEntryPoint) {
   EXPECT_THROW(defaultText("nonsense"), std::logic_error);
 }
 
+// The external block's formats are checked from the particle formats' table, where the scene is
+// read: the state one the toolkit writes as particles, the output one it reads.
+TEST(ExternalFields, TheFormatsAreTheTablesWithTheKeyNamed) {
+  ExternalParams p;
+  p.validate();
+  for (const char* state : {"csv", "vtp", "h5part"}) {
+    p.state = state;
+    p.validate();
+  }
+  p.state = "vti";  // written, but cells
+  expectError<InvalidParameter>([&] { p.validate(); },
+                                "external.state: expected csv, vtp or h5part, got 'vti'");
+  p = ExternalParams{};
+  for (const char* format : {"auto", "csv", "vtp", "vtu", "vtk", "pvd", "h5part", "pysph"}) {
+    p.format = format;
+    p.validate();
+  }
+  p.format = "npz";  // a name of the table, but not read
+  try {
+    p.validate();
+    ADD_FAILURE() << "external.format npz accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.key(), "format");
+    EXPECT_STREQ(
+        e.what(),
+        "external.format: expected auto, csv, vtp, vtu, vtk, pvd, h5part, pysph, got 'npz'");
+  }
+}
+
 TEST(SphFields, RangesAreCheckedWithTheKeyNamed) {
   SphParams p;
   p.validate();
