@@ -28,6 +28,7 @@ add_executable(wctgv_tests
   metrics/test_case_errors.cpp
   metrics/test_centre_history.cpp
   metrics/test_norm_table.cpp
+  metrics/test_particle_errors.cpp
   metrics/test_particle_vorticity.cpp
   particles/test_writers.cpp
   particles/test_readers.cpp

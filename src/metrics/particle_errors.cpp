@@ -46,6 +46,11 @@ ParticleSamples particleSamples(const Scene& scene, const particles::Resolved& f
     else
       p.volume[i] = 1.0 / static_cast<double>(n);
   }
+  if (!f.h.empty()) {
+    double sum = 0;
+    for (double h : f.h) sum += h;
+    p.h = sum / static_cast<double>(f.h.size()) / L;
+  }
   return p;
 }
 
@@ -74,7 +79,7 @@ double particleCentrePressure(const Scene& scene, const Exact& exact, const Part
                               double time) {
   // Interpolating p itself would smooth the pressure peak there by O((kh)^2) (-3.5% at 50^2,
   // already at t = 0) and read as noise; the error field has no peak.
-  const sph::WendlandC2 kernel(scene.sph.hOverDx / scene.cells);
+  const sph::WendlandC2 kernel(P.h > 0 ? P.h : kCentreHOverDx / scene.cells);
   std::vector<double> x, y, w, p;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const double wk = kernel.value(std::hypot(P.x[i] - 0.5, P.y[i] - 0.5));

@@ -41,6 +41,7 @@ metrics::ParticleSamples samples(const Scene& scene, const sph::Particles& p) {
     s.p[i] = scene.scales.pressureOfDensity(p.rho[i]);
     s.volume[i] = p.m[i] / p.rho[i];
   }
+  s.h = scene.sph.hOverDx / scene.cells;  // the solver's own smoothing length
   return s;
 }
 
