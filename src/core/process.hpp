@@ -24,6 +24,10 @@ std::pair<pid_t, int> wait(pid_t pid = -1, const std::function<void()>& onInterr
 int run(const std::vector<std::string>& argv, const std::string& logPath,
         const std::string& cwd = "");
 
+// `s` as one word for sh: as it is when it holds only characters no shell treats specially
+// (a plain path, a number), else in single quotes, each ' as '\''.
+std::string shellQuoted(const std::string& s);
+
 bool succeeded(int status);
 bool interrupted(int status);      // ended by SIGINT or SIGTERM
 std::string describe(int status);  // "exited with status 1", "killed by signal 8 (...)"

@@ -22,13 +22,6 @@
 namespace wctgv::run {
 namespace {
 
-// For the shell: one word whatever the path holds.
-std::string shellQuoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string examplesDir() {
   if (const char* dir = std::getenv("WCTGV_EXAMPLES_DIR"); dir && *dir) return dir;
   return WCTGV_EXAMPLES_DIR;
@@ -54,10 +47,10 @@ std::string commandLine(const std::string& casePath, const Scene& scene, const P
                         int threads) {
   const auto& s = scene.scales;
   const std::vector<std::pair<std::string, std::string>> values = {
-      {"state", shellQuoted(p.state)},
-      {"output", shellQuoted(p.output)},
-      {"case", shellQuoted(fs::absolute(casePath).lexically_normal().string())},
-      {"examples", shellQuoted(examplesDir())},
+      {"state", process::shellQuoted(p.state)},
+      {"output", process::shellQuoted(p.output)},
+      {"case", process::shellQuoted(fs::absolute(casePath).lexically_normal().string())},
+      {"examples", process::shellQuoted(examplesDir())},
       {"cells", std::to_string(scene.cells)},
       {"mach", shortestText(s.mach)},
       {"reynolds", s.isInviscid() ? "inf" : shortestText(s.reynolds)},

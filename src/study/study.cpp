@@ -38,15 +38,6 @@ int machineCores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_./-+=:,") == std::string::npos)
-    return s;
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // A scene parameter as results carry it: text for the CSV, a JSON value for the summary.
 struct Param {
   std::string key, text;
@@ -257,7 +248,7 @@ std::string summaryJson(const Spec& spec, const std::string& command, const std:
 
 std::string Job::command() const {
   std::string s;
-  for (const auto& a : argv) s += (s.empty() ? "" : " ") + shellQuote(a);
+  for (const auto& a : argv) s += (s.empty() ? "" : " ") + process::shellQuoted(a);
   return s;
 }
 

@@ -29,6 +29,23 @@ void inDirectory(const std::string& dir, Fn&& fn) {
   std::filesystem::current_path(here);
 }
 
+// One word for sh whatever it holds: what sh gives back is the string itself (the study's job
+// lines and the external command's placeholders are both quoted so).
+TEST(Process, AShellQuotedStringIsOneWordThatShGivesBack) {
+  TempDir tmp;
+  EXPECT_EQ(shellQuoted("/a/b-1.5/run_2.csv"), "/a/b-1.5/run_2.csv");  // as it is: readable
+  EXPECT_EQ(shellQuoted("it's"), "'it'\\''s'");
+  EXPECT_EQ(shellQuoted(""), "''");
+  for (const std::string s :
+       {"a b", "it's", "$HOME", "*.vtp", "a\"b", "semi;colon", "", "tab\there"}) {
+    const std::string out = tmp / "out";
+    const std::string line = "printf %s " + shellQuoted(s) + " > " + shellQuoted(out);
+    const int status = run({"sh", "-c", line}, "");
+    ASSERT_TRUE(succeeded(status)) << s;
+    EXPECT_EQ(readFile(out), s);
+  }
+}
+
 TEST(Process, ARelativeLogAndDirectoryAreBothRelativeToTheCaller) {
   TempDir tmp;
   std::filesystem::create_directories(tmp / "case");
