@@ -210,20 +210,25 @@ void FoamFile::requireBytes(std::size_t elements, std::size_t bytesEach, const s
                 std::to_string(left) + " bytes left in the file (truncated?)");
 }
 
-std::vector<double> FoamFile::readScalars(int components, const std::string& what,
-                                          std::size_t maxUniform) {
+// The one list reader: "N ( ... )", ascii or binary, and where `uniform` "N{value}". `binaryValue`
+// decodes element i from `binaryBytes` bytes, `asciiValue` reads element i's next number; each
+// checks its value. `noun` names the elements in the messages.
+template <class T, class Binary, class Ascii>
+std::vector<T> FoamFile::readList(int components, const std::string& what, bool uniform,
+                                  std::size_t maxUniform, const char* noun,
+                                  std::size_t binaryBytes, Binary binaryValue, Ascii asciiValue) {
   const long n = listSize(what);
   const auto count = static_cast<std::size_t>(n) * static_cast<std::size_t>(components);
-  std::vector<double> v;
+  std::vector<T> v;
   skipSpace();
-  if (tokens_.offset() < t_.size() && t_[tokens_.offset()] == '{') {  // N{value}: uniform list
+  if (uniform && tokens_.offset() < t_.size() && t_[tokens_.offset()] == '{') {
     if (static_cast<std::size_t>(n) > maxUniform)
       throw error(what + ": uniform list of " + std::to_string(n) + " elements, more than the " +
                   std::to_string(maxUniform) + " expected");
     expect('{', what);
-    std::vector<double> one(static_cast<std::size_t>(components));
+    std::vector<T> one(static_cast<std::size_t>(components));
     if (components > 1) expect('(', what);
-    for (int c = 0; c < components; ++c) one[static_cast<std::size_t>(c)] = number(what, 0);
+    for (int c = 0; c < components; ++c) one[static_cast<std::size_t>(c)] = asciiValue(0);
     if (components > 1) expect(')', what);
     expect('}', what);
     v.resize(count);
@@ -231,87 +236,82 @@ std::vector<double> FoamFile::readScalars(int components, const std::string& wha
     return v;
   }
   expect('(', what);
-  requireBytes(count, binary_ ? static_cast<std::size_t>(arch_.scalarBytes) : 1, what);
+  requireBytes(count, binary_ ? binaryBytes : 1, what);
   // Filled by push_back, never zero-filled first: for large lists the first touch of each page
   // is the cost that matters.
   v.reserve(count);
   if (binary_) {
-    const std::size_t bytes = count * static_cast<std::size_t>(arch_.scalarBytes);
+    const std::size_t bytes = count * binaryBytes;
     const std::size_t p = tokens_.offset();
     if (t_.size() - p < bytes + 1)
-      throw error(what + ": binary list of " + std::to_string(n) + " elements is truncated");
-    for (std::size_t i = 0; i < count; ++i) {
-      if (arch_.scalarBytes == 8) {
-        double x;
-        std::memcpy(&x, t_.data() + p + 8 * i, 8);
-        v.push_back(x);
-      } else {
-        float x;
-        std::memcpy(&x, t_.data() + p + 4 * i, 4);
-        v.push_back(x);
-      }
-    }
+      throw error(what + ": binary list of " + std::to_string(n) + " " + noun + " is truncated");
+    for (std::size_t i = 0; i < count; ++i)
+      v.push_back(binaryValue(t_.data() + p + binaryBytes * i, i));
     tokens_.seek(p + bytes, tokens_.line());
   } else {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
       if (components == 1) {
-        v.push_back(number(what, i));
+        v.push_back(asciiValue(i));
         continue;
       }
       expect('(', what + " element " + std::to_string(i));
-      for (int c = 0; c < components; ++c) v.push_back(number(what, i));
+      for (int c = 0; c < components; ++c) v.push_back(asciiValue(i));
       expect(')', what + " element " + std::to_string(i));
     }
   }
-  expect(')', what + " (" + std::to_string(n) + " elements)");
+  expect(')', what + " (" + std::to_string(n) + " " + noun + ")");
   return v;
 }
 
+std::vector<double> FoamFile::readScalars(int components, const std::string& what,
+                                          std::size_t maxUniform) {
+  const bool doubles = arch_.scalarBytes == 8;
+  return readList<double>(
+      components, what, true, maxUniform, "elements", static_cast<std::size_t>(arch_.scalarBytes),
+      [doubles](const char* p, std::size_t) {
+        if (doubles) {
+          double x;
+          std::memcpy(&x, p, 8);
+          return x;
+        }
+        float x;
+        std::memcpy(&x, p, 4);
+        return static_cast<double>(x);
+      },
+      [&](std::size_t i) { return number(what, i); });
+}
+
 std::vector<std::int32_t> FoamFile::readLabels(const std::string& what) {
-  const long n = listSize(what);
-  const auto count = static_cast<std::size_t>(n);
-  std::vector<std::int32_t> v;
-  expect('(', what);
-  requireBytes(count, binary_ ? static_cast<std::size_t>(arch_.labelBytes) : 1, what);
-  v.reserve(count);
-  auto push = [&](std::int64_t x, std::size_t i) {
+  auto inRange = [&](std::int64_t x, std::size_t i) {
     if (x < 0 || x > 2147483647)
       throw error(what + ": label " + std::to_string(x) + " at index " + std::to_string(i) +
                   " is out of range");
-    v.push_back(static_cast<std::int32_t>(x));
+    return static_cast<std::int32_t>(x);
   };
-  if (binary_) {
-    const std::size_t bytes = count * static_cast<std::size_t>(arch_.labelBytes);
-    const std::size_t p = tokens_.offset();
-    if (t_.size() - p < bytes + 1)
-      throw error(what + ": binary list of " + std::to_string(n) + " labels is truncated");
-    for (std::size_t i = 0; i < count; ++i) {
-      if (arch_.labelBytes == 4) {
-        std::int32_t x;
-        std::memcpy(&x, t_.data() + p + 4 * i, 4);
-        push(x, i);
-      } else {
+  const bool narrow = arch_.labelBytes == 4;
+  return readList<std::int32_t>(
+      1, what, false, 0, "labels", static_cast<std::size_t>(arch_.labelBytes),
+      [&](const char* p, std::size_t i) {
+        if (narrow) {
+          std::int32_t x;
+          std::memcpy(&x, p, 4);
+          return inRange(x, i);
+        }
         std::int64_t x;
-        std::memcpy(&x, t_.data() + p + 8 * i, 8);
-        push(x, i);
-      }
-    }
-    tokens_.seek(p + bytes, tokens_.line());
-  } else {
-    for (std::size_t i = 0; i < count; ++i) {
-      const double x = number(what, i);
-      // Range before the conversion to an integer, which is undefined behaviour outside it
-      // (fuzzer: 1.5e19 in an ascii labelList); false for NaN too.
-      if (!(x >= 0 && x <= 2147483647.0))
-        throw error(what + ": label " + shortestText(x) + " at index " + std::to_string(i) +
-                    " is out of range");
-      if (x != std::floor(x))
-        throw error(what + ": expected a whole number for element " + std::to_string(i));
-      push(static_cast<std::int64_t>(x), i);
-    }
-  }
-  expect(')', what + " (" + std::to_string(n) + " labels)");
-  return v;
+        std::memcpy(&x, p, 8);
+        return inRange(x, i);
+      },
+      [&](std::size_t i) {
+        const double x = number(what, i);
+        // Range before the conversion to an integer, which is undefined behaviour outside it
+        // (fuzzer: 1.5e19 in an ascii labelList); false for NaN too.
+        if (!(x >= 0 && x <= 2147483647.0))
+          throw error(what + ": label " + shortestText(x) + " at index " + std::to_string(i) +
+                      " is out of range");
+        if (x != std::floor(x))
+          throw error(what + ": expected a whole number for element " + std::to_string(i));
+        return inRange(static_cast<std::int64_t>(x), i);
+      });
 }
 
 void FoamFile::readFaces(std::vector<std::int32_t>& offsets, std::vector<std::int32_t>& labels,

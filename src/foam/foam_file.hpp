@@ -57,6 +57,10 @@ class FoamFile {
   void expect(char c, const std::string& what);
   void skipSpace();
   double number(const std::string& what, std::size_t index);
+  template <class T, class Binary, class Ascii>
+  std::vector<T> readList(int components, const std::string& what, bool uniform,
+                          std::size_t maxUniform, const char* noun, std::size_t binaryBytes,
+                          Binary binaryValue, Ascii asciiValue);
 
   std::shared_ptr<const void> storage_;  // owns the bytes t_ views: a mapping or a string
   std::string_view t_;
