@@ -161,6 +161,21 @@ TEST(StudyLockCli, ASecondStudyOnTheDirectoryIsRefusedAndTheFirstFinishes) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find(dir + ": 2 runs (2 ok, 0 failed, 0 not run)"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/.lock"));
+
+  // With a summary.json from an earlier collection, a report while a study writes is made, with
+  // a warning (the figures' script stubbed: the lock is under test, not matplotlib).
+  std::ostringstream warn;
+  const study::StudyLock writer(dir, warn);
+  fs::create_directories(tmp / "scripts");
+  writeFileAtomic(tmp / "scripts/report.py", "import sys\n");
+  ::setenv("WCTGV_SCRIPTS_DIR", (tmp / "scripts").c_str(), 1);
+  const auto during = runProcess({WCTGV_EXECUTABLE, "report", dir}, logs2.path());
+  ::unsetenv("WCTGV_SCRIPTS_DIR");
+  EXPECT_EQ(during.exitCode, 0) << during.err;
+  EXPECT_EQ(during.err, "wctgv: warning: " + dir + ": a study is writing it (pid " +
+                            std::to_string(::getpid()) + " on host " + host() +
+                            "); this report is of the runs its summary.json had when it "
+                            "started, not of those it is making\n");
 }
 
 // SIGKILL (the OOM killer, a lost node) to the study and its runs between two runs: the lock
