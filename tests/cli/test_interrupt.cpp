@@ -195,6 +195,9 @@ TEST(InterruptKill, AStudyKilledOutrightIsTakenOverAndResumesToTheSameResults) {
   }
   ASSERT_FALSE(fs::exists(sphRecord(dir, "wc"))) << "the second run finished before the kill";
   EXPECT_EQ(readFile(dir + "/.lock"), "pid " + std::to_string(pid) + "\nhost " + host() + "\n");
+  // Its run, which holds the lock too, ends a moment after the study: then nobody holds it.
+  for (int i = 0; i < 1000 && study::lockHolder(dir); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_FALSE(study::lockHolder(dir));
 
   const auto rerun = runProcess({WCTGV_EXECUTABLE, "study", spec, dir}, logs.path());
