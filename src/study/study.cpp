@@ -25,6 +25,7 @@
 #include "metrics/convergence.hpp"
 #include "metrics/error_table.hpp"
 #include "metrics/norm_table.hpp"
+#include "study/lock.hpp"
 
 namespace wctgv::study {
 namespace {
@@ -35,15 +36,6 @@ std::string casesDir(const std::string& dir) {
 
 int machineCores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
-std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_./-+=:,") == std::string::npos)
-    return s;
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // A scene parameter as results carry it: text for the CSV, a JSON value for the summary.
@@ -256,7 +248,7 @@ std::string summaryJson(const Spec& spec, const std::string& command, const std:
 
 std::string Job::command() const {
   std::string s;
-  for (const auto& a : argv) s += (s.empty() ? "" : " ") + shellQuote(a);
+  for (const auto& a : argv) s += (s.empty() ? "" : " ") + process::shellQuoted(a);
   return s;
 }
 
@@ -320,6 +312,25 @@ void adopt(const std::vector<Case>& cases, const std::string& dir, bool keep, st
       << (keep ? " moved to " + dir + "/kept/" : std::string(" removed")) << "\n";
 }
 
+// Whether DIR holds nothing but a study's lock (study/lock.hpp).
+bool emptyButTheLock(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != kLockFile) return false;
+  return true;
+}
+
+// --force: everything in DIR but the lock, which the study holding it keeps.
+void removeAllButTheLock(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir)) {
+    fs::remove(dir, ec);
+  } else {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename() != kLockFile) fs::remove_all(e.path(), ec);
+  }
+  if (ec) throw IoError(dir + ": cannot remove: " + ec.message());
+}
+
 }  // namespace
 
 std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& o,
@@ -331,15 +342,15 @@ std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyO
   const std::string specCopy = dir + "/study.dict";
   if (fs::exists(specCopy)) {
     if (o.force) {
-      fs::remove_all(dir);
+      removeAllButTheLock(dir);
     } else if (readFile(specCopy) != spec.text) {
       adopt(cases, dir, o.keep, out);
       writeFileAtomic(specCopy, spec.text);  // last: a stopped adoption is made again
     }
-  } else if (fs::exists(dir) && !fs::is_empty(dir)) {
+  } else if (fs::exists(dir) && !(fs::is_directory(dir) && emptyButTheLock(dir))) {
     if (!o.force)
       throw UsageError(dir + ": exists and is not a study (no study.dict); --force replaces it");
-    fs::remove_all(dir);
+    removeAllButTheLock(dir);
   }
   std::error_code ec;
   fs::create_directories(casesDir(dir), ec);
