@@ -60,6 +60,7 @@ add_library(wctgv_core
   sph/output.cpp
   sph/solver.cpp
   study/builtin.cpp
+  study/expect.cpp
   study/report.cpp
   study/spec.cpp
   study/study.cpp

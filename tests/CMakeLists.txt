@@ -40,6 +40,7 @@ add_executable(wctgv_tests
   run/test_particle_files.cpp
   run/test_external_runner.cpp
   study/test_builtin_docs.cpp
+  study/test_expect.cpp
   study/test_spec.cpp
   study/test_study.cpp
 )

@@ -43,7 +43,9 @@ def noise_pair_values(c, w):
     return sc, sw, "writes", sampled
 
 
-def noise_findings(study):
+def noise_rows(study):
+    """(others, rows): the varied keys besides the initial state, and per classic/wc pair of ok
+    runs (solver, {key: value}, classic noise, wc noise, ratio, source, written-times ratio)."""
     others, groups = noise_groups(study)
     rows = []
     for key, runs in groups:
@@ -56,6 +58,11 @@ def noise_findings(study):
         if not (finite(nc) and finite(nw) and nc > 0):
             continue
         rows.append((solver, values, nc, nw, nw / nc, source, sampled))
+    return others, rows
+
+
+def noise_findings(study):
+    others, rows = noise_rows(study)
     found = []
     for solver, values, nc, nw, ratio, source, sampled in rows:
         ma, n = values.get("mach"), values.get("cells")

@@ -151,6 +151,7 @@ class Study:
             read_errors_summary(self.dir, r)
             if r.centre_csv is not None:
                 r.history = read_centre_csv(os.path.join(self.dir, r.centre_csv))
+        self.checks = read_checks(out_dir)
 
     def _read_results(self):
         path = os.path.join(self.dir, "results.csv")
@@ -319,3 +320,31 @@ def read_contours(study):
     except IndexError:
         raise InputError(csv_path, "expected every row to have all the columns")
     return meta, cols
+
+
+CHECK_KEYS = {"name": str, "measure": str, "bound": str, "passed": bool, "message": str,
+              "groups": list, "where": dict}
+
+
+def read_checks(out_dir):
+    """The study's expectations as `wctgv report` checked them (OUT_DIR/data/checks.json, from
+    src/study/expect.cpp), or None where they were not checked (report.py run alone)."""
+    path = os.path.join(out_dir, "data", "checks.json")
+    if not os.path.exists(path):
+        return None
+    s = read_json_object(path)
+    checks = s.get("checks")
+    if not isinstance(checks, list):
+        raise InputError(path, "expected a list \"checks\"")
+    for i, c in enumerate(checks):
+        bad = [k for k, t in CHECK_KEYS.items() if not isinstance(c, dict) or
+               not isinstance(c.get(k), t)]
+        if bad:
+            raise InputError(path, f"checks[{i}]: expected \"{bad[0]}\" "
+                                   f"({CHECK_KEYS[bad[0]].__name__})")
+        for g in c["groups"]:
+            if not (isinstance(g, dict) and isinstance(g.get("solver"), str) and
+                    isinstance(g.get("passed"), bool) and isinstance(g.get("runs"), list)):
+                raise InputError(path, f"checks[{i}]: expected groups of solver, runs, value, "
+                                       "passed")
+    return checks

@@ -16,8 +16,12 @@ DPI = 110
 # Each solver's colour, marker and line style. The toolkit's own solvers keep theirs in every
 # study; any other name (an external code's label, e.g. pysph-wcsph) takes the styles below in the
 # order of the sorted unknown names, so the same set of solvers is drawn the same way every time.
+# The SPH's runs are named by their scheme (sph (eulerian), sph (lagrangian)); plain "sph" is a
+# study from before that, drawn as the Eulerian scheme, the default.
 KNOWN_SOLVER_STYLE = {"sonicLiquidFoam": ("tab:green", "o", "-"),
                       "sph": ("tab:purple", "^", "--"),
+                      "sph (eulerian)": ("tab:purple", "^", "--"),
+                      "sph (lagrangian)": ("indigo", "8", (0, (4, 1, 1, 1))),
                       "rhoPimpleFoam": ("tab:orange", "s", "-."),
                       "spectral": ("tab:brown", "*", (0, (1, 1)))}
 OTHER_SOLVER_COLOURS = ["tab:cyan", "tab:olive", "tab:pink", "tab:gray", "navy", "maroon",

@@ -6,7 +6,22 @@ import json
 import os
 
 from .findings import NO_FINDINGS, definitions, findings_table
+from .glance import checks_line, checks_table, glance_table
 from .outputs import atomic_write
+
+# The benchmark's figure: right under "At a glance", before the findings that discuss it.
+BENCHMARK_FIGURE = "centrePressure"
+GLANCE_INTRO = ("Each solver's answers to the benchmark, beside the study's expectation where "
+                "it has one: the wc start's noise over the classic one's at the finest "
+                "resolution (the benchmark expects about Ma), the wc start's observed order of "
+                "the velocity error, the largest kinetic-energy change from t = 0, and how many "
+                "runs stayed accurate.")
+
+
+def ordered(sections):
+    """The benchmark's figure first, the others in the study's order."""
+    return ([s for s in sections if s.name == BENCHMARK_FIGURE] +
+            [s for s in sections if s.name != BENCHMARK_FIGURE])
 
 
 def made_by(study):
@@ -25,19 +40,32 @@ def md_findings(study, findings, sections):
     return out
 
 
+def md_section(study, sec):
+    out = [f"## {sec.title}", ""]
+    if sec.file:
+        out += [f"![{sec.name}]({sec.file})", ""]
+    if sec.note:
+        out += [f"*{sec.note}*", ""]
+    if sec.table is not None and sec.table.rows:
+        out += [sec.table.markdown(), ""]
+    return out + [made_by(study), ""]
+
+
 def write_markdown(study, findings, sections):
-    out = [f"# {study.title}", "",
+    secs = ordered(sections)
+    first = [s for s in secs[:1] if s.name == BENCHMARK_FIGURE]
+    out = [f"# {study.title}", "", "## At a glance", "", GLANCE_INTRO, "",
+           glance_table(study).markdown(), "", checks_line(study) +
+           (" See [Checks](#checks)." if study.checks else ""), "",
            f"Study `{study.name}`, run by `{study.command}`; report by `{study.command_line()}`.",
-           "", "## Key findings", ""] + md_findings(study, findings, sections)
-    for sec in sections:
-        out += [f"## {sec.title}", ""]
-        if sec.file:
-            out += [f"![{sec.name}]({sec.file})", ""]
-        if sec.note:
-            out += [f"*{sec.note}*", ""]
-        if sec.table is not None and sec.table.rows:
-            out += [sec.table.markdown(), ""]
-        out += [made_by(study), ""]
+           ""]
+    for sec in first:
+        out += md_section(study, sec)
+    out += ["## Key findings", ""] + md_findings(study, findings, sections)
+    for sec in secs[len(first):]:
+        out += md_section(study, sec)
+    if study.checks:
+        out += ["## Checks", "", checks_line(study), "", checks_table(study).markdown(), ""]
     atomic_write(os.path.join(study.out, "report.md"), "\n".join(out))
 
 
@@ -67,32 +95,52 @@ def html_findings(study, findings, sections):
     return out
 
 
+def html_section(study, sec):
+    e = html.escape
+    out = [f"<h2 id=\"{e(sec.name)}\">{e(sec.title)}</h2>"]
+    if sec.file:
+        with open(os.path.join(study.out, sec.file), "rb") as f:
+            b64 = base64.b64encode(f.read()).decode("ascii")
+        out.append(f"<img alt=\"{e(sec.name)}\" src=\"data:image/png;base64,{b64}\">")
+    if sec.note:
+        out.append(f"<p class=\"note\">{e(sec.note)}</p>")
+    if sec.table is not None and sec.table.rows:
+        out.append(sec.table.html())
+    out.append(f"<p class=\"made\">Made by <code>{e(study.command_line())}</code> from the "
+               f"study run by <code>{e(study.command)}</code>.</p>")
+    return out
+
+
 def write_html(study, findings, sections):
     e = html.escape
+    secs = ordered(sections)
+    first = [s for s in secs[:1] if s.name == BENCHMARK_FIGURE]
+    link = " See <a href=\"#checks\">Checks</a>." if study.checks else ""
     out = ["<!DOCTYPE html>", "<html lang=\"en\"><head><meta charset=\"utf-8\">",
            f"<title>{e(study.title)}</title><style>{CSS}</style></head><body>",
            f"<h1>{e(study.title)}</h1>",
-           f"<p>Study <code>{e(study.name)}</code>, run by <code>{e(study.command)}</code>; "
-           f"report by <code>{e(study.command_line())}</code>.</p>",
-           "<h2>Key findings</h2>"] + html_findings(study, findings, sections)
-    for sec in sections:
-        out.append(f"<h2>{e(sec.title)}</h2>")
-        if sec.file:
-            with open(os.path.join(study.out, sec.file), "rb") as f:
-                b64 = base64.b64encode(f.read()).decode("ascii")
-            out.append(f"<img alt=\"{e(sec.name)}\" src=\"data:image/png;base64,{b64}\">")
-        if sec.note:
-            out.append(f"<p class=\"note\">{e(sec.note)}</p>")
-        if sec.table is not None and sec.table.rows:
-            out.append(sec.table.html())
-        out.append(f"<p class=\"made\">Made by <code>{e(study.command_line())}</code> from the "
-                   f"study run by <code>{e(study.command)}</code>.</p>")
+           "<h2 id=\"at-a-glance\">At a glance</h2>",
+           f"<p>{e(GLANCE_INTRO)}</p>", glance_table(study).html(),
+           f"<p class=\"checks\">{e(checks_line(study))}{link}</p>",
+           f"<p class=\"made\">Study <code>{e(study.name)}</code>, run by "
+           f"<code>{e(study.command)}</code>; report by <code>{e(study.command_line())}</code>."
+           "</p>"]
+    for sec in first:
+        out += html_section(study, sec)
+    out += ["<h2 id=\"key-findings\">Key findings</h2>"] + html_findings(study, findings, sections)
+    for sec in secs[len(first):]:
+        out += html_section(study, sec)
+    if study.checks:
+        out += ["<h2 id=\"checks\">Checks</h2>", f"<p>{e(checks_line(study))}</p>",
+                checks_table(study).html()]
     out.append("</body></html>")
     atomic_write(os.path.join(study.out, "index.html"), "\n".join(out) + "\n")
 
 
 def write_summary(study, findings, sections):
     doc = {"study": study.name, "command": study.command, "reportCommand": study.command_line(),
+           "atAGlance": glance_table(study).json(),
+           "checks": study.checks,
            "keyFindings": [f.json() for f in findings],
            "definitions": [{"term": t, "text": d} for t, d in
                            definitions(study, findings, sections)],

@@ -6,7 +6,10 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/fs.hpp"
+#include "study/expect.hpp"
 #include "study/report.hpp"
+#include "study/spec.hpp"
 
 namespace wctgv::cli {
 
@@ -19,6 +22,8 @@ void setupReport(CLI::App& app) {
   sub->add_option("--contour-case", o->contourCase,
                   "the case whose fields the contours show (default: the finest case both "
                   "solvers ran, wc preferred)");
+  sub->add_option("--expect", o->expectFile,
+                  "check the study against the `expect` block in FILE instead of its spec's");
   sub->callback([o]() { runReport(*o, std::cout); });
 }
 
@@ -27,10 +32,32 @@ void runReport(const ReportOptions& o, std::ostream& out) {
     throw IoError(o.studyDir + "/summary.json: not found; run `wctgv study SPEC " + o.studyDir +
                   "` first");
   const std::string outDir = o.outDir.empty() ? o.studyDir + "/report" : o.outDir;
+  const std::string specPath = o.studyDir + "/study.dict";
+  const study::Spec spec = study::parseSpec(readFile(specPath), specPath);
+  // Checked first: a bad --expect file fails before anything is written, and the report
+  // shows the results (OUT/data/checks.json) in its "Checks" and "At a glance".
+  const auto expectations =
+      o.expectFile.empty() ? spec.expect : study::readExpectFile(o.expectFile, spec);
+  const auto checks = study::checkExpectations(o.studyDir, spec, expectations);
+  fs::create_directories(outDir + "/data");
+  writeFileAtomic(outDir + "/data/checks.json", study::checksJson(checks));
   study::writeContourData(o.studyDir, outDir, out, o.contourCase);
   out.flush();
   study::renderReport(o.studyDir, outDir);
-  out << "report: " << outDir << "/index.html (also report.md, summary.json)\n";
+  writeFileAtomic(outDir + "/junit.xml", study::junitXml(spec.name, checks));
+  out << "report: " << outDir << "/index.html (also report.md, summary.json, junit.xml)\n";
+  std::size_t failed = 0;
+  for (const auto& c : checks) {
+    if (c.passed) continue;
+    ++failed;
+    out << "check failed: " << c.expectation.name << " (" << c.expectation.file << ":"
+        << c.expectation.line << "): " << c.message << "\n";
+  }
+  if (!checks.empty())
+    out << "checks: " << checks.size() - failed << " of " << checks.size() << " passed\n";
+  if (failed > 0)
+    throw CheckFailed(std::to_string(failed) + " of " + std::to_string(checks.size()) +
+                      " expectations not met (" + outDir + "/junit.xml)");
 }
 
 }  // namespace wctgv::cli

@@ -15,6 +15,7 @@ struct ReportOptions {
   std::string studyDir;
   std::string outDir;       // default STUDY/report
   std::string contourCase;  // default: writeContourData chooses
+  std::string expectFile;   // an `expect` block checked instead of the spec's
 };
 
 void setupReport(CLI::App& app);

@@ -19,7 +19,7 @@ enum class ExitCode : int {
   Io = 4,         // a file or directory cannot be read, written or created
   Numerical = 5,  // NaN/Inf or runaway growth in a computed field
   External = 6,   // an external program (OpenFOAM) failed
-  Check = 7,      // a verification check (--require-order) was not met
+  Check = 7,      // a verification check was not met (--require-order, a study's expect block)
   // SIGINT or SIGTERM: stopped between two steps, what was written is complete (the shell's
   // 128 + SIGINT, so a script sees the usual "interrupted" status).
   Interrupted = 130,
@@ -89,7 +89,8 @@ class Interrupted : public Error {
   explicit Interrupted(const std::string& message) : Error(ExitCode::Interrupted, message) {}
 };
 
-// A verification program's check flag was not met: the measured value and the bound.
+// A verification check was not met (--require-order, `wctgv report` on an expect block): the
+// measured value and the bound.
 class CheckFailed : public Error {
  public:
   explicit CheckFailed(const std::string& message) : Error(ExitCode::Check, message) {}

@@ -28,6 +28,18 @@ vary
 }
 solvers (openfoam sph);
 figures (centrePressure centreSpectrum ke convergence workPrecision contours);
+// The benchmark's answers, each with a margin over what this study gives (docs/usage.md,
+// "Expectations"): at 64^2 the wc start's noise is 0.26 (OpenFOAM) and 0.23 (SPH) of the
+// classic one's, the wc start's U_L2 converges at order 2.4 and 3.0, the kinetic energy moves
+// by 0.73% at most (SPH at 32^2), and every run stays accurate.
+expect
+{
+    headlineOpenfoam { measure noiseRatio; solver openfoam; cells 64; max 0.35; }
+    headlineSph      { measure noiseRatio; solver sph; cells 64; max 0.35; }
+    wcOrder          { measure order; norm U_L2; initialState wc; min 1.8; }
+    energy           { measure keChange; maxAbs 0.01; }
+    accurate         { measure accurateRuns; min 1; }
+}
 )"},
       {"convergence",
        R"(// Observed orders of both solvers at Re 100, Mach 0.1, t = 0.2. The viscous analytic

@@ -63,7 +63,8 @@ const std::vector<std::string>& figureNames() {
 Spec parseSpec(std::string_view text, const std::string& file) {
   const Dictionary d = Dictionary::parse(text, file);
   d.rejectUnknown(
-      {"FoamFile", "name", "title", "scene", "vary", "solvers", "processes", "figures", "against"});
+      {"FoamFile", "name", "title", "scene", "vary", "solvers", "processes", "figures", "against",
+       "expect"});
   Spec s;
   s.file = file;
   s.text = std::string(text);
@@ -147,6 +148,8 @@ Spec parseSpec(std::string_view text, const std::string& file) {
       s.figures.push_back(t.text);
     }
   }
+  // Last: the expectations are checked against the solvers and scene the spec gives.
+  if (d.find("expect")) s.expect = parseExpectations(d.subDict("expect"), s);
   return s;
 }
 

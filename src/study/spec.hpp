@@ -8,6 +8,7 @@
 //   solvers  (openfoam sph);                // openfoam: the scene's OpenFOAM solver
 //   processes 1;                            // MPI ranks of each OpenFOAM run (decomposePar)
 //   figures  (centrePressure ke);           // what `wctgv report` draws
+//   expect   { headline { measure noiseRatio; cells 64; max 0.3; } }   // see expect.hpp
 //
 // Keys in `scene` and `vary` are those of system/wctgvDict (sph.* for the sph block), so a
 // typo fails at its line as it does there.
@@ -20,6 +21,7 @@
 #include "foam/dictionary.hpp"
 #include "metrics/exact.hpp"
 #include "scene/scene.hpp"
+#include "study/expect.hpp"
 
 namespace wctgv::study {
 
@@ -44,6 +46,8 @@ struct Spec {
   // What every run is measured against (`against spectral;`): its errors and records are read
   // from the runner's results directory for that solution.
   metrics::Against against = metrics::Against::Analytic;
+  // What `wctgv report` checks the results against (exit 7 where one is not met).
+  std::vector<Expectation> expect;
 };
 
 struct Case {

@@ -764,6 +764,22 @@ std::vector<Row> table(const std::string& dictText) {
        {at + "6: entry 'processes': expected a number of MPI ranks in [1, 1024], got 0"});
   spec("processes word", replaceFirst("figures (ke);", "figures (ke);\nprocesses two;"), kInput,
        {at + "6: entry 'processes': expected a number, got 'two'"});
+  auto expect = [&](const std::string& name, const std::string& block, std::string n) {
+    spec("expect " + name, replaceFirst("figures (ke);", "figures (ke);\nexpect { " + block + " }"),
+         kInput, {at + "6: " + n});
+  };
+  expect("unknown measure", "a { measure noise; max 1; }",
+         "entry 'measure': unknown measure 'noise'; expected one of: noiseRatio, order, ");
+  expect("unknown norm", "a { measure order; norm U_L7; min 1; }",
+         "entry 'norm': unknown norm 'U_L7' for measure order; expected one of: U_L2, ");
+  expect("unknown key", "a { measure keChange; mahc 0.1; maxAbs 1; }",
+         "entry 'mahc': unknown key; expected measure, norm, min, max, maxAbs, solver or a scene "
+         "key (");
+  expect("unknown bound", "a { measure keChange; atMost 1; }", "entry 'atMost': unknown key");
+  expect("no bound", "a { measure keChange; }",
+         "entry 'a': expected a bound: min, max and/or maxAbs");
+  expect("selector value", "a { measure keChange; cells 2; maxAbs 1; }",
+         "entry 'cells': cells: expected N in [4, 65536], got 2");
   spec("unbalanced brace", replaceFirst("scene   {", "scene   {{"), kInput, {at});
   spec("truncated", truncateAt(0.3), kInput, {at});
   spec("binary bytes", contents(std::string("\x01\x02{\xff", 4)), kInput, {at});

@@ -443,6 +443,14 @@ class SolverStyleTest(unittest.TestCase):
         self.assertEqual(a["dualsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[0])
         self.assertEqual(a["pysph-wcsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[2])
 
+    def test_the_sph_schemes_are_drawn_apart(self):
+        names = ["sph (eulerian)", "sph (lagrangian)", "pysph-wcsph", "dualsph", "x", "y"]
+        a = self.plotting.solver_styles(names)
+        self.assertEqual(vars(a["sph (eulerian)"]), vars(self.plotting.solver_styles(["sph"])["sph"]))
+        for attr in ("colour", "marker", "linestyle"):
+            values = [str(getattr(a[n], attr)) for n in names]
+            self.assertEqual(len(set(values)), len(names), attr)
+
 
 # Two Mach numbers, both starts, both solvers: about 9 s of solver time on 2 cores. 24^2 because
 # the particle solver steps at dt = dx / c0, N / 2 steps per acoustic period Ma / 2; Mach 0.05
@@ -603,6 +611,132 @@ class HistoryStudyTest(unittest.TestCase):
             # Hann window's main lobe, 2 / T either side: 10 here).
             self.assertLessEqual(abs(row[col["strongest frequency"]] - row[col["mode frequency"]]),
                                  2 / 0.2, row)
+
+
+# The synthetic study's expectations: a tight bound that fails, a loose one that passes, one that
+# matches no run, the stability count (SPH: 2 of 4 accurate) and an energy change that holds.
+EXPECT = """expect
+{
+    tight   { measure noiseRatio; solver openfoam; cells 24; max 0.05; }
+    loose   { measure noiseRatio; solver sonicLiquidFoam; cells 24; max 0.2; }
+    nothing { measure error; norm U_L2; solver sph; mach 0.2; max 1; }
+    stable  { measure accurateRuns; solver sph; min 1; }
+    energy  { measure keChange; solver sonicLiquidFoam; maxAbs 0.01; }
+}
+"""
+
+
+class ChecksTest(unittest.TestCase):
+    """`wctgv report` on the synthetic study with an expect block: exit 7, junit.xml, the
+    "Checks" section and "At a glance" first, the checks' numbers those of the findings (needs
+    WCTGV)."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not WCTGV:
+            raise unittest.SkipTest("no wctgv given (test_report.py REPORT_PY WCTGV)")
+        cls.tmp = tempfile.mkdtemp()
+        cls.study = Synthetic(cls.tmp)
+        with open(os.path.join(FIXTURE, "study.spec"), encoding="utf-8") as f:
+            cls.spec = f.read() + EXPECT
+        with open(os.path.join(cls.study.dir, "study.dict"), "w") as f:
+            f.write(cls.spec)
+        cls.env = dict(os.environ, WCTGV_SCRIPTS_DIR=os.path.dirname(os.path.abspath(REPORT_PY)))
+        cls.proc = subprocess.run([WCTGV, "report", cls.study.dir], capture_output=True,
+                                  text=True, env=cls.env)
+        out = os.path.join(cls.study.dir, "report")
+        with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
+            cls.md = f.read()
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+            cls.html = f.read()
+        with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+            cls.summary = json.load(f)
+        import xml.etree.ElementTree as ET
+        cls.junit = ET.parse(os.path.join(out, "junit.xml")).getroot()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_a_failed_check_exits_7_with_a_line_each(self):
+        self.assertEqual(self.proc.returncode, 7, self.proc.stdout + self.proc.stderr)
+        failed = [l for l in self.proc.stdout.splitlines() if l.startswith("check failed: ")]
+        self.assertEqual([l.split()[2] for l in failed], ["tight", "nothing", "stable"])
+        self.assertIn("wctgv: error: 3 of 5 expectations not met", self.proc.stderr)
+
+    def test_junit_has_a_testcase_per_expectation(self):
+        suites = self.junit.findall("testsuite")
+        self.assertEqual(len(suites), 1)
+        self.assertEqual(suites[0].get("name"), "default")
+        self.assertEqual((suites[0].get("tests"), suites[0].get("failures")), ("5", "3"))
+        cases = {c.get("name"): c for c in suites[0].findall("testcase")}
+        self.assertEqual(list(cases), ["tight", "loose", "nothing", "stable", "energy"])
+        self.assertIsNone(cases["loose"].find("failure"))
+        msg = cases["tight"].find("failure").get("message")
+        self.assertEqual(msg, "noiseRatio = 0.1 [sonicLiquidFoam cells-24_initialState-wc, "
+                              "sonicLiquidFoam cells-24_initialState-classic]; expected max 0.05 "
+                              "(1 of 1 outside)")
+        self.assertIn("matched no run (solver sph, mach 0.2)",
+                      cases["nothing"].find("failure").get("message"))
+        self.assertIn("accurateRuns = 0.5 [sph cells-16_initialState-classic",
+                      cases["stable"].find("failure").get("message"))
+
+    def test_the_checks_measure_what_the_findings_say(self):
+        checks = {c["name"]: c for c in self.summary["checks"]}
+        finding = next(f for f in self.summary["keyFindings"] if f["measure"] == "noise ratio"
+                       and f["where"].startswith("sonicLiquidFoam") and "N=24" in f["where"])
+        self.assertAlmostEqual(checks["loose"]["groups"][0]["value"], finding["value"], places=12)
+        ke = next(f for f in self.summary["keyFindings"] if f["measure"] == "ke change"
+                  and f["where"].startswith("sonicLiquidFoam"))
+        self.assertAlmostEqual(max((g["value"] for g in checks["energy"]["groups"]), key=abs),
+                               ke["value"], places=12)
+        stab = next(f for f in self.summary["keyFindings"] if f["measure"] == "stability"
+                    and f["where"].startswith("sph"))
+        self.assertEqual(checks["stable"]["groups"][0]["value"], stab["value"] / 4)
+
+    def test_at_a_glance_is_the_first_table_and_names_the_scheme(self):
+        first_table = self.md.index("\n| ")
+        self.assertLess(self.md.index("## At a glance"), first_table)
+        self.assertLess(first_table, self.md.index("## Key findings"))
+        self.assertLess(self.md.index("## At a glance"), self.md.index("![centrePressure]"))
+        self.assertLess(self.md.index("![centrePressure]"), self.md.index("## Key findings"))
+        glance = self.summary["atAGlance"]
+        rows = {r[0]: r for r in glance["rows"]}
+        self.assertEqual(list(rows), ["sonicLiquidFoam", "sph (lagrangian)"])
+        self.assertEqual(rows["sonicLiquidFoam"][1:3], ["0.1 on 24²", "≤ 0.05: FAIL; ≤ 0.2: pass"])
+        self.assertEqual(rows["sph (lagrangian)"][7:9], ["2 of 4 accurate", "≥ 100%: FAIL"])
+        self.assertEqual(rows["sph (lagrangian)"][3], "1.5")  # the wc start's order of U_L2
+        self.assertEqual(rows["sonicLiquidFoam"][5:7], ["-0.1%", "|·| ≤ 1%: pass"])
+        self.assertIn("| sph (lagrangian) |", self.md)
+
+    def test_checks_section(self):
+        self.assertIn('<h2 id="checks">Checks</h2>', self.html)
+        self.assertIn('<a href="#checks">Checks</a>', self.html)
+        self.assertIn("## Checks", self.md)
+        self.assertIn("2 of 5 checks pass; failed: tight, nothing, stable.", self.md)
+
+    def test_an_expect_file_checks_without_the_spec(self):
+        path = os.path.join(self.tmp, "loose.expect")
+        with open(path, "w") as f:
+            f.write("expect { loose { measure noiseRatio; solver sonicLiquidFoam; cells 24; "
+                    "max 0.2; } }\n")
+        out = os.path.join(self.tmp, "r2")
+        proc = subprocess.run([WCTGV, "report", self.study.dir, "--out", out, "--expect", path],
+                              capture_output=True, text=True, env=self.env)
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        self.assertIn("checks: 1 of 1 passed", proc.stdout)
+        with open(os.path.join(out, "junit.xml"), encoding="utf-8") as f:
+            self.assertIn('<testcase name="loose"', f.read())
+        with open(os.path.join(self.study.dir, "study.dict"), encoding="utf-8") as f:
+            self.assertEqual(f.read(), self.spec)
+        with open(path, "w") as f:
+            f.write("expect { x { measure noise; max 1; } }\n")
+        proc = subprocess.run([WCTGV, "report", self.study.dir, "--out", out, "--expect", path],
+                              capture_output=True, text=True, env=self.env)
+        self.assertEqual(proc.returncode, 3)
+        self.assertEqual(proc.stderr, f"wctgv: error: {path}:1: entry 'measure': unknown measure "
+                                      "'noise'; expected one of: noiseRatio, order, keChange, "
+                                      "error, accurateRuns\n")
 
 
 class FixtureShapeTest(unittest.TestCase):
