@@ -6,7 +6,7 @@ from .formatting import KEY_SHORT, Table, cells_text, fmt, fmt_re, g4, pct
 from .measures import (EXPECTED_ORDER, KE_DEGRADED, TOO_COARSE, U_DEGRADED, classify, ke_change,
                        mode_label, nearest_mode, noise_groups, order_label, study_const,
                        work_precision_winner, convergence_stops, work_points)
-from .values import finite, group_by, jsonable, num, same_value
+from .values import distinct, finite, group_by, jsonable, num, same_value
 
 MAX_ORDER_FINDINGS = 8
 
@@ -62,55 +62,70 @@ def noise_rows(study):
 
 
 def noise_findings(study):
+    """One finding per solver and values of the other varied keys, its resolutions in one
+    sentence (coarsest first); its value is the ratio at the finest, the headline."""
     others, rows = noise_rows(study)
+    rest = [k for k in others if k != "cells"]
     found = []
-    for solver, values, nc, nw, ratio, source, sampled in rows:
-        ma, n = values.get("mach"), values.get("cells")
-        re = values.get("reynolds")
+    for key, grp in group_by(rows, lambda r: (r[0],) + tuple(r[1].get(k) for k in rest)):
+        solver, values = key[0], dict(zip(rest, key[1:]))
+        grp.sort(key=lambda r: num(r[1].get("cells")))
+        ma, re = values.get("mach"), values.get("reynolds")
         flow = "inviscid" if re is None else f"Re {fmt(re)}"
-        at = f"At Mach {fmt(ma)}, {flow}" + (f", on {cells_text(n)}" if finite(n) else "")
-        rest = [k for k in others if k not in ("mach", "reynolds", "cells")]
-        extra = where_text(study, rest, [values[k] for k in rest], solver)
+        at = f"At Mach {fmt(ma)}, {flow}"
+        extra_keys = [k for k in rest if k not in ("mach", "reynolds")]
+        extra = where_text(study, extra_keys, [values[k] for k in extra_keys], solver)
         if extra:
             at += f" ({extra})"
-        if ratio < 1:
-            verb = f"the weakly-compressible start cuts {solver}'s centre-pressure noise " \
-                   f"{g4(1 / ratio)}x ({g4(nc)} to {g4(nw)})"
-        else:
-            verb = f"the weakly-compressible start does not cut {solver}'s centre-pressure " \
-                   f"noise ({g4(nc)} classic, {g4(nw)} wc)"
-        if source == "history":
+        def on(r):
+            n = r[1].get("cells")
+            return f" on {cells_text(n)}" if finite(n) else ""
+        each = []
+        for r in grp:
+            nc, nw, ratio = r[2], r[3], r[4]
+            each.append(f"{g4(1 / ratio)}x{on(r)} ({g4(nc)} to {g4(nw)})" if ratio < 1 else
+                        f"not at all{on(r)} ({g4(nc)} classic, {g4(nw)} wc)")
+        cuts = any(r[4] < 1 for r in grp)
+        verb = (f"the weakly-compressible start cuts {solver}'s centre-pressure noise "
+                if cuts else f"the weakly-compressible start does not cut {solver}'s "
+                "centre-pressure noise: ")
+        ratios = " and ".join(f"{g4(r[4])}{on(r)}" if len(grp) > 1 else g4(r[4]) for r in grp)
+        sources = {r[5] for r in grp}
+        if sources == {"history"}:
+            sampled = [r[6] for r in grp if r[6] is not None]
             how = "from the centre pressure at every time step" + (
-                f" (the written times alone give {g4(sampled)})" if sampled is not None else "")
-        else:
+                f" (the written times alone give {' and '.join(g4(q) for q in sampled)})"
+                if sampled else "")
+        elif sources == {"writes"}:
             how = "from the written times alone (no per-step history)"
-        sentence = f"{at}, {verb}: ratio wc/classic {g4(ratio)} {how}"
+        else:
+            how = "from the per-step histories where both runs have one, else the written times"
+        sentence = f"{at}, {verb}{' and '.join(each)}: ratio wc/classic {ratios} {how}"
         expected = ma if finite(ma) else None
         if expected is not None:
             sentence += (f"; the benchmark predicts about Ma = {g4(ma)} (classic O(Ma), "
                          "wc O(Ma²) or better).")
         else:
             sentence += "."
-        caveat = None
-        # The same comparison at the study's other resolutions, to show the trend.
-        other = [(r[1].get("cells"), r[4]) for r in rows
-                 if r[0] == solver and finite(r[1].get("cells")) and finite(n)
-                 and r[1].get("cells") != n
-                 and all(same_value(r[1].get(k), values.get(k)) for k in others if k != "cells")]
-        finer_text = "; ".join(f"on {cells_text(m)} it is {g4(q)}" for m, q in sorted(other))
-        if ratio > TOO_COARSE:
-            caveat = (f"{cells_text(n) if finite(n) else 'This resolution'} is too coarse to show "
-                      f"the headline: the wc start's noise ({g4(nw)}) is nearly the classic "
-                      f"start's ({g4(nc)}), both set by the discretisation error rather "
-                      "than by the initial state")
-            caveat += f" ({finer_text})." if finer_text else "; refine the mesh to see the ratio fall."
-        elif expected is not None and ratio > 1.5 * expected:
-            caveat = ("The ratio is above Ma because the wc start's remaining noise is mostly "
-                      "discretisation error, which falls as the mesh is refined"
-                      + (f" ({finer_text})." if finer_text else "."))
-        found.append(Finding("noise ratio",
-                             f"{solver}, {where_text(study, others, [values[k] for k in others], solver)}",
-                             sentence, ratio, expected, caveat))
+        notes = []
+        coarse = [r for r in grp if r[4] > TOO_COARSE]
+        if coarse:
+            names = " and ".join(cells_text(r[1].get("cells")) if finite(r[1].get("cells"))
+                                 else "this resolution" for r in coarse)
+            notes.append(f"{names} {'is' if len(coarse) == 1 else 'are'} too coarse to show the "
+                         "headline: the wc start's noise is nearly the classic start's, both "
+                         "set by the discretisation error rather than by the initial state"
+                         + ("" if len(coarse) < len(grp) else
+                            "; refine the mesh to see the ratio fall"))
+        finest = grp[-1]
+        if expected is not None and TOO_COARSE >= finest[4] > 1.5 * expected:
+            notes.append("the ratio is above Ma because the wc start's remaining noise is "
+                         "mostly discretisation error, which falls as the mesh is refined")
+        caveat = "; ".join(notes)
+        caveat = caveat[0].upper() + caveat[1:] + "." if caveat else None
+        where = where_text(study, rest, [values[k] for k in rest], solver)
+        found.append(Finding("noise ratio", f"{solver}" + (f", {where}" if where else ""),
+                             sentence, finest[4], expected, caveat))
     return found
 
 
@@ -121,11 +136,16 @@ def spectrum_findings(study):
         return []
     runs = [r for r in study.runs if r.ok and r.p("initialState") == "classic" and
             r.spectrum is not None and r.spectrum["peaks"]]
-    rest = [k for k in study.vary if k not in ("mach", "initialState")]
+    # Mach numbers and resolutions in one sentence: the rest of the varied keys make groups.
+    rest = [k for k in study.vary if k not in ("mach", "initialState", "cells")]
     found = []
     for key, grp in group_by(runs, lambda r: (r.solver,) + tuple(
             r.p(k) if k in study.relevant(rest, r.solver) else None for k in rest)):
-        grp.sort(key=lambda r: num(r.p("mach")))
+        grp.sort(key=lambda r: (num(r.p("mach")), num(r.p("cells"))))
+        several = len(distinct([r.p("cells") for r in grp])) > 1
+
+        def on(r, several=several):
+            return f" on {cells_text(r.p('cells'))}" if several else ""
         tops, modes = [], []
         for r in grp:
             top = max(r.spectrum["peaks"], key=lambda p: num(p["amplitude"]))
@@ -135,7 +155,7 @@ def spectrum_findings(study):
             continue
         where = where_text(study, rest, list(key[1:]), key[0])
         each = "; ".join(
-            f"at Mach {fmt(r.p('mach'))} f = {g4(t['frequency'])} against |k|/2π = "
+            f"at Mach {fmt(r.p('mach'))}{on(r)} f = {g4(t['frequency'])} against |k|/2π = "
             f"{mode_label(m['k'])}'s {g4(m['frequency'])} "
             f"({pct(t['frequency'] / m['frequency'] - 1)})"
             for r, t, m in zip(grp, tops, modes))

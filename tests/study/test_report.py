@@ -198,18 +198,22 @@ class ReportTest(unittest.TestCase):
             self.assertIn(f["sentence"].replace("'", "&#x27;"), self.html)
 
     def test_noise_sentence_from_the_numbers(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=24")
+        # One sentence covers a solver across its resolutions; its value is the finest's.
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100")
+        self.assertEqual(f["where"], "sonicLiquidFoam, Ma=0.1, Re=100")
         self.assertAlmostEqual(f["value"], 0.0011 / 0.0110, places=12)
         self.assertEqual(f["expected"], 0.1)  # the benchmark: about Ma
-        self.assertIn("cuts sonicLiquidFoam's centre-pressure noise 10x (0.011 to 0.0011)",
+        self.assertIn("At Mach 0.1, Re 100, the weakly-compressible start cuts sonicLiquidFoam's "
+                      "centre-pressure noise 1.288x on 16² (0.0143 to 0.0111) and 10x on 24² "
+                      "(0.011 to 0.0011): ratio wc/classic 0.7762 on 16² and 0.1 on 24²",
                       f["sentence"])
         self.assertIn("predicts about Ma = 0.1", f["sentence"])
-        self.assertIsNone(f["caveat"])  # ratio at Ma: nothing to excuse
+        self.assertEqual(len([x for x in self.findings if x["measure"] == "noise ratio"]), 2)
 
     def test_without_a_history_the_noise_is_the_written_times(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=24")
-        self.assertIn("ratio wc/classic 0.1 from the written times alone (no per-step history)",
-                      f["sentence"])
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100")
+        self.assertIn("on 24²: ratio wc/classic 0.7762 on 16² and 0.1 on 24² from the written "
+                      "times alone (no per-step history)", f["sentence"].replace(" (0.011 to 0.0011)", ""))
         fig = next(x for x in self.summary["figures"] if x["name"] == "centrePressure")
         col = {c: i for i, c in enumerate(fig["columns"])}
         row = next(r for r in fig["rows"] if r[col["solver"]] == "sonicLiquidFoam" and
@@ -224,11 +228,18 @@ class ReportTest(unittest.TestCase):
         self.assertIn("No ok run with a centre-pressure history", spectrum["note"])
 
     def test_coarse_resolution_has_its_caveat(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=16")
-        self.assertAlmostEqual(f["value"], 0.0111 / 0.0143, places=12)
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100")
         self.assertIn("0.7762", f["sentence"])  # 4 significant digits
-        self.assertIn("16² is too coarse to show the headline", f["caveat"])
-        self.assertIn("on 24² it is 0.1", f["caveat"])
+        self.assertEqual(f["caveat"], "16² is too coarse to show the headline: the wc start's "
+                                      "noise is nearly the classic start's, both set by the "
+                                      "discretisation error rather than by the initial state.")
+        sph = self.finding("noise ratio", "sph, Ma=0.1")  # 24² alone: its 16² wc run blew up
+        self.assertAlmostEqual(sph["value"], 0.002 / 0.008, places=12)
+        self.assertIn("noise 4x on 24² (0.008 to 0.002): ratio wc/classic 0.25 from",
+                      sph["sentence"])
+        self.assertEqual(sph["caveat"], "The ratio is above Ma because the wc start's remaining "
+                                        "noise is mostly discretisation error, which falls as the "
+                                        "mesh is refined.")
 
     def test_negative_order_explained(self):
         f = self.finding("observed order", "initialState=classic")
@@ -317,9 +328,9 @@ class ExternalSolverTest(unittest.TestCase):
         self.assertIn(f"Of {self.NAME}'s 4 runs: 2 accurate, 1 degraded, 1 blown up",
                       stab[0]["sentence"])
         noise = [f for f in self.findings if f["measure"] == "noise ratio" and
-                 f["where"] == f"{self.NAME}, Ma=0.1, Re=100, N=24"]
+                 f["where"] == f"{self.NAME}, Ma=0.1, Re=100"]
         self.assertEqual(len(noise), 1)
-        self.assertIn(f"cuts {self.NAME}'s centre-pressure noise 4x (0.008 to 0.002)",
+        self.assertIn(f"cuts {self.NAME}'s centre-pressure noise 4x on 24² (0.008 to 0.002)",
                       noise[0]["sentence"])
         wp = [f for f in self.findings if f["measure"] == "work-precision"]
         self.assertEqual(len(wp), 1)
@@ -684,7 +695,7 @@ class ChecksTest(unittest.TestCase):
     def test_the_checks_measure_what_the_findings_say(self):
         checks = {c["name"]: c for c in self.summary["checks"]}
         finding = next(f for f in self.summary["keyFindings"] if f["measure"] == "noise ratio"
-                       and f["where"].startswith("sonicLiquidFoam") and "N=24" in f["where"])
+                       and f["where"] == "sonicLiquidFoam, Ma=0.1, Re=100")  # 24², the finest
         self.assertAlmostEqual(checks["loose"]["groups"][0]["value"], finding["value"], places=12)
         ke = next(f for f in self.summary["keyFindings"] if f["measure"] == "ke change"
                   and f["where"].startswith("sonicLiquidFoam"))
