@@ -4,6 +4,7 @@ import base64
 import html
 import json
 import os
+import re
 
 from .findings import NO_FINDINGS, definitions, findings_table
 from .glance import checks_line, checks_table, glance_table
@@ -78,7 +79,16 @@ tr:nth-child(even) td{background:#fafafa}img{max-width:100%;border:1px solid #ee
 code{background:#f4f4f4;padding:0 .25em}.note{color:#a15c00;font-style:italic}
 .made{color:#666;font-size:.85em}ol.findings li{margin:.5em 0}
 .caveat{color:#7a4a00}.caveat b{font-weight:600}dl.defs dt{font-weight:600;margin-top:.4em}
-dl.defs dd{margin-left:1.5em}"""
+dl.defs dd{margin-left:1.5em}.pass{color:#1a7f37;font-weight:600}.fail{color:#c62828;font-weight:700}"""
+
+
+def marked(table_html):
+    """A table's pass and FAIL marks coloured (the word says it too: for md and screen readers)."""
+    table_html = re.sub(r": (pass|FAIL)(?=[;<])",
+                        lambda m: f": <span class=\"{m.group(1).lower()}\">{m.group(1)}</span>",
+                        table_html)
+    return re.sub(r"<td>(pass|FAIL)</td>",
+                  lambda m: f"<td class=\"{m.group(1).lower()}\">{m.group(1)}</td>", table_html)
 
 
 def html_findings(study, findings, sections):
@@ -120,7 +130,7 @@ def write_html(study, findings, sections):
            f"<title>{e(study.title)}</title><style>{CSS}</style></head><body>",
            f"<h1>{e(study.title)}</h1>",
            "<h2 id=\"at-a-glance\">At a glance</h2>",
-           f"<p>{e(GLANCE_INTRO)}</p>", glance_table(study).html(),
+           f"<p>{e(GLANCE_INTRO)}</p>", marked(glance_table(study).html()),
            f"<p class=\"checks\">{e(checks_line(study))}{link}</p>",
            f"<p class=\"made\">Study <code>{e(study.name)}</code>, run by "
            f"<code>{e(study.command)}</code>; report by <code>{e(study.command_line())}</code>."
@@ -132,7 +142,7 @@ def write_html(study, findings, sections):
         out += html_section(study, sec)
     if study.checks:
         out += ["<h2 id=\"checks\">Checks</h2>", f"<p>{e(checks_line(study))}</p>",
-                checks_table(study).html()]
+                marked(checks_table(study).html())]
     out.append("</body></html>")
     atomic_write(os.path.join(study.out, "index.html"), "\n".join(out) + "\n")
 

@@ -637,6 +637,60 @@ EXPECT = """expect
 """
 
 
+# Appended to a copy of index.html: on load, what a reader's browser shows, as JSON in the DOM
+# that --dump-dom prints: whether each image decoded, whether each internal link has its target,
+# and where the "At a glance" heading and its table lie in the window.
+BROWSER_PROBE = """<script>
+window.addEventListener("load", function () {
+  var out = {images: [], links: [], glance: null, height: window.innerHeight};
+  document.querySelectorAll("img").forEach(function (i) {
+    out.images.push({alt: i.alt, ok: i.complete && i.naturalWidth > 0});
+  });
+  document.querySelectorAll("a[href]").forEach(function (a) {
+    var h = a.getAttribute("href");
+    if (h.charAt(0) === "#")
+      out.links.push({href: h, ok: !!document.getElementById(decodeURIComponent(h.slice(1)))});
+  });
+  var g = document.getElementById("at-a-glance"), t = g && g.nextElementSibling;
+  while (t && t.tagName !== "TABLE") t = t.nextElementSibling;
+  if (g && t) out.glance = {top: g.getBoundingClientRect().top,
+                            bottom: t.getBoundingClientRect().bottom};
+  var p = document.createElement("pre");
+  p.id = "wctgv-browser-probe";
+  p.textContent = JSON.stringify(out);
+  document.body.appendChild(p);
+});
+</script>
+"""
+CHROMIUM = next((p for p in ("/usr/bin/chromium", "/usr/bin/chromium-browser")
+                 if os.path.exists(p)), None)
+
+
+def in_chromium(index_html, width=1400, height=900):
+    """What headless Chromium (Debian's chromium) makes of a report page in a window of
+    width x height: BROWSER_PROBE's JSON."""
+    import html as htmllib
+    import re
+    tmp = tempfile.mkdtemp()
+    try:
+        page = os.path.join(tmp, "index.html")
+        with open(index_html, encoding="utf-8") as f:
+            text = f.read()
+        with open(page, "w", encoding="utf-8") as f:
+            f.write(text.replace("</body>", BROWSER_PROBE + "</body>"))
+        proc = subprocess.run(
+            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+             f"--user-data-dir={tmp}/profile", f"--window-size={width},{height}",
+             "--dump-dom", "file://" + page],
+            capture_output=True, text=True, timeout=120)
+        got = re.search(r'<pre id="wctgv-browser-probe">(.*?)</pre>', proc.stdout, re.S)
+        if not got:
+            raise AssertionError(f"chromium: exit {proc.returncode}, no probe: {proc.stderr[-2000:]}")
+        return json.loads(htmllib.unescape(got.group(1)))
+    finally:
+        shutil.rmtree(tmp)
+
+
 class ChecksTest(unittest.TestCase):
     """`wctgv report` on the synthetic study with an expect block: exit 7, junit.xml, the
     "Checks" section and "At a glance" first, the checks' numbers those of the findings (needs
@@ -725,6 +779,20 @@ class ChecksTest(unittest.TestCase):
         self.assertIn('<a href="#checks">Checks</a>', self.html)
         self.assertIn("## Checks", self.md)
         self.assertIn("2 of 5 checks pass; failed: tight, nothing, stable.", self.md)
+
+    def test_in_headless_chromium(self):
+        if not CHROMIUM:
+            self.skipTest("Debian's chromium is not installed (apt-get install chromium): the "
+                          "report is not opened in a browser")
+        got = in_chromium(os.path.join(self.study.dir, "report", "index.html"))
+        self.assertEqual(len(got["images"]), len(FIGURES))
+        self.assertEqual([i["alt"] for i in got["images"] if not i["ok"]], [])
+        self.assertIn({"href": "#checks", "ok": True}, got["links"])
+        self.assertEqual([a["href"] for a in got["links"] if not a["ok"]], [])
+        # "At a glance" and its table whole on the first screen of a 1400 x 900 window.
+        self.assertLessEqual(got["height"], 900)  # the viewport: the window less its frame
+        self.assertIsNotNone(got["glance"])
+        self.assertLessEqual(got["glance"]["bottom"], got["height"], got["glance"])
 
     def test_an_expect_file_checks_without_the_spec(self):
         path = os.path.join(self.tmp, "loose.expect")
