@@ -105,8 +105,10 @@ std::vector<Expectation> parseExpectations(const Dictionary& block, const Spec& 
                        "expected an expectation NAME { measure ...; min|max|maxAbs ...; }");
     for (const auto& o : out)
       if (o.name == e.key)
-        throw InputError(foam::where(block, e) + "a second expectation of this name (the first "
-                                                 "at line " + std::to_string(o.line) + ")");
+        throw InputError(foam::where(block, e) +
+                         "a second expectation of this name (the first "
+                         "at line " +
+                         std::to_string(o.line) + ")");
     const Dictionary& d = *e.dict;
     Expectation x;
     x.name = e.key;
@@ -131,16 +133,14 @@ std::vector<Expectation> parseExpectations(const Dictionary& block, const Spec& 
         else if (x.measure == Measure::Error)
           for (const auto& c : metrics::columns())
             if (c.name != "time") norms.push_back(c.name);
-        if (!normed)
-          throw InputError(foam::where(d, f) + "measure " + m + " takes no norm");
+        if (!normed) throw InputError(foam::where(d, f) + "measure " + m + " takes no norm");
         if (std::find(norms.begin(), norms.end(), n) == norms.end())
           throw InputError(foam::where(d, f) + "unknown norm '" + n + "' for measure " + m +
                            "; expected one of: " + list(norms));
         x.norm = n;
       } else if (std::find(kBounds.begin(), kBounds.end(), f.key) != kBounds.end()) {
         const double v = d.scalar(f.key);
-        if (!std::isfinite(v))
-          throw InputError(foam::where(d, f) + "expected a finite number");
+        if (!std::isfinite(v)) throw InputError(foam::where(d, f) + "expected a finite number");
         (f.key == "min" ? x.min : f.key == "max" ? x.max : x.maxAbs) = v;
       } else if (f.key == "solver") {
         const std::string s = d.word("solver");
@@ -157,13 +157,16 @@ std::vector<Expectation> parseExpectations(const Dictionary& block, const Spec& 
         if (!top && !blockField(f.key).second)
           throw InputError(foam::where(d, f) +
                            "unknown key; expected measure, norm, min, max, maxAbs, solver or a "
-                           "scene key (" + list(sceneKeys) + ", or <block>.<key> as in vary)");
+                           "scene key (" +
+                           list(sceneKeys) + ", or <block>.<key> as in vary)");
         if (f.key == "cells" && x.measure == Measure::Order)
-          throw InputError(foam::where(d, f) + "an order is measured across cells: select its "
-                                               "group by the other keys");
+          throw InputError(foam::where(d, f) +
+                           "an order is measured across cells: select its "
+                           "group by the other keys");
         if (f.key == "initialState" && x.measure == Measure::NoiseRatio)
-          throw InputError(foam::where(d, f) + "a noise ratio is of the wc start over the "
-                                               "classic one: select its pair by the other keys");
+          throw InputError(foam::where(d, f) +
+                           "a noise ratio is of the wc start over the "
+                           "classic one: select its pair by the other keys");
         if (f.value.size() != 1 || f.value[0].kind == foam::Token::Kind::Punct)
           throw InputError(foam::where(d, f) + "expected a single value");
         // The value checked as the scene's reader checks it, at this line, and kept as the
@@ -260,24 +263,25 @@ std::map<std::pair<std::string, std::string>, Series> readResults(const std::str
       continue;
     }
     if (fields.size() != header.size())
-      throw InputError(path, line, "expected " + std::to_string(header.size()) + " fields, got " +
-                                       std::to_string(fields.size()));
+      throw InputError(path, line,
+                       "expected " + std::to_string(header.size()) + " fields, got " +
+                           std::to_string(fields.size()));
     std::string c, s;
     for (std::size_t i = 0; i < header.size(); ++i) {
       if (header[i] == "case") c = fields[i];
       if (header[i] == "solver") s = fields[i];
     }
     Series& series = out[{c, s}];
-    for (std::size_t i = 0; i < header.size(); ++i) series[header[i]].push_back(toNumber(fields[i]));
+    for (std::size_t i = 0; i < header.size(); ++i)
+      series[header[i]].push_back(toNumber(fields[i]));
   }
   // In order of time, stable, as the report sorts them.
   for (auto& [key, series] : out) {
     const auto& t = series["time"];
     std::vector<std::size_t> order(t.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&t](std::size_t a, std::size_t b) {
-      return t[a] < t[b];
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&t](std::size_t a, std::size_t b) { return t[a] < t[b]; });
     for (auto& [col, v] : series) {
       std::vector<double> sorted(v.size());
       for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = v[order[i]];
@@ -313,9 +317,8 @@ struct RunData {
   bool hasSeries(const std::string& column) const {
     const auto it = series.find(column);
     return it != series.end() && series.count("time") &&
-           std::any_of(it->second.begin(), it->second.end(), [](double v) {
-             return std::isfinite(v);
-           });
+           std::any_of(it->second.begin(), it->second.end(),
+                       [](double v) { return std::isfinite(v); });
   }
 };
 
@@ -340,7 +343,8 @@ std::string classify(const RunData& r) {
   if (status == "failed") return "blown up";
   if (status != "ok") return "not run";
   const auto [change, exact] = keChange(r);
-  if (std::isfinite(change) && std::abs(change - (std::isfinite(exact) ? exact : 0.0)) > kKeDegraded)
+  if (std::isfinite(change) &&
+      std::abs(change - (std::isfinite(exact) ? exact : 0.0)) > kKeDegraded)
     return "degraded";
   const double u = r.last("U_L2rel");
   if (std::isfinite(u) && u > kUDegraded) return "degraded";
@@ -379,9 +383,9 @@ std::vector<RunData> readStudy(const std::string& dir, const Spec& spec, Json& s
   std::vector<RunData> runs;
   for (const Json& j : summary["runs"]) {
     if (!j.is_object() || !j.contains("case") || !j.contains("solver") || !j["case"].is_string() ||
-        !j["solver"].is_string())
+        !j["solver"].is_string() || !j.contains("status") || !j["status"].is_string())
       throw InputError(path + ": runs[" + std::to_string(runs.size()) +
-                       "]: expected strings \"case\" and \"solver\"");
+                       "]: expected strings \"case\", \"solver\" and \"status\"");
     RunData r;
     r.j = j;
     const auto key = std::make_pair(j["case"].get<std::string>(), j["solver"].get<std::string>());
@@ -391,7 +395,8 @@ std::vector<RunData> readStudy(const std::string& dir, const Spec& spec, Json& s
     // The errors' summary.json beside errors.csv (inputs.read_errors_summary).
     const std::string errors = stringOr(j, "errorsCsv");
     const std::string errorsSummary =
-        errors.empty() ? "" : (fs::path(dir) / fs::path(errors).parent_path() / "summary.json").string();
+        errors.empty() ? ""
+                       : (fs::path(dir) / fs::path(errors).parent_path() / "summary.json").string();
     if (!errorsSummary.empty() && fs::exists(errorsSummary)) {
       Json s;
       try {
@@ -516,11 +521,12 @@ std::vector<CheckResult> checkExpectations(const std::string& studyDir, const Sp
         break;
       }
     }
-    c.passed = !c.groups.empty() &&
-               std::all_of(c.groups.begin(), c.groups.end(), [](const Measured& m) { return m.passed; });
+    c.passed = !c.groups.empty() && std::all_of(c.groups.begin(), c.groups.end(),
+                                                [](const Measured& m) { return m.passed; });
     const std::string what = toString(e.measure) + (e.norm.empty() ? "" : " " + e.norm);
     std::string selectors;
-    for (const auto& s : e.where) selectors += (selectors.empty() ? "" : ", ") + s.key + " " + s.value;
+    for (const auto& s : e.where)
+      selectors += (selectors.empty() ? "" : ", ") + s.key + " " + s.value;
     if (c.groups.empty()) {
       c.message = what + ": matched no " +
                   (e.measure == Measure::NoiseRatio ? std::string("classic/wc pair")
@@ -555,11 +561,21 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\n': out += "&#10;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
       default:
         // Control characters are not XML; a name or message never needs them.
         out += (static_cast<unsigned char>(ch) < 0x20 && ch != '\t') ? ' ' : ch;
@@ -571,8 +587,8 @@ std::string xmlEscape(const std::string& s) {
 }  // namespace
 
 std::string junitXml(const std::string& study, const std::vector<CheckResult>& results) {
-  const auto failures = std::count_if(results.begin(), results.end(),
-                                      [](const CheckResult& c) { return !c.passed; });
+  const auto failures =
+      std::count_if(results.begin(), results.end(), [](const CheckResult& c) { return !c.passed; });
   const std::string counts = " tests=\"" + std::to_string(results.size()) + "\" failures=\"" +
                              std::to_string(failures) + "\" errors=\"0\"";
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";

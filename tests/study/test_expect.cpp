@@ -60,8 +60,9 @@ TEST(Expect, TheIssuesBlockReadsAsWritten) {
 }
 
 TEST(Expect, SelectorValuesAreKeptAsTheResultsWriteThem) {
-  const Spec s = parseSpec(kStudy + "expect { a { measure error; norm U_L2; cells 64.0; "
-                                    "reynolds inf; sph.motion lagrangian; max 1; } }",
+  const Spec s = parseSpec(kStudy +
+                               "expect { a { measure error; norm U_L2; cells 64.0; "
+                               "reynolds inf; sph.motion lagrangian; max 1; } }",
                            "s.dict");
   ASSERT_EQ(s.expect[0].where.size(), 3u);
   EXPECT_EQ(s.expect[0].where[0].value, "64");
@@ -146,18 +147,18 @@ struct Study {
                shortestText(t) + "," + shortestText(t == 0 ? 0.25 : p.ke) + ",0.25," +
                shortestText(t == 0 ? 0 : p.u) + "\n";
     }
-    const json::Json orders = json::Json::array(
-        {{{"solver", sphName},
-          {"fixed", {{"initialState", "wc"}}},
-          {"norm", "U_L2"},
-          {"order", 1.9},
-          {"cells", {32, 64}}},
-         {{"solver", "sonicLiquidFoam"},
-          {"fixed", {{"initialState", "wc"}}},
-          {"norm", "U_L2"},
-          {"order", 2.1},
-          {"cells", {32, 64}}}});
-    writeFileAtomic(dir + "/summary.json", json::dump({{"study", "s"}, {"runs", runs}, {"orders", orders}}));
+    const json::Json orders = json::Json::array({{{"solver", sphName},
+                                                  {"fixed", {{"initialState", "wc"}}},
+                                                  {"norm", "U_L2"},
+                                                  {"order", 1.9},
+                                                  {"cells", {32, 64}}},
+                                                 {{"solver", "sonicLiquidFoam"},
+                                                  {"fixed", {{"initialState", "wc"}}},
+                                                  {"norm", "U_L2"},
+                                                  {"order", 2.1},
+                                                  {"cells", {32, 64}}}});
+    writeFileAtomic(dir + "/summary.json",
+                    json::dump({{"study", "s"}, {"runs", runs}, {"orders", orders}}));
     writeFileAtomic(dir + "/results.csv", csv);
   }
   std::vector<CheckResult> check(const std::string& block) const {
@@ -224,8 +225,9 @@ TEST(Expect, AccurateRunsIsTheStabilityMapsCountPerSolver) {
 
 TEST(Expect, JunitHasATestcasePerExpectationAndAFailureWithTheMessage) {
   const Study s;
-  const auto r = s.check("tight { measure noiseRatio; cells 64; max 0.05; }"
-                         "loose { measure keChange; solver sonicLiquidFoam; maxAbs 0.01; }");
+  const auto r = s.check(
+      "tight { measure noiseRatio; cells 64; max 0.05; }"
+      "loose { measure keChange; solver sonicLiquidFoam; maxAbs 0.01; }");
   const std::string x = junitXml("s", r);
   EXPECT_NE(x.find("<testsuite name=\"s\" tests=\"2\" failures=\"1\""), std::string::npos) << x;
   EXPECT_NE(x.find("<testcase name=\"tight\" classname=\"wctgv.s\" file=\"s.dict\" line=\"5\">"),
@@ -245,14 +247,27 @@ TEST(Expect, JunitHasATestcasePerExpectationAndAFailureWithTheMessage) {
   EXPECT_EQ(j["checks"][0]["groups"][1]["value"], nullptr);
 }
 
+TEST(Expect, AMalformedStudyIsAnInputErrorNamingItsFile) {
+  const Study s;
+  writeFileAtomic(s.dir + "/summary.json", "{\"runs\": [{\"case\": \"a\", \"solver\": \"sph\"}]}");
+  expectError<InputError>([&] { s.check("e { measure keChange; maxAbs 1; }"); },
+                          s.dir +
+                              "/summary.json: runs[0]: expected strings \"case\", \"solver\" "
+                              "and \"status\"");
+  writeFileAtomic(s.dir + "/summary.json", "{\"runs\": [");
+  expectError<InputError>([&] { s.check("e { measure keChange; maxAbs 1; }"); },
+                          s.dir + "/summary.json: expected valid JSON");
+}
+
 TEST(Expect, AFileOfItsOwnHoldsOnlyAnExpectBlock) {
   TempDir tmp;
   const Spec spec = parseSpec(kStudy, "s.dict");
   writeFileAtomic(tmp / "e.dict", kExpect);
   EXPECT_EQ(readExpectFile(tmp / "e.dict", spec).size(), 4u);
   writeFileAtomic(tmp / "f.dict", kExpect + "figures (ke);\n");
-  expectError<InputError>([&] { readExpectFile(tmp / "f.dict", spec); },
-                          tmp / "f.dict" + ":8: entry 'figures': unknown entry; expected one of: FoamFile, expect");
+  expectError<InputError>(
+      [&] { readExpectFile(tmp / "f.dict", spec); },
+      tmp / "f.dict" + ":8: entry 'figures': unknown entry; expected one of: FoamFile, expect");
   expectError<IoError>([&] { readExpectFile(tmp / "none", spec); }, "none: not found (--expect");
 }
 
@@ -277,9 +292,9 @@ TEST(Expect, TheDefaultStudyCarriesTheBenchmarksExpectationsAsTheDocsQuote) {
   const Spec s = loadSpec("default");
   std::vector<std::string> names;
   for (const auto& e : s.expect) names.push_back(e.name + " " + e.boundText());
-  EXPECT_EQ(names, (std::vector<std::string>{"headlineOpenfoam max 0.35", "headlineSph max 0.35",
-                                             "wcOrder min 1.8", "energy maxAbs 0.01",
-                                             "accurate min 1"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"headlineOpenfoam max 0.35", "headlineSph max 0.35",
+                                      "wcOrder min 1.8", "energy maxAbs 0.01", "accurate min 1"}));
   const std::string doc = usageMd();
   for (const char* quoted : {"the SPH, bound 0.35", "3.00, bound 1.8", "0.73%, bound 1%",
                              "8 of 8 runs accurate, bound all"})
