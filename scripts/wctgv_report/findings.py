@@ -6,7 +6,7 @@ from .formatting import KEY_SHORT, Table, cells_text, fmt, fmt_re, g4, pct
 from .measures import (EXPECTED_ORDER, KE_DEGRADED, TOO_COARSE, U_DEGRADED, classify, ke_change,
                        mode_label, nearest_mode, noise_groups, order_label, study_const,
                        work_precision_winner, convergence_stops, work_points)
-from .values import distinct, finite, group_by, jsonable, num, same_value
+from .values import distinct, finite, group_by, jsonable, num
 
 MAX_ORDER_FINDINGS = 8
 

@@ -41,10 +41,11 @@ void runReport(const ReportOptions& o, std::ostream& out) {
   const auto checks = study::checkExpectations(o.studyDir, spec, expectations);
   fs::create_directories(outDir + "/data");
   writeFileAtomic(outDir + "/data/checks.json", study::checksJson(checks));
+  // Before the figures: a report that fails to render must not leave an earlier junit.xml.
+  writeFileAtomic(outDir + "/junit.xml", study::junitXml(spec.name, checks));
   study::writeContourData(o.studyDir, outDir, out, o.contourCase);
   out.flush();
   study::renderReport(o.studyDir, outDir);
-  writeFileAtomic(outDir + "/junit.xml", study::junitXml(spec.name, checks));
   out << "report: " << outDir << "/index.html (also report.md, summary.json, junit.xml)\n";
   std::size_t failed = 0;
   for (const auto& c : checks) {
