@@ -63,6 +63,7 @@ add_library(wctgv_core
   sph/stage.cpp
   sph/vector_engine.cpp
   study/builtin.cpp
+  study/expect.cpp
   study/lock.cpp
   study/report.cpp
   study/spec.cpp

@@ -5,6 +5,17 @@
 namespace wctgv::study {
 namespace {
 
+// PySPH's EDAC scheme with the transport velocity, the most accurate of its schemes here
+// (examples/pysph/), as the specs that run it name it: one text, spliced into each.
+#define WCTGV_PYSPH_EXTERNAL                                                                      \
+  R"(    external
+    {
+        label       pysph-edac-tvf;
+        command     "/usr/bin/python3 {examples}/pysph/wctgv_pysph.py --scheme edac-tvf --state {state} --output {output} --mach {mach} --reynolds {reynolds} --end-time {endTime} --write-interval {writeInterval}";
+        format      pysph;
+    }
+)"
+
 // Each spec says in its comments why its settings are what they are; the costs are measured on
 // 2 cores (docs/performance.md, "Studies").
 const std::map<std::string, const char*>& specs() {
@@ -28,6 +39,18 @@ vary
 }
 solvers (openfoam sph);
 figures (centrePressure centreSpectrum ke convergence workPrecision contours);
+// The benchmark's answers, each with a margin over what this study gives (docs/usage.md,
+// "Expectations"): at 64^2 the wc start's noise is 0.26 (OpenFOAM) and 0.23 (SPH) of the
+// classic one's, the wc start's U_L2 converges at order 2.4 and 3.0, the kinetic energy moves
+// by 0.73% at most (SPH at 32^2), and every run stays accurate.
+expect
+{
+    headlineOpenfoam { measure noiseRatio; solver openfoam; cells 64; max 0.35; }
+    headlineSph      { measure noiseRatio; solver sph; cells 64; max 0.35; }
+    wcOrder          { measure order; norm U_L2; initialState wc; min 1.8; }
+    energy           { measure keChange; maxAbs 0.01; }
+    accurate         { measure accurateRuns; min 1; }
+}
 )"},
       {"convergence",
        R"(// Observed orders of both solvers at Re 100, Mach 0.1, t = 0.2. The viscous analytic
@@ -106,13 +129,7 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-    external
-    {
-        label       pysph-edac-tvf;
-        command     "/usr/bin/python3 {examples}/pysph/wctgv_pysph.py --scheme edac-tvf --state {state} --output {output} --mach {mach} --reynolds {reynolds} --end-time {endTime} --write-interval {writeInterval}";
-        format      pysph;
-    }
-}
+)" WCTGV_PYSPH_EXTERNAL R"(}
 vary
 {
     mach            (0.1 0.2);
@@ -173,13 +190,7 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-    external
-    {
-        label       pysph-edac-tvf;
-        command     "/usr/bin/python3 {examples}/pysph/wctgv_pysph.py --scheme edac-tvf --state {state} --output {output} --mach {mach} --reynolds {reynolds} --end-time {endTime} --write-interval {writeInterval}";
-        format      pysph;
-    }
-}
+)" WCTGV_PYSPH_EXTERNAL R"(}
 vary
 {
     cells           (32 64);

@@ -198,18 +198,22 @@ class ReportTest(unittest.TestCase):
             self.assertIn(f["sentence"].replace("'", "&#x27;"), self.html)
 
     def test_noise_sentence_from_the_numbers(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=24")
+        # One sentence covers a solver across its resolutions; its value is the finest's.
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100")
+        self.assertEqual(f["where"], "sonicLiquidFoam, Ma=0.1, Re=100")
         self.assertAlmostEqual(f["value"], 0.0011 / 0.0110, places=12)
         self.assertEqual(f["expected"], 0.1)  # the benchmark: about Ma
-        self.assertIn("cuts sonicLiquidFoam's centre-pressure noise 10x (0.011 to 0.0011)",
+        self.assertIn("At Mach 0.1, Re 100, the weakly-compressible start cuts sonicLiquidFoam's "
+                      "centre-pressure noise 1.288x on 16² (0.0143 to 0.0111) and 10x on 24² "
+                      "(0.011 to 0.0011): ratio wc/classic 0.7762 on 16² and 0.1 on 24²",
                       f["sentence"])
         self.assertIn("predicts about Ma = 0.1", f["sentence"])
-        self.assertIsNone(f["caveat"])  # ratio at Ma: nothing to excuse
+        self.assertEqual(len([x for x in self.findings if x["measure"] == "noise ratio"]), 2)
 
     def test_without_a_history_the_noise_is_the_written_times(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=24")
-        self.assertIn("ratio wc/classic 0.1 from the written times alone (no per-step history)",
-                      f["sentence"])
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100")
+        self.assertIn("on 24²: ratio wc/classic 0.7762 on 16² and 0.1 on 24² from the written "
+                      "times alone (no per-step history)", f["sentence"].replace(" (0.011 to 0.0011)", ""))
         fig = next(x for x in self.summary["figures"] if x["name"] == "centrePressure")
         col = {c: i for i, c in enumerate(fig["columns"])}
         row = next(r for r in fig["rows"] if r[col["solver"]] == "sonicLiquidFoam" and
@@ -224,11 +228,18 @@ class ReportTest(unittest.TestCase):
         self.assertIn("No ok run with a centre-pressure history", spectrum["note"])
 
     def test_coarse_resolution_has_its_caveat(self):
-        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100, N=16")
-        self.assertAlmostEqual(f["value"], 0.0111 / 0.0143, places=12)
+        f = self.finding("noise ratio", "sonicLiquidFoam, Ma=0.1, Re=100")
         self.assertIn("0.7762", f["sentence"])  # 4 significant digits
-        self.assertIn("16² is too coarse to show the headline", f["caveat"])
-        self.assertIn("on 24² it is 0.1", f["caveat"])
+        self.assertEqual(f["caveat"], "16² is too coarse to show the headline: the wc start's "
+                                      "noise is nearly the classic start's, both set by the "
+                                      "discretisation error rather than by the initial state.")
+        sph = self.finding("noise ratio", "sph, Ma=0.1")  # 24² alone: its 16² wc run blew up
+        self.assertAlmostEqual(sph["value"], 0.002 / 0.008, places=12)
+        self.assertIn("noise 4x on 24² (0.008 to 0.002): ratio wc/classic 0.25 from",
+                      sph["sentence"])
+        self.assertEqual(sph["caveat"], "The ratio is above Ma because the wc start's remaining "
+                                        "noise is mostly discretisation error, which falls as the "
+                                        "mesh is refined.")
 
     def test_negative_order_explained(self):
         f = self.finding("observed order", "initialState=classic")
@@ -317,9 +328,9 @@ class ExternalSolverTest(unittest.TestCase):
         self.assertIn(f"Of {self.NAME}'s 4 runs: 2 accurate, 1 degraded, 1 blown up",
                       stab[0]["sentence"])
         noise = [f for f in self.findings if f["measure"] == "noise ratio" and
-                 f["where"] == f"{self.NAME}, Ma=0.1, Re=100, N=24"]
+                 f["where"] == f"{self.NAME}, Ma=0.1, Re=100"]
         self.assertEqual(len(noise), 1)
-        self.assertIn(f"cuts {self.NAME}'s centre-pressure noise 4x (0.008 to 0.002)",
+        self.assertIn(f"cuts {self.NAME}'s centre-pressure noise 4x on 24² (0.008 to 0.002)",
                       noise[0]["sentence"])
         wp = [f for f in self.findings if f["measure"] == "work-precision"]
         self.assertEqual(len(wp), 1)
@@ -442,6 +453,14 @@ class SolverStyleTest(unittest.TestCase):
             self.assertEqual(len(set(map(str, values))), len(names), attr)
         self.assertEqual(a["dualsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[0])
         self.assertEqual(a["pysph-wcsph"].colour, self.plotting.OTHER_SOLVER_COLOURS[2])
+
+    def test_the_sph_schemes_are_drawn_apart(self):
+        names = ["sph (eulerian)", "sph (lagrangian)", "pysph-wcsph", "dualsph", "x", "y"]
+        a = self.plotting.solver_styles(names)
+        self.assertEqual(vars(a["sph (eulerian)"]), vars(self.plotting.solver_styles(["sph"])["sph"]))
+        for attr in ("colour", "marker", "linestyle"):
+            values = [str(getattr(a[n], attr)) for n in names]
+            self.assertEqual(len(set(values)), len(names), attr)
 
 
 # Two Mach numbers, both starts, both solvers: about 9 s of solver time on 2 cores. 24^2 because
@@ -603,6 +622,200 @@ class HistoryStudyTest(unittest.TestCase):
             # Hann window's main lobe, 2 / T either side: 10 here).
             self.assertLessEqual(abs(row[col["strongest frequency"]] - row[col["mode frequency"]]),
                                  2 / 0.2, row)
+
+
+# The synthetic study's expectations: a tight bound that fails, a loose one that passes, one that
+# matches no run, the stability count (SPH: 2 of 4 accurate) and an energy change that holds.
+EXPECT = """expect
+{
+    tight   { measure noiseRatio; solver openfoam; cells 24; max 0.05; }
+    loose   { measure noiseRatio; solver sonicLiquidFoam; cells 24; max 0.2; }
+    nothing { measure error; norm U_L2; solver sph; mach 0.2; max 1; }
+    stable  { measure accurateRuns; solver sph; min 1; }
+    energy  { measure keChange; solver sonicLiquidFoam; maxAbs 0.01; }
+}
+"""
+
+
+# Appended to a copy of index.html: on load, what a reader's browser shows, as JSON in the DOM
+# that --dump-dom prints: whether each image decoded, whether each internal link has its target,
+# and where the "At a glance" heading and its table lie in the window.
+BROWSER_PROBE = """<script>
+window.addEventListener("load", function () {
+  var out = {images: [], links: [], glance: null, height: window.innerHeight};
+  document.querySelectorAll("img").forEach(function (i) {
+    out.images.push({alt: i.alt, ok: i.complete && i.naturalWidth > 0});
+  });
+  document.querySelectorAll("a[href]").forEach(function (a) {
+    var h = a.getAttribute("href");
+    if (h.charAt(0) === "#")
+      out.links.push({href: h, ok: !!document.getElementById(decodeURIComponent(h.slice(1)))});
+  });
+  var g = document.getElementById("at-a-glance"), t = g && g.nextElementSibling;
+  while (t && t.tagName !== "TABLE") t = t.nextElementSibling;
+  if (g && t) out.glance = {top: g.getBoundingClientRect().top,
+                            bottom: t.getBoundingClientRect().bottom};
+  var p = document.createElement("pre");
+  p.id = "wctgv-browser-probe";
+  p.textContent = JSON.stringify(out);
+  document.body.appendChild(p);
+});
+</script>
+"""
+CHROMIUM = next((p for p in ("/usr/bin/chromium", "/usr/bin/chromium-browser")
+                 if os.path.exists(p)), None)
+
+
+def in_chromium(index_html, width=1400, height=900):
+    """What headless Chromium (Debian's chromium) makes of a report page in a window of
+    width x height: BROWSER_PROBE's JSON."""
+    import html as htmllib
+    import re
+    tmp = tempfile.mkdtemp()
+    try:
+        page = os.path.join(tmp, "index.html")
+        with open(index_html, encoding="utf-8") as f:
+            text = f.read()
+        with open(page, "w", encoding="utf-8") as f:
+            f.write(text.replace("</body>", BROWSER_PROBE + "</body>"))
+        proc = subprocess.run(
+            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+             f"--user-data-dir={tmp}/profile", f"--window-size={width},{height}",
+             "--dump-dom", "file://" + page],
+            capture_output=True, text=True, timeout=120)
+        got = re.search(r'<pre id="wctgv-browser-probe">(.*?)</pre>', proc.stdout, re.S)
+        if not got:
+            raise AssertionError(f"chromium: exit {proc.returncode}, no probe: {proc.stderr[-2000:]}")
+        return json.loads(htmllib.unescape(got.group(1)))
+    finally:
+        shutil.rmtree(tmp)
+
+
+class ChecksTest(unittest.TestCase):
+    """`wctgv report` on the synthetic study with an expect block: exit 7, junit.xml, the
+    "Checks" section and "At a glance" first, the checks' numbers those of the findings (needs
+    WCTGV)."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not WCTGV:
+            raise unittest.SkipTest("no wctgv given (test_report.py REPORT_PY WCTGV)")
+        cls.tmp = tempfile.mkdtemp()
+        cls.study = Synthetic(cls.tmp)
+        with open(os.path.join(FIXTURE, "study.spec"), encoding="utf-8") as f:
+            cls.spec = f.read() + EXPECT
+        with open(os.path.join(cls.study.dir, "study.dict"), "w") as f:
+            f.write(cls.spec)
+        cls.env = dict(os.environ, WCTGV_SCRIPTS_DIR=os.path.dirname(os.path.abspath(REPORT_PY)))
+        cls.proc = subprocess.run([WCTGV, "report", cls.study.dir], capture_output=True,
+                                  text=True, env=cls.env)
+        out = os.path.join(cls.study.dir, "report")
+        with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
+            cls.md = f.read()
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as f:
+            cls.html = f.read()
+        with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+            cls.summary = json.load(f)
+        import xml.etree.ElementTree as ET
+        cls.junit = ET.parse(os.path.join(out, "junit.xml")).getroot()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_a_failed_check_exits_7_with_a_line_each(self):
+        self.assertEqual(self.proc.returncode, 7, self.proc.stdout + self.proc.stderr)
+        failed = [l for l in self.proc.stdout.splitlines() if l.startswith("check failed: ")]
+        self.assertEqual([l.split()[2] for l in failed], ["tight", "nothing", "stable"])
+        self.assertIn("wctgv: error: 3 of 5 expectations not met", self.proc.stderr)
+
+    def test_junit_has_a_testcase_per_expectation(self):
+        suites = self.junit.findall("testsuite")
+        self.assertEqual(len(suites), 1)
+        self.assertEqual(suites[0].get("name"), "default")
+        self.assertEqual((suites[0].get("tests"), suites[0].get("failures")), ("5", "3"))
+        cases = {c.get("name"): c for c in suites[0].findall("testcase")}
+        self.assertEqual(list(cases), ["tight", "loose", "nothing", "stable", "energy"])
+        self.assertIsNone(cases["loose"].find("failure"))
+        msg = cases["tight"].find("failure").get("message")
+        self.assertEqual(msg, "noiseRatio = 0.1 [sonicLiquidFoam cells-24_initialState-wc, "
+                              "sonicLiquidFoam cells-24_initialState-classic]; expected max 0.05 "
+                              "(1 of 1 outside)")
+        self.assertIn("matched no run (solver sph, mach 0.2)",
+                      cases["nothing"].find("failure").get("message"))
+        self.assertIn("accurateRuns = 0.5 [sph cells-16_initialState-classic",
+                      cases["stable"].find("failure").get("message"))
+
+    def test_the_checks_measure_what_the_findings_say(self):
+        checks = {c["name"]: c for c in self.summary["checks"]}
+        finding = next(f for f in self.summary["keyFindings"] if f["measure"] == "noise ratio"
+                       and f["where"] == "sonicLiquidFoam, Ma=0.1, Re=100")  # 24², the finest
+        self.assertAlmostEqual(checks["loose"]["groups"][0]["value"], finding["value"], places=12)
+        ke = next(f for f in self.summary["keyFindings"] if f["measure"] == "ke change"
+                  and f["where"].startswith("sonicLiquidFoam"))
+        self.assertAlmostEqual(max((g["value"] for g in checks["energy"]["groups"]), key=abs),
+                               ke["value"], places=12)
+        stab = next(f for f in self.summary["keyFindings"] if f["measure"] == "stability"
+                    and f["where"].startswith("sph"))
+        self.assertEqual(checks["stable"]["groups"][0]["value"], stab["value"] / 4)
+
+    def test_at_a_glance_is_the_first_table_and_names_the_scheme(self):
+        first_table = self.md.index("\n| ")
+        self.assertLess(self.md.index("## At a glance"), first_table)
+        self.assertLess(first_table, self.md.index("## Key findings"))
+        self.assertLess(self.md.index("## At a glance"), self.md.index("![centrePressure]"))
+        self.assertLess(self.md.index("![centrePressure]"), self.md.index("## Key findings"))
+        glance = self.summary["atAGlance"]
+        rows = {r[0]: r for r in glance["rows"]}
+        self.assertEqual(list(rows), ["sonicLiquidFoam", "sph (lagrangian)"])
+        self.assertEqual(rows["sonicLiquidFoam"][1:3], ["0.1 on 24²", "≤ 0.05: FAIL; ≤ 0.2: pass"])
+        self.assertEqual(rows["sph (lagrangian)"][7:9], ["2 of 4 accurate", "≥ 100%: FAIL"])
+        self.assertEqual(rows["sph (lagrangian)"][3], "1.5")  # the wc start's order of U_L2
+        self.assertEqual(rows["sonicLiquidFoam"][5:7], ["-0.1%", "|·| ≤ 1%: pass"])
+        self.assertIn("| sph (lagrangian) |", self.md)
+
+    def test_checks_section(self):
+        self.assertIn('<h2 id="checks">Checks</h2>', self.html)
+        self.assertIn('<a href="#checks">Checks</a>', self.html)
+        self.assertIn("## Checks", self.md)
+        self.assertIn("2 of 5 checks pass; failed: tight, nothing, stable.", self.md)
+
+    def test_in_headless_chromium(self):
+        if not CHROMIUM:
+            self.skipTest("Debian's chromium is not installed (apt-get install chromium): the "
+                          "report is not opened in a browser")
+        got = in_chromium(os.path.join(self.study.dir, "report", "index.html"))
+        self.assertEqual(len(got["images"]), len(FIGURES))
+        self.assertEqual([i["alt"] for i in got["images"] if not i["ok"]], [])
+        self.assertIn({"href": "#checks", "ok": True}, got["links"])
+        self.assertEqual([a["href"] for a in got["links"] if not a["ok"]], [])
+        # "At a glance" and its table whole on the first screen of a 1400 x 900 window.
+        self.assertLessEqual(got["height"], 900)  # the viewport: the window less its frame
+        self.assertIsNotNone(got["glance"])
+        self.assertLessEqual(got["glance"]["bottom"], got["height"], got["glance"])
+
+    def test_an_expect_file_checks_without_the_spec(self):
+        path = os.path.join(self.tmp, "loose.expect")
+        with open(path, "w") as f:
+            f.write("expect { loose { measure noiseRatio; solver sonicLiquidFoam; cells 24; "
+                    "max 0.2; } }\n")
+        out = os.path.join(self.tmp, "r2")
+        proc = subprocess.run([WCTGV, "report", self.study.dir, "--out", out, "--expect", path],
+                              capture_output=True, text=True, env=self.env)
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        self.assertIn("checks: 1 of 1 passed", proc.stdout)
+        with open(os.path.join(out, "junit.xml"), encoding="utf-8") as f:
+            self.assertIn('<testcase name="loose"', f.read())
+        with open(os.path.join(self.study.dir, "study.dict"), encoding="utf-8") as f:
+            self.assertEqual(f.read(), self.spec)
+        with open(path, "w") as f:
+            f.write("expect { x { measure noise; max 1; } }\n")
+        proc = subprocess.run([WCTGV, "report", self.study.dir, "--out", out, "--expect", path],
+                              capture_output=True, text=True, env=self.env)
+        self.assertEqual(proc.returncode, 3)
+        self.assertEqual(proc.stderr, f"wctgv: error: {path}:1: entry 'measure': unknown measure "
+                                      "'noise'; expected one of: noiseRatio, order, keChange, "
+                                      "error, accurateRuns\n")
 
 
 class FixtureShapeTest(unittest.TestCase):
