@@ -116,7 +116,7 @@ Measured measureParticleFiles(const std::string& casePath, const std::string& pa
       std::ostringstream said;
       const Loaded l = load(r.scene, frame, o, k, said);
       warnings[k] = said.str();
-      // Named by its time as OpenFOAM names a time directory (12 digits): a series' file names
+      // Named by its time as sph::timeName names a time directory (12 digits): a series' file names
       // need not differ (a .pvd of dir/particles.vtp), and a code's times carry its round-off.
       measured[k] =
           metrics::particleErrors(r.scene, *exact, l.samples, l.time, sph::timeName(l.time));

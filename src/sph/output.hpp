@@ -14,7 +14,8 @@
 
 namespace wctgv::sph {
 
-// The directory name of a dimensional time, as OpenFOAM's `timeFormat general; timePrecision 12`.
+// The directory name of a dimensional time, as OpenFOAM's `timeFormat general` names it with 12
+// digits (the particle solver's times are whole numbers of its step: no round-off to hide).
 std::string timeName(double dimensionalTime);
 
 // Writes both files under dir/, the directory as a whole atomically (staged beside it, renamed).
