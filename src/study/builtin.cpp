@@ -1,25 +1,25 @@
 #include "study/builtin.hpp"
 
 #include <map>
+#include <string>
 
 namespace wctgv::study {
 namespace {
 
 // PySPH's EDAC scheme with the transport velocity, the most accurate of its schemes here
 // (examples/pysph/), as the specs that run it name it: one text, spliced into each.
-#define WCTGV_PYSPH_EXTERNAL                                                                      \
-  R"(    external
+const char* const pysphExternal = R"(    external
     {
         label       pysph-edac-tvf;
         command     "/usr/bin/python3 {examples}/pysph/wctgv_pysph.py --scheme edac-tvf --state {state} --output {output} --mach {mach} --reynolds {reynolds} --end-time {endTime} --write-interval {writeInterval}";
         format      pysph;
     }
-)"
+)";
 
 // Each spec says in its comments why its settings are what they are; the costs are measured on
 // 2 cores (docs/performance.md, "Studies").
-const std::map<std::string, const char*>& specs() {
-  static const std::map<std::string, const char*> s = {
+const std::map<std::string, std::string>& specs() {
+  static const std::map<std::string, std::string> s = {
       {"default",
        R"(// The main job's study: both solvers at two resolutions, classic against wc initial
 // state, inviscid at Mach 0.1 to t = 1 (the benchmark's headline case, a few minutes on 2 cores).
@@ -129,7 +129,7 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-)" WCTGV_PYSPH_EXTERNAL R"(}
+)" + std::string(pysphExternal) + R"(}
 vary
 {
     mach            (0.1 0.2);
@@ -190,7 +190,7 @@ scene
     reynolds        inf;
     endTime         1;
     writeInterval   0.02;
-)" WCTGV_PYSPH_EXTERNAL R"(}
+)" + std::string(pysphExternal) + R"(}
 vary
 {
     cells           (32 64);
@@ -239,7 +239,7 @@ const std::vector<std::string>& builtinNames() {
 
 const char* builtinSpec(const std::string& name) {
   const auto it = specs().find(name);
-  return it == specs().end() ? nullptr : it->second;
+  return it == specs().end() ? nullptr : it->second.c_str();
 }
 
 }  // namespace wctgv::study

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include "cli/errors.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "core/text.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_writer.hpp"
 #include "foam/scene_dict.hpp"
@@ -130,8 +132,27 @@ TEST(ErrorsCommand, ConvergenceTableAndOrderCheck) {
   runErrors(o, out, err);
   EXPECT_NE(out.str().find("convergence at t = 0.5"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("check: order of omega_L2 "), std::string::npos) << out.str();
+  // The order the check reports is the one the two cases' errors.csv give (the copies of the
+  // initial state measured at t = 0.5: the cell averages' own error against the point values).
+  auto omegaAtLatest = [](const std::string& dir) {
+    std::istringstream csv(readFile(dir + "/postProcessing/wctgv/errors.csv"));
+    std::string header, line, last;
+    std::getline(csv, header);
+    while (std::getline(csv, line))
+      if (!line.empty()) last = line;
+    std::istringstream h(header), v(last);
+    std::string name, value;
+    while (std::getline(h, name, ',') && std::getline(v, value, ','))
+      if (name == "omega_L2") return std::stod(value);
+    ADD_FAILURE() << "no omega_L2 in " << dir;
+    return 0.0;
+  };
+  const double order = std::log2(omegaAtLatest(a) / omegaAtLatest(b));
+  EXPECT_GT(order, 1.5) << "the cell averages' error converges";
   o.requireOrder = {"omega_L2=3"};
-  expectError<CheckFailed>([&] { runErrors(o, out, err); }, "observed order of omega_L2 is 1.9");
+  expectError<CheckFailed>([&] { runErrors(o, out, err); },
+                           "observed order of omega_L2 is " + fourDigits(order) +
+                               ", required >= 3");
   o.requireOrder = {"bogus=1"};
   expectError<UsageError>([&] { runErrors(o, out, err); }, "--require-order: expected NORM=MIN");
   o.requireOrder = {};

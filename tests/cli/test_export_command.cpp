@@ -1,12 +1,17 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
+#include "analytic/wctgv_solution.hpp"
 #include "cli/export.hpp"
 #include "cli/init.hpp"
 #include "core/error.hpp"
 #include "core/fs.hpp"
+#include "foam/scene_dict.hpp"
+#include "particles/readers.hpp"
+#include "sph/solution.hpp"
 #include "support/expect_error.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
@@ -55,8 +60,25 @@ TEST(ExportCommand, WritesTheDefaultFileAndSaysWhat) {
       << line;
   const std::string text = readFile(c + "/export/initial.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), "x,y,u,v,p,rho,mass,volume,h");
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 257);
-  EXPECT_TRUE(fs::exists(c + "/export/initial.csv"));
+  // What the file holds, read back by the toolkit's own reader: the scene's initial state at each
+  // particle (the analytic solution there, to the digits the file keeps), the masses rho dx^2.
+  const particles::Frame f = particles::readFrame(c + "/export/initial.csv", particles::Format::Csv);
+  ASSERT_EQ(f.count, 256u);
+  const Scene scene = foam::readScene(c);
+  const analytic::Solution exact(sph::solutionParameters(scene));
+  const auto& col = [&](const char* name) { return f.arrays.at(name).values; };
+  const auto x = col("x"), y = col("y"), u = col("u"), v = col("v"), p = col("p"), rho = col("rho"),
+             mass = col("mass");
+  double total = 0;
+  for (std::size_t k = 0; k < f.count; ++k) {
+    const auto e = exact.at(x[k], y[k], 0.0);
+    EXPECT_NEAR(u[k], e.u, 1e-12) << k;
+    EXPECT_NEAR(v[k], e.v, 1e-12) << k;
+    EXPECT_NEAR(p[k], e.p, 1e-12) << k;
+    EXPECT_NEAR(mass[k], rho[k] / 256.0, 1e-15) << k;
+    total += mass[k];
+  }
+  EXPECT_NEAR(total, 1.0, 1e-3) << "the domain's mass, rho0 = 1 to O(Ma^2)";
 
   EXPECT_EQ(run(options(c, "h5part")).rfind("wrote " + c + "/export/initial.h5part: ", 0), 0u);
   EXPECT_EQ(run(options(c, "vtp")).rfind("wrote " + c + "/export/initial.vtp: ", 0), 0u);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -74,11 +75,19 @@ TEST_P(OpenFoamCase, ChecksRunsAndReadsBackWhatWeWrote) {
     EXPECT_TRUE(fs::exists(dir + "/" + t + "/U")) << t;
     EXPECT_TRUE(fs::exists(dir + "/" + t + "/p")) << t;
   }
-  // The velocity after two steps is finite and still the vortex: |U| peak near F(t) = 0.99.
+  // The velocity at t = 0.01 is the vortex decayed by F(t) = exp(-8 pi^2 t / Re), cell by cell, to
+  // the 16^2 scheme's own error: measured 1.12e-3 of the peak for both solvers (0.5% would be a
+  // solver that loses the vortex's viscous decay; the peak within 5%, as before, saw far less).
   const FieldFile U1 = readField(dir + "/0.01/U");
-  double peak = 0.0;
-  for (double x : U1.values) peak = std::max(peak, std::abs(x));
-  EXPECT_NEAR(peak, 0.99 * 0.95, 0.05);
+  ASSERT_EQ(U1.values.size(), U0.values.size());
+  const double F = std::exp(-8.0 * M_PI * M_PI * 0.01 / s.scales.reynolds);
+  double peak = 0.0, off = 0.0;
+  for (std::size_t k = 0; k < U0.values.size(); ++k) {
+    peak = std::max(peak, std::abs(U0.values[k]));
+    off = std::max(off, std::abs(U1.values[k] - F * U0.values[k]));
+  }
+  EXPECT_LT(off / peak, 2e-3);
+  EXPECT_GT(off / peak, 1e-5) << "the solver stepped: the field is not the start's copy";
 
   if (v.solver == FoamSolver::RhoPimpleFoam) {
     // rho depends on p alone and mu is constant, so T never feeds back into the flow; it only

@@ -1,7 +1,9 @@
-// Reproducibility of the SPH solver: the same run twice gives the same bits, and the thread count
-// changes nothing beyond round-off. Every sum in the solver is per particle over its neighbours in
-// the cell list's order, which is built serially, and the only reduction (the health check's
-// count of bad particles) is over integers, so no floating-point sum depends on the schedule.
+// Reproducibility of the SPH solver: the same run twice gives the same bits, and so does any
+// thread count. Each particle's sums run over its neighbour list's ranges in their order, lanes
+// added in a fixed order; the half-pair passes take the list's blocks even then odd, so no two
+// threads add into one particle and a thread only decides which blocks it computes
+// (NeighbourList::blocks()); the only reductions (the health check's count, holdVolume's serial
+// sum) do not depend on the schedule.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -86,7 +88,8 @@ TEST(Reproducibility, OneAndTwoThreadsAreBitIdentical) {
 // passes) found the half-pair passes' race: a window of W lanes past a range that ends at the
 // next block's last row rewrote (+0) the first sums of the block after it, which another thread
 // was adding into (pair_kernels.inl, forNeighbours). It lost an add in about one run in ten here
-// (1e-9 to 5e-3); forty runs miss it with a chance of about 1.5%.
+// (1e-9 to 5e-3): 40 runs missed it with a chance of about 1.5%, 150 miss it with one of about
+// 1e-7 (each run is 24^2 to t = 0.05, a few milliseconds).
 TEST(Reproducibility, TheEulerianSetOnTwoThreadsIsTheSameBitsEveryRun) {
   Scene s = reproScene();
   s.sph.motion = ParticleMotion::Eulerian;
@@ -94,14 +97,15 @@ TEST(Reproducibility, TheEulerianSetOnTwoThreadsIsTheSameBitsEveryRun) {
   s.sph.deconvolveAdvection = true;
   const Particles one = run(1, s);
   int differ = 0;
-  for (int k = 0; k < 40; ++k) {
+  constexpr int runs = 150;
+  for (int k = 0; k < runs; ++k) {
     const Particles two = run(2, s);
     differ +=
         bitIdentical(one.u, two.u) && bitIdentical(one.v, two.v) && bitIdentical(one.rho, two.rho)
             ? 0
             : 1;
   }
-  EXPECT_EQ(differ, 0) << "of 40 runs on two threads";
+  EXPECT_EQ(differ, 0) << "of " << runs << " runs on two threads";
 }
 
 }  // namespace
