@@ -96,6 +96,19 @@ target_compile_definitions(wctgv_core PRIVATE WCTGV_SCRIPTS_DIR="${PROJECT_SOURC
 # The `external` runner's {examples} placeholder: examples/ of the source tree unless
 # WCTGV_EXAMPLES_DIR says where.
 target_compile_definitions(wctgv_core PRIVATE WCTGV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# The report's figure names, from the one list the report itself reads (figures.txt: "name title"
+# lines): study/spec.cpp checks a spec's `figures` against them.
+set(WCTGV_FIGURES_FILE "${PROJECT_SOURCE_DIR}/scripts/wctgv_report/figures/figures.txt")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${WCTGV_FIGURES_FILE}")
+file(STRINGS "${WCTGV_FIGURES_FILE}" figureLines REGEX "^[A-Za-z]")
+set(figureNames "")
+foreach(line IN LISTS figureLines)
+  string(REGEX REPLACE " .*" "" name "${line}")
+  list(APPEND figureNames "\"${name}\"")
+endforeach()
+list(JOIN figureNames "," figureNames)
+set_source_files_properties(study/spec.cpp PROPERTIES COMPILE_DEFINITIONS
+  "WCTGV_FIGURE_NAMES=${figureNames}")
 
 # The subcommands, as a library so that tests drive them without a process.
 add_library(wctgv_cli

@@ -53,10 +53,9 @@ std::string safe(const std::string& s) {
 
 }  // namespace
 
+// The report's own list (scripts/wctgv_report/figures/figures.txt), compiled in by CMake.
 const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {"ke",          "centrePressure", "centreSpectrum",
-                                                 "convergence", "workPrecision",  "stability",
-                                                 "contours"};
+  static const std::vector<std::string> names = {WCTGV_FIGURE_NAMES};
   return names;
 }
 

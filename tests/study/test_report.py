@@ -34,9 +34,18 @@ REPORT_PY = None
 WCTGV = None
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 FIXTURE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "report-study")
-FIGURES = ["centrePressure", "ke", "convergence", "workPrecision", "stability", "contours"]
 # Drawn where runs have a centre-pressure history; the synthetic study's runs have none.
 HISTORY_FIGURES = ["centreSpectrum"]
+# The report's figures, as its own list (scripts/wctgv_report/figures/figures.txt) names them:
+# every one the synthetic study can draw. Read once REPORT_PY is known (main).
+FIGURES = []
+
+
+def report_figures():
+    """figures.txt's names, through the report's own module."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(REPORT_PY)))
+    from wctgv_report.figures import FIGURES as listed
+    return [n for n in listed if n not in HISTORY_FIGURES]
 
 
 def read_fixture():
@@ -858,6 +867,7 @@ class FixtureShapeTest(unittest.TestCase):
 
 if __name__ == "__main__":
     REPORT_PY = sys.argv.pop(1)
+    FIGURES = report_figures()
     if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
         WCTGV = sys.argv.pop(1)
     unittest.main()

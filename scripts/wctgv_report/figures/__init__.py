@@ -1,21 +1,22 @@
-"""One module per figure; RENDER maps summary.json's figure names to their functions."""
-from .centre_pressure import fig_centre_pressure
-from .centre_spectrum import fig_centre_spectrum
-from .contours import fig_contours
-from .convergence import fig_convergence
-from .ke import fig_ke
-from .stability import fig_stability
-from .work_precision import fig_work_precision
+"""One module per figure; RENDER maps summary.json's figure names (figures.txt) to their functions."""
+import importlib
+import os
+import re
 
-FIGURES = {  # name -> title; the order of the report follows summary.json's "figures"
-    "centrePressure": "Centre pressure: acoustic noise of the initial state",
-    "centreSpectrum": "Centre pressure: the noise's spectrum against the acoustic modes",
-    "ke": "Kinetic energy decay",
-    "convergence": "Convergence under mesh/particle refinement",
-    "workPrecision": "Work-precision: velocity error against run time",
-    "stability": "Stability map and error growth",
-    "contours": "Pressure and vorticity fields against the analytic solution",
-}
+
+def _listed():
+    """figures.txt's names and titles, in its order (the list `wctgv study` checks specs against)."""
+    out = {}
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "figures.txt")) as f:
+        for line in f:
+            line = line.strip()
+            if line and not line.startswith("#"):
+                name, title = line.split(" ", 1)
+                out[name] = title
+    return out
+
+
+FIGURES = _listed()  # name -> title; the order of the report follows summary.json's "figures"
 
 
 class Section:
@@ -30,7 +31,11 @@ class Section:
         self.findings = []
 
 
-RENDER = {"centrePressure": fig_centre_pressure, "centreSpectrum": fig_centre_spectrum,
-          "ke": fig_ke, "convergence": fig_convergence,
-          "workPrecision": fig_work_precision, "stability": fig_stability,
-          "contours": fig_contours}
+def _drawer(name):
+    """The figure `name`'s function: fig_<snake name> in the module <snake name> beside this one
+    (centrePressure: centre_pressure.fig_centre_pressure), so that figures.txt is the one list."""
+    snake = re.sub(r"(?<!^)([A-Z])", r"_\1", name).lower()
+    return getattr(importlib.import_module("." + snake, __name__), "fig_" + snake)
+
+
+RENDER = {name: _drawer(name) for name in FIGURES}
