@@ -29,7 +29,7 @@ void Solver::referenceRates(const Particles& s, Rate& r) {
 void Solver::densityGradients(const Particles& s) {
   const double R2 = kernel_.radius() * kernel_.radius();
   const bool gradient = !gradRhoX_.empty(), laplacian = !lapRho_.empty();
-  const bool velocity = !lapU_.empty();
+  const bool velocity = !lapU_.empty(), moved = latticeTrace_ > 0;
   cells_.forEachParticle([&](std::size_t i) {
     RenormalisationMatrix b;
     double gx = 0, gy = 0, lap = 0, lu = 0, lv = 0, mx = 0, my = 0;
@@ -41,8 +41,10 @@ void Solver::densityGradients(const Particles& s) {
       gx += d * wx;
       gy += d * wy;
       lap -= 2.0 * d * f;  // Brookshaw: 2 sum (rho_i - rho_j) r_ij . grad W / r^2 V_j
-      mx += wx;
-      my += wy;
+      if (moved) {  // the first moment, for moved particles' own lap rho
+        mx += wx;
+        my += wy;
+      }
       if (velocity) {
         lu -= 2.0 * (s.u[j] - s.u[i]) * f;
         lv -= 2.0 * (s.v[j] - s.v[i]) * f;
@@ -109,7 +111,7 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
   // the state equation leave the inner loop.
   const double* V = volume_.data();
   const double* P = pressure_.data();
-  const bool tilde = t.tildeU != nullptr;
+  const bool tilde = t.tildeU != nullptr, moved = t.latticeTrace > 0;
   cells_.forEachParticle([&](std::size_t i) {
     const double ui = s.u[i], vi = s.v[i], rhoi = s.rho[i];
     const double pi = t.ownPressure * P[i];
@@ -147,8 +149,10 @@ void Solver::pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r) 
         kv *= V[j];
         sums.vx += du * kv;
         sums.vy += dv * kv;
-        sums.mx += dx * kv;
-        sums.my += dy * kv;
+        if (moved) {  // the first moment, for moved particles' own viscous sums
+          sums.mx += dx * kv;
+          sums.my += dy * kv;
+        }
       }
       if constexpr (Diffusion == DensityDiffusion::MolteniColagrossi) {
         sums.diff -= 2.0 * (s.rho[j] - rhoi) * f;  // psi_ij . grad W V_j, r_ji . r_ij = -r^2

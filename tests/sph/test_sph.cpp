@@ -525,12 +525,18 @@ TEST(Output, WithErrorsTheVtpCarriesTheExactSolutionAndTheErrors) {
   EXPECT_EQ(readFile(tmp / "1/particles.vtp").find("_exact"), std::string::npos);
 }
 
-TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
-  TempDir tmp;
-  Scene s = scene(16, 100);
-  s.endTime = 0.02;
+// TMP/c: an N^2 case at Re 100 written every 0.01 to endTime, for the sph command's tests.
+Scene writeSmallCase(const TempDir& tmp, int cells, double endTime) {
+  Scene s = scene(cells, 100);
+  s.endTime = endTime;
   s.writeInterval = 0.01;
   foam::writeCase(tmp / "c", s, false);
+  return s;
+}
+
+TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
+  TempDir tmp;
+  const Scene s = writeSmallCase(tmp, 16, 0.02);
   cli::SphOptions o;
   o.casePath = tmp / "c";
   std::ostringstream out, err;
@@ -559,10 +565,7 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
 
 TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
   TempDir tmp;
-  Scene s = scene(12, 100);
-  s.endTime = 0.01;
-  s.writeInterval = 0.01;
-  foam::writeCase(tmp / "c", s, false);
+  const Scene s = writeSmallCase(tmp, 12, 0.01);
   cli::SphOptions o;
   o.casePath = tmp / "c";
   o.shifting = "off";
@@ -576,8 +579,9 @@ TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
                               "/system/wctgvDict has sph.motion eulerian (set motion lagrangian "
                               "in its sph block first)");
   EXPECT_EQ(readFile(tmp / "c/system/wctgvDict"), dict);
-  s.sph.motion = ParticleMotion::Lagrangian;
-  foam::writeCase(tmp / "c", s, true);
+  Scene moving = s;
+  moving.sph.motion = ParticleMotion::Lagrangian;
+  foam::writeCase(tmp / "c", moving, true);
   cli::runSph(o, out, err);
   EXPECT_NE(out.str().find("delta 0.1 (molteniColagrossi)"), std::string::npos) << out.str();
   const Scene back = foam::readScene(tmp / "c");
@@ -591,10 +595,7 @@ TEST(SphCommand, ShiftingAndDiffusionFlagsAreWrittenIntoTheCase) {
 // disorder dx of its site, the same positions for the same seed and others for another.
 TEST(SphCommand, DisorderAndSeedFlagsStartOffTheLattice) {
   TempDir tmp;
-  Scene s = scene(12, 100);
-  s.endTime = 0.01;
-  s.writeInterval = 0.01;
-  foam::writeCase(tmp / "c", s, false);
+  const Scene s = writeSmallCase(tmp, 12, 0.01);
   cli::SphOptions o;
   o.casePath = tmp / "c";
   o.disorder = 0.2;
