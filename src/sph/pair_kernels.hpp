@@ -84,23 +84,30 @@ inline std::size_t scratchStride(std::size_t n) {
   return (n + 511) / 512 * 512 + 40;
 }
 
+// The density pass's outputs; a null one is skipped. shift non-null: the shifting velocity in the
+// same pass. lapU non-null: Brookshaw's lap u, lap v too. latticeTrace > 0 (moved particles): lap
+// rho on the particle's own neighbourhood, its first moment times <grad rho>_i subtracted and
+// scaled by latticeTrace / tr B_i (RateTerms).
+struct DensityOutputs {
+  double *gradX, *gradY;  // <grad rho>^L (renormalised)
+  double* lap;            // Brookshaw's lap rho
+  double* b;              // B (xx, xy, yy per particle), for the rates pass
+  const Shifting* shift;
+  double *lapU, *lapV;
+  double latticeTrace;
+};
+
 struct Table {
   const char* isa;
   void (*rates)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, const RateTerms&,
                 const Rates&, const Scratch&);
-  // Both passes evaluate each pair once (pair_kernels.inl).
-  // <grad rho>^L (renormalised), Brookshaw's lap rho and B (xx, xy, yy per particle, for the
-  // rates pass), the shifting velocity (shift non-null) and Brookshaw's lap u, lap v (lapU
-  // non-null) in the same pass, sharing the kernel's evaluation; a null output is skipped.
-  // latticeTrace > 0 (moved particles): lap rho on the particle's own neighbourhood, its first
-  // moment times <grad rho>_i subtracted and scaled by latticeTrace / tr B_i (RateTerms).
+  // Both passes evaluate each pair once (pair_kernels.inl), sharing the kernel's evaluation
+  // between their outputs.
   void (*densityDerivatives)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
-                             double* gradX, double* gradY, double* lap, double* b,
-                             const Shifting* shift, double* lapU, double* lapV,
-                             double latticeTrace, const Scratch&);
-  // du_i = -C sum_j [1 + R (W_ij / w0)^e] grad_i W_ij V_j, at most `bound` long.
-  void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&, double C,
-                           double R, double e, double w0, double bound, double* su, double* sv);
+                             const DensityOutputs&, const Scratch&);
+  // The shifting velocity alone (Shifting), where no density pass runs.
+  void (*shiftingVelocity)(std::size_t n, const Fields&, const Neighbours&, const Kernel&,
+                           const Shifting&);
 };
 
 // The fastest table the running CPU supports.

@@ -11,8 +11,7 @@
 #include <type_traits>
 
 #include "sph/pair_kernels.hpp"
-#include "sph/rate_finish.hpp"
-#include "sph/renormalisation.hpp"
+#include "sph/pair_physics.hpp"
 
 namespace wctgv::sph::kernels::WCTGV_KERNEL_ISA {
 namespace {
@@ -167,41 +166,53 @@ inline void inBlockPhases(const Neighbours& nb, F&& f) {
   }
 }
 
-// The rates pass's slots.
-enum RateSlot {
-  AX,
-  AY,
-  GUX,
-  GUY,
-  GVX,
-  GVY,
-  VX,
-  VY,
-  DIFF,
-  GRX,
-  GRY,
-  RBXX,
-  RBXY,
-  RBYY,
-  TUX,
-  TUY,
-  TVX,
-  TVY,
-  VMX,
-  VMY
+// The lane type for pair_physics.hpp: W partners at once.
+struct Lanes {
+  using L = vd;
+  static vd positive(vd a) { return a > vd{} ? a : vd{}; }  // max(0, a)
+  static vd power(vd a, double e) {
+    for (int k = 0; k < W; ++k) a[k] = std::pow(a[k], e);
+    return a;
+  }
 };
 
-// GivenB: B comes from the density-derivative pass. With Antuono's diffusion the ALE term's
-// density gradient is that pass's renormalised one too: fewer sums here, fewer registers spilled.
-// Tilde: the ALE term's velocity gradient is of u~ = u - a lap u (t.tildeU), its own sums.
-// Viscous: 0 none, 1 the two Laplacians' kernels, 2 the sixth-order filter's third one too.
-// Moments: the viscous sums' first moment too (moved particles: RateTerms::latticeTrace).
-template <int Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Images,
-          bool Tilde, bool Moments = false>
+// Particle j's values, W lanes from j on. It holds the pass's arrays by reference, as the
+// neighbour loop's lambda does: the pass's own (restrict) pointers, not copies of them.
+struct Partner {
+  std::size_t j;
+  const double* __restrict const& u_;
+  const double* __restrict const& v_;
+  const double* __restrict const& rho_;
+  const double* __restrict const& V_;
+  const double* __restrict const& P_;
+  const double* __restrict const& gX_;
+  const double* __restrict const& gY_;
+  const double* __restrict const& tU_;
+  const double* __restrict const& tV_;
+  vd u() const { return load(u_ + j); }
+  vd v() const { return load(v_ + j); }
+  vd rho() const { return load(rho_ + j); }
+  vd V() const { return load(V_ + j); }
+  vd P() const { return load(P_ + j); }
+  vd gX() const { return load(gX_ + j); }
+  vd gY() const { return load(gY_ + j); }
+  vd tu() const { return load(tU_ + j); }
+  vd tv() const { return load(tV_ + j); }
+};
+
+// A half-pair pass's sink: particle i's share into its registers, j's into j's slots.
+struct HalfPair {
+  vd* own;
+  const Sums& sums;
+  std::size_t partner;
+  void i(int k, vd a) const { own[k] += a; }
+  void j(int k, vd a) const { sums.add(k, partner, a); }
+};
+
+template <class Var, bool Images>
 void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
               const RateTerms& t, const Rates& out, const Scratch& sc) {
-  constexpr bool antuono = Diffusion == DensityDiffusion::Antuono;
-  constexpr bool ownGradient = Shifting && !antuono;  // the ALE term's density gradient
+  using namespace physics;
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict u = s.u;
@@ -213,186 +224,80 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   const double* __restrict gY = t.gradRhoY;
   const double* __restrict tU = t.tildeU;
   const double* __restrict tV = t.tildeV;
-  const double R2 = w.R2, invH = w.invH, G = w.G, wide = t.viscousWide, narrow = t.viscousNarrow;
-  const double quarter = t.viscousQuarter;
-  const double own = t.ownPressure;
+  const double R2 = w.R2, invH = w.invH;
+  const RateConstants c(w, t);
   const auto count = static_cast<long>(n);
   const Sums sums(sc);
   // firstprivate: shared, the outlined region reads these through pointers and, since a scratch
   // store might alias any of them, reloads each after every store (164 instructions a window
   // instead of 144).
-#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, tU, tV, R2, invH, G, wide, \
-                                  narrow, own, sums)
+#pragma omp parallel firstprivate(x, y, u, v, rho, V, P, gX, gY, tU, tV, R2, invH, c, sums)
   {
-    auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i, int block) {
-      const vd xi = splat(x[i]), yi = splat(y[i]), uI = splat(u[i]), vI = splat(v[i]);
-      const vd rhoI = splat(rho[i]), pI = splat(own * P[i]), Vi = splat(V[i]);
-      const vd gXi = splat(antuono ? gX[i] : 0.0), gYi = splat(antuono ? gY[i] : 0.0);
-      vd ax{}, ay{}, vx{}, vy{}, diff{}, grx{}, gry{};
-      vd gux{}, guy{}, gvx{}, gvy{}, bxx{}, bxy{}, byy{};
-      vd tux{}, tuy{}, tvx{}, tvy{}, vmx{}, vmy{};
-      const vd tUi = splat(Tilde ? tU[i] : 0.0), tVi = splat(Tilde ? tV[i] : 0.0);
+      const vd xi = splat(x[i]), yi = splat(y[i]);
+      const RateSelf<vd> me{splat(u[i]),
+                            splat(v[i]),
+                            splat(rho[i]),
+                            splat(c.own * P[i]),
+                            splat(V[i]),
+                            splat(Var::antuono ? gX[i] : 0.0),
+                            splat(Var::antuono ? gY[i] : 0.0),
+                            splat(Var::tilde ? tU[i] : 0.0),
+                            splat(Var::tilde ? tV[i] : 0.0)};
+      vd own[rateSlots] = {};
       vl pairs{};
       forNeighbours<Visit::Half, Images>(
           i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
             const vd r2 = dx * dx + dy * dy;
             const vd q = valid ? vsqrt(r2) * invH : splat(4.0);  // beyond the radius: no weight
-            const vd tw = positive(1.0 - 0.5 * q), t3 = tw * tw * tw;
-            const vd F = G * t3;
-            const vd gx = dx * F, gy = dy * F;  // grad_i W_ij
-            const vd Vj = load(V + j);
-            const vd gxj = gx * Vj, gyj = gy * Vj, gxi = gx * Vi, gyi = gy * Vi;
-            const vd du = load(u + j) - uI, dv = load(v + j) - vI;
-            gux += du * gxj;
-            guy += du * gyj;
-            gvx += dv * gxj;
-            gvy += dv * gyj;
-            add(GUX, j, du * gxi);  // (u_i - u_j) grad_j W_ji: the same sign
-            add(GUY, j, du * gyi);
-            add(GVX, j, dv * gxi);
-            add(GVY, j, dv * gyi);
-            if constexpr (Tilde) {
-              const vd dtu = load(tU + j) - tUi, dtv = load(tV + j) - tVi;
-              tux += dtu * gxj;
-              tuy += dtu * gyj;
-              tvx += dtv * gxj;
-              tvy += dtv * gyj;
-              add(TUX, j, dtu * gxi);
-              add(TUY, j, dtu * gyi);
-              add(TVX, j, dtv * gxi);
-              add(TVY, j, dtv * gyi);
-            }
-            if constexpr (!GivenB) {
-              // B is symmetric: sum gx dy = sum gy dx; and the same for j (r_ij grad_j W_ji).
-              bxx -= gxj * dx;
-              bxy -= gxj * dy;
-              byy -= gyj * dy;
-              add(RBXX, j, -(gxi * dx));
-              add(RBXY, j, -(gxi * dy));
-              add(RBYY, j, -(gyi * dy));
-            }
-            if constexpr (ownGradient || Diffusion != DensityDiffusion::None) {
-              const vd drho = load(rho + j) - rhoI;
-              if constexpr (ownGradient) {
-                grx += drho * gxj;
-                gry += drho * gyj;
-                add(GRX, j, drho * gxi);
-                add(GRY, j, drho * gyi);
-              }
-              if constexpr (Diffusion != DensityDiffusion::None) {
-                vd d = 2.0 * drho * F;
-                if constexpr (antuono) d += (gXi + load(gX + j)) * gx + (gYi + load(gY + j)) * gy;
-                diff -= d * Vj;
-                add(DIFF, j, d * Vi);  // antisymmetric
-              }
-            }
-            // p_ij = own p_i + p_j; j's is own p_ij, with grad_j W_ji = -grad_i W_ij.
-            const vd pij = pI + load(P + j), pji = own * pij;
-            ax -= pij * gxj;
-            ay -= pij * gyj;
-            add(AX, j, pji * gxi);
-            add(AY, j, pji * gyi);
-            if constexpr (Viscous > 0) {
-              const vd t1 = positive(1.0 - M_SQRT1_2 * q);
-              vd kv = wide * t3 + narrow * t1 * t1 * t1;
-              if constexpr (Viscous == 2) {
-                const vd t2 = positive(1.0 - q);
-                kv += quarter * t2 * t2 * t2;
-              }
-              const vd kvj = kv * Vj, kvi = kv * Vi;
-              vx += du * kvj;
-              vy += dv * kvj;
-              add(VX, j, -(du * kvi));  // antisymmetric
-              add(VY, j, -(dv * kvi));
-              if constexpr (Moments) {
-                vmx += dx * kvj;
-                vmy += dy * kvj;
-                add(VMX, j, -(dx * kvi));  // antisymmetric
-                add(VMY, j, -(dy * kvi));
-              }
-            }
+            const Partner pj{j, u, v, rho, V, P, gX, gY, tU, tV};
+            const HalfPair sink{own, sums, j};
+            ratePair<Lanes, Var>(c, me, pj, dx, dy, q, sink);
             pairs -= valid & (r2 < splat(R2));  // true is -1
           });
       long long within = 0;
       for (int l = 0; l < W; ++l) within += pairs[l];
       out.pairs[i] = static_cast<std::uint64_t>(2 * within);  // each pair from both sides
-      auto keep = [&sums, i](int k, vd a) { sums.keep(k, i, a); };
-      keep(AX, ax);
-      keep(AY, ay);
-      keep(GUX, gux);
-      keep(GUY, guy);
-      keep(GVX, gvx);
-      keep(GVY, gvy);
-      if constexpr (Viscous > 0) {
-        keep(VX, vx);
-        keep(VY, vy);
+      auto keep = [&](int k) { sums.keep(k, i, own[k]); };
+      // Constant slots, not a loop over them: the registers stay registers (own[] scalarised).
+      keep(AX);
+      keep(AY);
+      keep(GUX);
+      keep(GUY);
+      keep(GVX);
+      keep(GVY);
+      if constexpr (Var::viscous > 0) {
+        keep(VX);
+        keep(VY);
       }
-      if constexpr (Viscous > 0 && Moments) {
-        keep(VMX, vmx);
-        keep(VMY, vmy);
+      if constexpr (Var::moments) {
+        keep(VMX);
+        keep(VMY);
       }
-      if constexpr (Diffusion != DensityDiffusion::None) keep(DIFF, diff);
-      if constexpr (ownGradient) {
-        keep(GRX, grx);
-        keep(GRY, gry);
+      if constexpr (Var::diffusion != DensityDiffusion::None) keep(DIFF);
+      if constexpr (Var::ownGradient) {
+        keep(GRX);
+        keep(GRY);
       }
-      if constexpr (Tilde) {
-        keep(TUX, tux);
-        keep(TUY, tuy);
-        keep(TVX, tvx);
-        keep(TVY, tvy);
+      if constexpr (Var::tilde) {
+        keep(TUX);
+        keep(TUY);
+        keep(TVX);
+        keep(TVY);
       }
-      if constexpr (!GivenB) {
-        keep(RBXX, bxx);
-        keep(RBXY, bxy);
-        keep(RBYY, byy);
+      if constexpr (!Var::givenB) {
+        keep(RBXX);
+        keep(RBXY);
+        keep(RBYY);
       }
     });
     auto finish = [&](auto renormalised) {
 #pragma omp for schedule(static)
       for (long li = 0; li < count; ++li) {
         const auto i = static_cast<std::size_t>(li);
-        RateSums r;
-        r.g.gux = sums.take(GUX, i);
-        r.g.guy = sums.take(GUY, i);
-        r.g.gvx = sums.take(GVX, i);
-        r.g.gvy = sums.take(GVY, i);
-        if constexpr (GivenB) {
-          r.g.b = RenormalisationMatrix{t.b[3 * i], t.b[3 * i + 1], t.b[3 * i + 1], t.b[3 * i + 2]};
-        } else {
-          const double bXX = sums.take(RBXX, i), bXY = sums.take(RBXY, i);
-          r.g.b = RenormalisationMatrix{bXX, bXY, bXY, sums.take(RBYY, i)};
-        }
-        r.ax = sums.take(AX, i);
-        r.ay = sums.take(AY, i);
-        if constexpr (Viscous > 0) {
-          r.vx = sums.take(VX, i);
-          r.vy = sums.take(VY, i);
-        }
-        if constexpr (Viscous > 0 && Moments) {
-          r.mx = sums.take(VMX, i);
-          r.my = sums.take(VMY, i);
-        }
-        if constexpr (Diffusion != DensityDiffusion::None) r.diff = sums.take(DIFF, i);
-        if constexpr (ownGradient) {
-          r.grx = sums.take(GRX, i);
-          r.gry = sums.take(GRY, i);
-        }
-        if constexpr (Tilde) {
-          r.aux = sums.take(TUX, i);
-          r.auy = sums.take(TUY, i);
-          r.avx = sums.take(TVX, i);
-          r.avy = sums.take(TVY, i);
-        } else {
-          r.aux = r.g.gux;
-          r.auy = r.g.guy;
-          r.avx = r.g.gvx;
-          r.avy = r.g.gvy;
-        }
-        const ParticleRate q = finishRates<decltype(renormalised)::value, Moments && (Viscous > 0)>(
-            r, t, i, u[i], v[i], rho[i], antuono ? gX : nullptr, antuono ? gY : nullptr);
+        const ParticleRate q = finishRatePair<Var, decltype(renormalised)::value>(
+            t, i, u[i], v[i], rho[i], [&](int k) { return sums.take(k, i); });
         out.rho[i] = q.rho;
         out.u[i] = q.u;
         out.v[i] = q.v;
@@ -407,297 +312,135 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
   }
 }
 
-template <int Viscous, DensityDiffusion Diffusion, bool Images>
-void ratesImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                 const RateTerms& t, const Rates& out, const Scratch& sc) {
-  // Moved particles' viscous moments: only with a viscous term, never with tildeU (Eulerian).
-  if constexpr (Viscous > 0) {
-    if (t.latticeTrace > 0) {
-      if (t.shifting && t.b)
-        ratesFor<Viscous, Diffusion, true, true, Images, false, true>(n, s, nb, w, t, out, sc);
-      else if (t.shifting)
-        ratesFor<Viscous, Diffusion, true, false, Images, false, true>(n, s, nb, w, t, out, sc);
-      else if (t.b)
-        ratesFor<Viscous, Diffusion, false, true, Images, false, true>(n, s, nb, w, t, out, sc);
-      else
-        ratesFor<Viscous, Diffusion, false, false, Images, false, true>(n, s, nb, w, t, out, sc);
-      return;
-    }
-  }
-  if (t.shifting && t.tildeU && t.b)
-    ratesFor<Viscous, Diffusion, true, true, Images, true>(n, s, nb, w, t, out, sc);
-  else if (t.shifting && t.tildeU)
-    ratesFor<Viscous, Diffusion, true, false, Images, true>(n, s, nb, w, t, out, sc);
-  else if (t.shifting && t.b)
-    ratesFor<Viscous, Diffusion, true, true, Images, false>(n, s, nb, w, t, out, sc);
-  else if (t.shifting)
-    ratesFor<Viscous, Diffusion, true, false, Images, false>(n, s, nb, w, t, out, sc);
-  else if (t.b)
-    ratesFor<Viscous, Diffusion, false, true, Images, false>(n, s, nb, w, t, out, sc);
-  else
-    ratesFor<Viscous, Diffusion, false, false, Images, false>(n, s, nb, w, t, out, sc);
-}
-
-template <int Viscous, DensityDiffusion Diffusion>
-void ratesShifting(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                   const RateTerms& t, const Rates& out, const Scratch& sc) {
-  if (nb.images)
-    ratesImages<Viscous, Diffusion, true>(n, s, nb, w, t, out, sc);
-  else
-    ratesImages<Viscous, Diffusion, false>(n, s, nb, w, t, out, sc);
-}
-
-template <int Viscous>
-void ratesDiffusion(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                    const RateTerms& t, const Rates& out, const Scratch& sc) {
-  switch (t.diffusion) {
-    case DensityDiffusion::None:
-      return ratesShifting<Viscous, DensityDiffusion::None>(n, s, nb, w, t, out, sc);
-    case DensityDiffusion::MolteniColagrossi:
-      return ratesShifting<Viscous, DensityDiffusion::MolteniColagrossi>(n, s, nb, w, t, out, sc);
-    case DensityDiffusion::Antuono:
-      return ratesShifting<Viscous, DensityDiffusion::Antuono>(n, s, nb, w, t, out, sc);
-  }
-}
-
 void rates(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
            const RateTerms& t, const Rates& out, const Scratch& sc) {
-  if (t.viscous && t.viscousQuarter != 0)
-    ratesDiffusion<2>(n, s, nb, w, t, out, sc);
-  else if (t.viscous)
-    ratesDiffusion<1>(n, s, nb, w, t, out, sc);
-  else
-    ratesDiffusion<0>(n, s, nb, w, t, out, sc);
+  physics::withRateVariant(t, [&](auto variant) {
+    using Var = decltype(variant);
+    if (nb.images)
+      ratesFor<Var, true>(n, s, nb, w, t, out, sc);
+    else
+      ratesFor<Var, false>(n, s, nb, w, t, out, sc);
+  });
 }
 
-// du = -C (sx, sy), at most `bound` long.
-inline void shiftingVelocityOf(double sx, double sy, const Shifting& shift, std::size_t i) {
-  double ux = -shift.C * sx, uy = -shift.C * sy;
-  const double len = std::sqrt(ux * ux + uy * uy);
-  if (len > shift.bound) {
-    ux *= shift.bound / len;
-    uy *= shift.bound / len;
-  }
-  shift.su[i] = ux;
-  shift.sv[i] = uy;
-}
-
-enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY, LAPU, LAPV, MX, MY };
-
-// Shift: 0 none, 1 with e = 4 multiplied out, 2 with pow() (pow() per pair cost 16% of a run).
-// Velocity: lap u and lap v too. Moments: lap rho on moved particles (latticeTrace).
 template <int Shift, bool Images, bool Velocity, bool Moments>
 void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                double* lapU, double* lapV, double latticeTrace, const Scratch& sc) {
+                const DensityOutputs& o, const Scratch& sc) {
+  using namespace physics;
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict u = s.u;
   const double* __restrict v = s.v;
   const double* __restrict rho = s.rho;
   const double* __restrict V = s.V;
-  const double invH = w.invH, G = w.G;
-  const double A = Shift ? w.A / shift->w0 : 0.0, R = Shift ? shift->R : 0.0;
-  const double e = Shift ? shift->e : 0.0;
+  const double* __restrict none = nullptr;  // the partner's arrays this pass does not read
+  const double invH = w.invH;
+  const DensityConstants c{w.G, Shift ? w.A / o.shift->w0 : 0.0, Shift ? o.shift->R : 0.0,
+                           Shift ? o.shift->e : 0.0};
   const auto count = static_cast<long>(n);
   const Sums sums(sc);
-#pragma omp parallel firstprivate(x, y, u, v, rho, V, invH, G, A, R, e, sums)  // as in ratesFor
+#pragma omp parallel firstprivate(x, y, u, v, rho, V, none, invH, c, sums)  // as in ratesFor
   {
-    auto add = [&sums](int k, std::size_t j, vd c) { sums.add(k, j, c); };
     inBlockPhases(nb, [&](std::size_t i, int block) {
-      const vd xi = splat(x[i]), yi = splat(y[i]), rhoi = splat(rho[i]), Vi = splat(V[i]);
-      vd gx{}, gy{}, l{}, bxx{}, bxy{}, byy{}, sx{}, sy{}, lu{}, lv{}, mx{}, my{};
-      const vd ui = splat(Velocity ? u[i] : 0.0), vi = splat(Velocity ? v[i] : 0.0);
+      const vd xi = splat(x[i]), yi = splat(y[i]);
+      const DensitySelf<vd> me{splat(rho[i]), splat(V[i]), splat(Velocity ? u[i] : 0.0),
+                               splat(Velocity ? v[i] : 0.0)};
+      vd own[densitySlots] = {};
       forNeighbours<Visit::Half, Images>(
           i, n, nb, block, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
             const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
             const vd q = valid ? vsqrt(dx * dx + dy * dy) * invH : splat(4.0);
-            const vd tw = positive(1.0 - 0.5 * q);
-            const vd F = G * tw * tw * tw;
-            const vd Vj = load(V + j);
-            const vd fj = F * Vj, fi = F * Vi;
-            const vd wxj = dx * fj, wyj = dy * fj, wxi = dx * fi, wyi = dy * fi;
-            const vd d = load(rho + j) - rhoi;
-            // B and the gradient have j's terms of the same sign, the Laplacian the opposite.
-            bxx -= wxj * dx;
-            bxy -= wxj * dy;
-            byy -= wyj * dy;
-            add(BXX, j, -(wxi * dx));
-            add(BXY, j, -(wxi * dy));
-            add(BYY, j, -(wyi * dy));
-            gx += d * wxj;
-            gy += d * wyj;
-            add(GX, j, d * wxi);
-            add(GY, j, d * wyi);
-            const vd d2 = 2.0 * d;
-            l -= d2 * fj;
-            add(LAP, j, d2 * fi);
-            if constexpr (Moments) {
-              mx += wxj;
-              my += wyj;
-              add(MX, j, -wxi);  // antisymmetric
-              add(MY, j, -wyi);
-            }
-            if constexpr (Velocity) {
-              const vd du2 = 2.0 * (load(u + j) - ui), dv2 = 2.0 * (load(v + j) - vi);
-              lu -= du2 * fj;
-              add(LAPU, j, du2 * fi);
-              lv -= dv2 * fj;
-              add(LAPV, j, dv2 * fi);
-            }
-            if constexpr (Shift > 0) {
-              const vd t2 = tw * tw, ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
-              vd tensile = r2 * r2;
-              if constexpr (Shift == 2)
-                for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
-              const vd c = 1.0 + R * tensile;
-              sx += c * wxj;
-              sy += c * wyj;
-              add(SX, j, -(c * wxi));  // antisymmetric
-              add(SY, j, -(c * wyi));
-            }
+            const Partner pj{j, u, v, rho, V, none, none, none, none, none};
+            const HalfPair sink{own, sums, j};
+            densityPair<Lanes, Shift, Velocity, Moments>(c, me, pj, dx, dy, q, sink);
           });
-      auto keep = [&sums, i](int k, vd a) { sums.keep(k, i, a); };
-      keep(BXX, bxx);
-      keep(BXY, bxy);
-      keep(BYY, byy);
-      keep(GX, gx);
-      keep(GY, gy);
-      keep(LAP, l);
+      auto keep = [&](int k) { sums.keep(k, i, own[k]); };
+      keep(BXX);
+      keep(BXY);
+      keep(BYY);
+      keep(GX);
+      keep(GY);
+      keep(LAP);
       if constexpr (Moments) {
-        keep(MX, mx);
-        keep(MY, my);
+        keep(MX);
+        keep(MY);
       }
       if constexpr (Shift > 0) {
-        keep(SX, sx);
-        keep(SY, sy);
+        keep(SX);
+        keep(SY);
       }
       if constexpr (Velocity) {
-        keep(LAPU, lu);
-        keep(LAPV, lv);
+        keep(LAPU);
+        keep(LAPV);
       }
     });
 #pragma omp for schedule(static)
     for (long li = 0; li < count; ++li) {
       const auto i = static_cast<std::size_t>(li);
-      if constexpr (Shift > 0) {
-        const double sX = sums.take(SX, i);
-        shiftingVelocityOf(sX, sums.take(SY, i), *shift, i);
-      }
-      const double bXX = sums.take(BXX, i), bXY = sums.take(BXY, i), bYY = sums.take(BYY, i);
-      const double gX = sums.take(GX, i), gY = sums.take(GY, i);
-      double lp = sums.take(LAP, i);
-      const RenormalisationMatrix B{bXX, bXY, bXY, bYY};
-      if (gradX) B.solve(gX, gY, gradX[i], gradY[i]);
-      if constexpr (Moments) {
-        const double mX = sums.take(MX, i), mY = sums.take(MY, i);
-        lp = particleLaplacian(lp, B, gX, gY, mX, mY, latticeTrace);
-      }
-      if (lap) lap[i] = lp;
-      if constexpr (Velocity) {
-        lapU[i] = sums.take(LAPU, i);
-        lapV[i] = sums.take(LAPV, i);
-      }
-      if (b) {
-        b[3 * i] = bXX;
-        b[3 * i + 1] = bXY;
-        b[3 * i + 2] = bYY;
-      }
+      finishDensityPair<Shift, Velocity, Moments>(o, i, [&](int k) { return sums.take(k, i); });
     }
   }
 }
 
-template <bool Images, bool Velocity, bool Moments>
-void densityKind(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                 double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                 double* lapU, double* lapV, double trace, const Scratch& sc) {
-  const int kind = !shift ? 0 : shift->e == 4.0 ? 1 : 2;
-  if (kind == 0)
-    densityFor<0, Images, Velocity, Moments>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV,
-                                             trace, sc);
-  if (kind == 1)
-    densityFor<1, Images, Velocity, Moments>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV,
-                                             trace, sc);
-  if (kind == 2)
-    densityFor<2, Images, Velocity, Moments>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV,
-                                             trace, sc);
-}
-
-template <bool Images>
-void densityImages(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                   double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                   double* lapU, double* lapV, double trace, const Scratch& sc) {
-  // Moved particles' lap rho: never with lap u (deconvolveAdvection is Eulerian only).
-  if (trace > 0 && lap)
-    densityKind<Images, false, true>(n, s, nb, w, gradX, gradY, lap, b, shift, nullptr, nullptr,
-                                     trace, sc);
-  else if (lapU)
-    densityKind<Images, true, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace,
-                                     sc);
-  else
-    densityKind<Images, false, false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace,
-                                      sc);
-}
-
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                        double* gradX, double* gradY, double* lap, double* b, const Shifting* shift,
-                        double* lapU, double* lapV, double trace, const Scratch& sc) {
-  if (nb.images)
-    densityImages<true>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace, sc);
-  else
-    densityImages<false>(n, s, nb, w, gradX, gradY, lap, b, shift, lapU, lapV, trace, sc);
+                        const DensityOutputs& o, const Scratch& sc) {
+  physics::withDensityVariant(o, [&](auto shiftKind, auto velocity, auto moments) {
+    constexpr int Shift = decltype(shiftKind)::value;
+    constexpr bool Velocity = decltype(velocity)::value, Moments = decltype(moments)::value;
+    if (nb.images)
+      densityFor<Shift, true, Velocity, Moments>(n, s, nb, w, o, sc);
+    else
+      densityFor<Shift, false, Velocity, Moments>(n, s, nb, w, o, sc);
+  });
 }
 
-template <bool Fourth, bool Images>
-void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w, double C,
-                 double R, double e, double w0, double bound, double* su, double* sv) {
+// Particle i's own share of each pair, where each particle sums all its pairs itself.
+struct OwnShare {
+  vd* own;
+  void i(int k, vd a) const { own[k] += a; }
+  void j(int, vd) const {}
+};
+
+// Every pair from both sides (Visit::All, no scratch): the shifting velocity alone, where no
+// density pass runs.
+template <int Shift, bool Images>
+void shiftingFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
+                 const Shifting& shift) {
+  using namespace physics;
   const double* __restrict x = s.x;
   const double* __restrict y = s.y;
   const double* __restrict V = s.V;
-  const double invH = w.invH, G = w.G, A = w.A / w0;
+  const double* __restrict none = nullptr;
+  const double invH = w.invH;
+  const DensityConstants c{w.G, w.A / shift.w0, shift.R, shift.e};
   const auto count = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < count; ++li) {
     const auto i = static_cast<std::size_t>(li);
     const vd xi = splat(x[i]), yi = splat(y[i]);
-    vd sx{}, sy{};
+    vd own[densitySlots] = {};
+    const OwnShare sink{own};
     forNeighbours<Visit::All, Images>(
         i, n, nb, -1, xi, yi, [&](std::size_t j, vl valid, vd xs, vd ys) {
-          const vd Vj = valid ? load(V + j) : vd{};
           const vd dx = delta<Images>(xs - load(x + j)), dy = delta<Images>(ys - load(y + j));
-          const vd q = vsqrt(dx * dx + dy * dy) * invH;
-          const vd tw = positive(1.0 - 0.5 * q), t2 = tw * tw;
-          const vd ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
-          vd tensile = r2 * r2;
-          if constexpr (!Fourth)
-            for (int k = 0; k < W; ++k) tensile[k] = std::pow(ratio[k], e);
-          const vd f = (1.0 + R * tensile) * G * t2 * tw * Vj;
-          sx += dx * f;
-          sy += dy * f;
+          const vd q = valid ? vsqrt(dx * dx + dy * dy) * invH : splat(4.0);
+          const Partner pj{j, none, none, none, V, none, none, none, none, none};
+          shiftingPair<Lanes, Shift>(c, pj, dx, dy, q, sink);
         });
-    double ux = -C * sum(sx), uy = -C * sum(sy);
-    const double len = std::sqrt(ux * ux + uy * uy);
-    if (len > bound) {
-      ux *= bound / len;
-      uy *= bound / len;
-    }
-    su[i] = ux;
-    sv[i] = uy;
+    shiftingVelocityOf(sum(own[SX]), sum(own[SY]), shift, i);
   }
 }
 
-// n = 4 multiplied out: pow() per pair cost 16% of a run.
 void shiftingVelocity(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
-                      double C, double R, double e, double w0, double bound, double* su,
-                      double* sv) {
-  if (e == 4.0 && nb.images)
-    shiftingFor<true, true>(n, s, nb, w, C, R, e, w0, bound, su, sv);
-  else if (e == 4.0)
-    shiftingFor<true, false>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+                      const Shifting& shift) {
+  if (shift.e == 4.0 && nb.images)
+    shiftingFor<1, true>(n, s, nb, w, shift);
+  else if (shift.e == 4.0)
+    shiftingFor<1, false>(n, s, nb, w, shift);
   else if (nb.images)
-    shiftingFor<false, true>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+    shiftingFor<2, true>(n, s, nb, w, shift);
   else
-    shiftingFor<false, false>(n, s, nb, w, C, R, e, w0, bound, su, sv);
+    shiftingFor<2, false>(n, s, nb, w, shift);
 }
 
 }  // namespace

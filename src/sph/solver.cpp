@@ -193,14 +193,6 @@ const char* Solver::instructionSet() const {
   return kernels::best().isa;
 }
 
-void Solver::rates(const Particles& s, Rate& r) {
-  if (engine_ == Engine::Vector)
-    vectorRates(s, r);
-  else
-    referenceRates(s, r);
-  if (scene_.sph.holdVolume) holdVolume(s, r);
-}
-
 void Solver::derivatives(std::vector<double>& drho, std::vector<double>& du,
                          std::vector<double>& dv) {
   rates(p_, k_);

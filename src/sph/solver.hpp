@@ -56,8 +56,9 @@ struct Particles {
 enum class Engine { Vector, Reference };
 
 // Its members are defined along the solver's seams: solver.cpp (the lattice, its calibration,
-// RK4 and the health check), stage.cpp (each stage's fields and terms), reference_engine.cpp and
-// vector_engine.cpp (the passes of each engine).
+// RK4 and the health check), stage.cpp (each stage's passes in their order, its fields and terms),
+// reference_engine.cpp and vector_engine.cpp (each engine's walk over the pairs). The physics of a
+// pair is written once, for both engines, in pair_physics.hpp.
 class Solver {
  public:
   // Particles on the N x N lattice of the scene's mesh (cell centres), initial state from the
@@ -91,28 +92,38 @@ class Solver {
   struct Rate {
     std::vector<double> x, y, u, v, rho;
   };
-  // The right-hand side at s: the engine's passes (vectorRates, referenceRates), then the
-  // terms both add alike.
+  // The right-hand side at s: the passes in their order (stage.cpp), each by the engine's walk
+  // over the pairs (vector_engine.cpp, reference_engine.cpp) with the physics of
+  // pair_physics.hpp, then the terms both add alike.
   void rates(const Particles& s, Rate& r);
-  void vectorRates(const Particles& s, Rate& r);
-  void referenceRates(const Particles& s, Rate& r);
   // What both engines do between their passes: the stage's m/rho and p (and the Eulerian
   // du = -u), and p~ = p - a lap p (and u~ = u - a lap u) once the Laplacians are known.
   void stageFields(const Particles& s);
   void deconvolve(const Particles& s);
   kernels::RateTerms rateTerms() const;
+  kernels::Shifting shiftingTerms();
   kernels::Neighbours neighbours() const;  // the vector engine's list, for its kernels
   DensityDiffusion diffusion() const;      // None where delta is 0
   bool eulerian() const;
   bool shiftsNow(const Particles& s) const;
-  // The reference engine's rates pass, one loop per combination of terms.
-  template <bool Shifting>
-  void dispatch(const kernels::RateTerms& t, const Particles& s, Rate& r);
-  template <bool Viscous, DensityDiffusion Diffusion, bool Shifting>
-  void pairLoop(const Particles& s, const kernels::RateTerms& t, Rate& r);
+  // Each pass by each engine: the vector one's over its list (vectorList builds it when due, in
+  // its sorted order), the reference one's over the cell list, pair by pair.
+  void vectorList(const Particles& s);
+  void vectorDensity(const Particles& s, const kernels::DensityOutputs& o);
+  void vectorShifting(const Particles& s, const kernels::Shifting& shift);
+  void vectorRates(const Particles& s, const kernels::RateTerms& t, Rate& r);
+  kernels::Fields fields(const Particles& s) const;
+  kernels::Scratch scratch(std::size_t n);
+  void referenceDensity(const Particles& s, const kernels::DensityOutputs& o);
+  void referenceShifting(const Particles& s, const kernels::Shifting& shift);
+  void referenceRates(const Particles& s, const kernels::RateTerms& t, Rate& r);
+  template <int Shift, bool Velocity, bool Moments>
+  void referenceDensityFor(const Particles& s, const kernels::DensityOutputs& o);
+  template <int Shift>
+  void referenceShiftingFor(const Particles& s, const kernels::Shifting& shift);
+  template <class Var>
+  void referenceRatesFor(const Particles& s, const kernels::RateTerms& t, Rate& r);
   void holdVolume(const Particles& s, Rate& r) const;
-  void densityGradients(const Particles& s);
-  void shiftingVelocity(const Particles& s);
   void check(const Particles& s, double t) const;
   // Puts every per-particle array that outlives a stage into the list's new order.
   void reorder(const std::vector<std::int32_t>& order);

@@ -1,5 +1,6 @@
-// What both engines do at each RK stage around their passes: the stage's volumes and pressures
-// (and the Eulerian du = -u), the deconvolution, the terms the passes take, the volume hold.
+// Each RK stage: the passes in their order, and what both engines do around them (the stage's
+// volumes and pressures and the Eulerian du = -u, the deconvolution, the terms the passes take,
+// the volume hold).
 #include <algorithm>
 #include <cmath>
 
@@ -9,6 +10,50 @@
 #include "sph/solver.hpp"
 
 namespace wctgv::sph {
+
+void Solver::rates(const Particles& s, Rate& r) {
+  const bool vector = engine_ == Engine::Vector;
+  if (vector)
+    vectorList(s);
+  else
+    cells_.build(s.x, s.y);
+  stageFields(s);
+  const kernels::Shifting shift = shiftingTerms();
+  const bool shiftNow = shiftsNow(s);
+  bool shifted = false;
+  // The density pass: <grad rho> for Antuono's diffusion, lap rho for p~ (and lap u for u~), and
+  // the shifting velocity with them, sharing the kernel's evaluation.
+  if (diffusion() == DensityDiffusion::Antuono || deconvolution_ > 0) {
+    const bool gradient = !gradRhoX_.empty();
+    // The vector engine's rates pass takes B from here (RateTerms::b); the reference one sums
+    // its own.
+    if (vector) renormalisation_.resize(3 * s.size());
+    const kernels::DensityOutputs o{
+                       gradient ? gradRhoX_.data() : nullptr,
+                       gradient ? gradRhoY_.data() : nullptr,
+                       deconvolution_ > 0 ? lapRho_.data() : nullptr,
+                       renormalisation_.empty() ? nullptr : renormalisation_.data(),
+                       shiftNow ? &shift : nullptr, lapU_.empty() ? nullptr : lapU_.data(),
+                       lapV_.empty() ? nullptr : lapV_.data(), latticeTrace_};
+    vector ? vectorDensity(s, o) : referenceDensity(s, o);
+    shifted = shiftNow;
+  }
+  deconvolve(s);
+  if (shiftNow && !shifted) vector ? vectorShifting(s, shift) : referenceShifting(s, shift);
+  vector ? vectorRates(s, rateTerms(), r) : referenceRates(s, rateTerms(), r);
+  for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
+  if (scene_.sph.holdVolume) holdVolume(s, r);
+}
+
+kernels::Shifting Solver::shiftingTerms() {
+  return kernels::Shifting{scene_.sph.shiftStrength * kernel_.h(),
+                           scene_.sph.shiftR,
+                           scene_.sph.shiftN,
+                           kernel_.value(1.0 / scene_.cells),
+                           shiftBound,
+                           shiftU_.data(),
+                           shiftV_.data()};
+}
 
 kernels::RateTerms Solver::rateTerms() const {
   const bool consistent = scene_.sph.pressureGradient == PressureGradient::Consistent;

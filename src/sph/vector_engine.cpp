@@ -1,78 +1,63 @@
 // The vector engine (Engine::Vector, the default): the neighbour list in its sorted order and the
-// vectorised passes of pair_kernels.hpp, and the per-particle arrays kept in the list's order.
+// vectorised passes of pair_kernels.hpp, and the per-particle arrays kept in the list's order;
 #include <algorithm>
 #include <cmath>
 
 #include "sph/pair_kernels.hpp"
-#include "sph/rate_finish.hpp"
-#include "sph/renormalisation.hpp"
 #include "sph/solver.hpp"
 
 namespace wctgv::sph {
 
-void Solver::vectorRates(const Particles& s, Rate& r) {
-  if (list_.due(s.x, s.y)) {
-    // The vector engine's positions are wrapped into the square only here (the list's ranges
-    // name each neighbour's periodic image until the next build): s's and, by the same whole
-    // periods, the step's base p_'s, so that the later stages stay continuous with s.
-    Particles& stage = &s == &p_ ? p_ : stage_;
-    const auto count = static_cast<long>(s.size());
-    const bool base = &s != &p_;
+void Solver::vectorList(const Particles& s) {
+  if (!list_.due(s.x, s.y)) return;
+  // The vector engine's positions are wrapped into the square only here (the list's ranges
+  // name each neighbour's periodic image until the next build): s's and, by the same whole
+  // periods, the step's base p_'s, so that the later stages stay continuous with s.
+  Particles& stage = &s == &p_ ? p_ : stage_;
+  const auto count = static_cast<long>(s.size());
+  const bool base = &s != &p_;
 #pragma omp parallel for schedule(static)
-    for (long li = 0; li < count; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      const double mx = std::floor(stage.x[i]), my = std::floor(stage.y[i]);
-      stage.x[i] = std::min(1.0, stage.x[i] - mx);
-      stage.y[i] = std::min(1.0, stage.y[i] - my);
-      if (base) {
-        p_.x[i] -= mx;
-        p_.y[i] -= my;
-      }
+  for (long li = 0; li < count; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    const double mx = std::floor(stage.x[i]), my = std::floor(stage.y[i]);
+    stage.x[i] = std::min(1.0, stage.x[i] - mx);
+    stage.y[i] = std::min(1.0, stage.y[i] - my);
+    if (base) {
+      p_.x[i] -= mx;
+      p_.y[i] -= my;
     }
-    // reorder() moves s with the rest.
-    reorder(list_.sort(s.x, s.y));
-    list_.build(s.x, s.y);
   }
-  stageFields(s);
-  const kernels::Table& k = kernels::best();
-  const std::size_t count = s.size();
-  const std::size_t stride = kernels::scratchStride(count);
-  const std::size_t scratch = kernels::scratchSlots * stride;
-  if (sums_.size() != scratch) sums_.assign(scratch, 0.0);
-  const kernels::Scratch sc{sums_.data(), stride};
-  const kernels::Fields f{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
-                          s.rho.data(), volume_.data(), pressure_.data()};
-  const kernels::Neighbours nb = neighbours();
-  const kernels::Kernel& w = pairKernel_;
-  const DensityDiffusion d = diffusion();
-  const bool shiftNow = shiftsNow(s);
-  const kernels::Shifting shift{scene_.sph.shiftStrength * kernel_.h(),
-                                scene_.sph.shiftR,
-                                scene_.sph.shiftN,
-                                kernel_.value(1.0 / scene_.cells),
-                                shiftBound,
-                                shiftU_.data(),
-                                shiftV_.data()};
-  bool shifted = false;
-  if (d == DensityDiffusion::Antuono || deconvolution_ > 0) {
-    const bool grad = d == DensityDiffusion::Antuono;
-    renormalisation_.resize(3 * count);
-    k.densityDerivatives(count, f, nb, w, grad ? gradRhoX_.data() : nullptr,
-                         grad ? gradRhoY_.data() : nullptr,
-                         deconvolution_ > 0 ? lapRho_.data() : nullptr, renormalisation_.data(),
-                         shiftNow ? &shift : nullptr, lapU_.empty() ? nullptr : lapU_.data(),
-                         lapV_.empty() ? nullptr : lapV_.data(), latticeTrace_, sc);
-    shifted = shiftNow;
-  }
-  deconvolve(s);
-  if (shiftNow && !shifted)
-    k.shiftingVelocity(count, f, nb, w, shift.C, shift.R, shift.e, shift.w0, shift.bound, shift.su,
-                       shift.sv);
-  k.rates(count, f, nb, w, rateTerms(),
-          kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
-                         pairsPerParticle_.data()},
-          sc);
-  for (std::uint64_t c : pairsPerParticle_) pairs_ += c;
+  // reorder() moves s with the rest.
+  reorder(list_.sort(s.x, s.y));
+  list_.build(s.x, s.y);
+}
+
+kernels::Fields Solver::fields(const Particles& s) const {
+  return kernels::Fields{s.x.data(),   s.y.data(),     s.u.data(),      s.v.data(),
+                         s.rho.data(), volume_.data(), pressure_.data()};
+}
+
+kernels::Scratch Solver::scratch(std::size_t n) {
+  const std::size_t stride = kernels::scratchStride(n);
+  const std::size_t size = kernels::scratchSlots * stride;
+  if (sums_.size() != size) sums_.assign(size, 0.0);
+  return kernels::Scratch{sums_.data(), stride};
+}
+
+void Solver::vectorDensity(const Particles& s, const kernels::DensityOutputs& o) {
+  kernels::best().densityDerivatives(s.size(), fields(s), neighbours(), pairKernel_, o,
+                                     scratch(s.size()));
+}
+
+void Solver::vectorShifting(const Particles& s, const kernels::Shifting& shift) {
+  kernels::best().shiftingVelocity(s.size(), fields(s), neighbours(), pairKernel_, shift);
+}
+
+void Solver::vectorRates(const Particles& s, const kernels::RateTerms& t, Rate& r) {
+  kernels::best().rates(s.size(), fields(s), neighbours(), pairKernel_, t,
+                        kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(),
+                                       r.y.data(), pairsPerParticle_.data()},
+                        scratch(s.size()));
 }
 
 kernels::Neighbours Solver::neighbours() const {

@@ -137,14 +137,16 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
   std::vector<double> sums(kernels::scratchSlots * kernels::scratchStride(n), 0.0);
   const kernels::Scratch sc{sums.data(), kernels::scratchStride(n)};
-  tables[0].densityDerivatives(n, f, nb, w, gx0.data(), gy0.data(), lap0.data(), nullptr, nullptr,
-                               nullptr, nullptr, 0.0, sc);
+  auto outputs = [](std::vector<double>& gX, std::vector<double>& gY, std::vector<double>& l) {
+    return kernels::DensityOutputs{gX.data(), gY.data(), l.data(), nullptr,
+                                   nullptr,   nullptr,   nullptr,  0.0};
+  };
+  tables[0].densityDerivatives(n, f, nb, w, outputs(gx0, gy0, lap0), sc);
   double scale = 0;
   for (double g : gx0) scale = std::max(scale, std::abs(g));
   ASSERT_GT(scale, 0.01);
   for (const auto& t : tables) {
-    t.densityDerivatives(n, f, nb, w, gx.data(), gy.data(), lap.data(), nullptr, nullptr, nullptr,
-                         nullptr, 0.0, sc);
+    t.densityDerivatives(n, f, nb, w, outputs(gx, gy, lap), sc);
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(gx[i], gx0[i], 1e-12 * scale) << t.isa << " particle " << i;
       EXPECT_NEAR(lap[i], lap0[i], 1e-12 * std::abs(lap0[i]) + 1e-12) << t.isa;
