@@ -119,7 +119,10 @@ static_assert(rateSlots <= kernels::scratchSlots);
 struct RateConstants {
   double G, wide, narrow, quarter, own;
   RateConstants(const kernels::Kernel& w, const kernels::RateTerms& t)
-      : G(w.G), wide(t.viscousWide), narrow(t.viscousNarrow), quarter(t.viscousQuarter),
+      : G(w.G),
+        wide(t.viscousWide),
+        narrow(t.viscousNarrow),
+        quarter(t.viscousQuarter),
         own(t.ownPressure) {}
 };
 
@@ -131,9 +134,11 @@ struct RateSelf {
 };
 
 template <class Lanes, class Var, class Partner, class Sink>
-[[gnu::always_inline]] static inline void ratePair(const RateConstants& c, const RateSelf<typename Lanes::L>& i,
-                            const Partner& j, typename Lanes::L dx, typename Lanes::L dy,
-                            typename Lanes::L q, Sink& s) {
+[[gnu::always_inline]] static inline void ratePair(const RateConstants& c,
+                                                   const RateSelf<typename Lanes::L>& i,
+                                                   const Partner& j, typename Lanes::L dx,
+                                                   typename Lanes::L dy, typename Lanes::L q,
+                                                   Sink& s) {
   using L = typename Lanes::L;
   const L tw = Lanes::positive(1.0 - 0.5 * q), t3 = tw * tw * tw;
   const L F = c.G * t3;
@@ -269,8 +274,10 @@ static_assert(densitySlots <= kernels::scratchSlots);
 // The shifting's weight 1 + R (W_ij / w0)^e: A is the kernel's A / w0, e = 4 multiplied out
 // (Shift 1) or by pow() (Shift 2; pow() per pair cost 16% of a run).
 template <class Lanes, int Shift>
-[[gnu::always_inline]] static inline typename Lanes::L shiftingWeight(typename Lanes::L q, typename Lanes::L tw,
-                                               double A, double R, double e) {
+[[gnu::always_inline]] static inline typename Lanes::L shiftingWeight(typename Lanes::L q,
+                                                                      typename Lanes::L tw,
+                                                                      double A, double R,
+                                                                      double e) {
   using L = typename Lanes::L;
   const L t2 = tw * tw, ratio = A * t2 * t2 * (2.0 * q + 1.0), r2 = ratio * ratio;
   L tensile = r2 * r2;
@@ -290,9 +297,11 @@ struct DensitySelf {
 // Shift: 0 none, else shiftingWeight's. Velocity: lap u and lap v too. Moments: the first moment,
 // for lap rho on moved particles (latticeTrace).
 template <class Lanes, int Shift, bool Velocity, bool Moments, class Partner, class Sink>
-[[gnu::always_inline]] static inline void densityPair(const DensityConstants& c, const DensitySelf<typename Lanes::L>& i,
-                               const Partner& j, typename Lanes::L dx, typename Lanes::L dy,
-                               typename Lanes::L q, Sink& s) {
+[[gnu::always_inline]] static inline void densityPair(const DensityConstants& c,
+                                                      const DensitySelf<typename Lanes::L>& i,
+                                                      const Partner& j, typename Lanes::L dx,
+                                                      typename Lanes::L dy, typename Lanes::L q,
+                                                      Sink& s) {
   using L = typename Lanes::L;
   const L tw = Lanes::positive(1.0 - 0.5 * q);
   const L F = c.G * tw * tw * tw;
@@ -340,8 +349,9 @@ template <class Lanes, int Shift, bool Velocity, bool Moments, class Partner, cl
 // The shifting velocity's sums alone, where no density pass runs: each particle sums all its
 // pairs itself (into SX, SY), with densityPair's arithmetic.
 template <class Lanes, int Shift, class Partner, class Sink>
-[[gnu::always_inline]] static inline void shiftingPair(const DensityConstants& c, const Partner& j, typename Lanes::L dx,
-                                typename Lanes::L dy, typename Lanes::L q, Sink& s) {
+[[gnu::always_inline]] static inline void shiftingPair(const DensityConstants& c, const Partner& j,
+                                                       typename Lanes::L dx, typename Lanes::L dy,
+                                                       typename Lanes::L q, Sink& s) {
   using L = typename Lanes::L;
   const L tw = Lanes::positive(1.0 - 0.5 * q);
   const L fj = c.G * tw * tw * tw * j.V();
@@ -362,7 +372,6 @@ static inline void shiftingVelocityOf(double sx, double sy, const kernels::Shift
   shift.su[i] = ux;
   shift.sv[i] = uy;
 }
-
 
 // Particle i's outputs from its totals: take(k) gives slot k's (each slot the pass sums, once).
 template <int Shift, bool Velocity, bool Moments, class Take>

@@ -67,15 +67,15 @@ void Solver::referenceRatesFor(const Particles& s, const kernels::RateTerms& t, 
     std::uint64_t count = 0;
     cells_.forNeighbours(i, s.x, s.y, R2, [&](std::size_t j, double dx, double dy, double r2) {
       ++count;
-      const Partner pj{j,          s.u.data(),  s.v.data(),  s.rho.data(), V, P,
-                       t.gradRhoX, t.gradRhoY, t.tildeU, t.tildeV};
+      const Partner pj{j, s.u.data(), s.v.data(), s.rho.data(), V,
+                       P, t.gradRhoX, t.gradRhoY, t.tildeU,     t.tildeV};
       ratePair<Lanes, Var>(c, me, pj, dx, dy, std::sqrt(r2) * invH, sink);
     });
     pairsPerParticle_[i] = count;
     auto take = [&own](int k) { return own[k]; };
-    const ParticleRate q =
-        t.renormalised ? finishRatePair<Var, true>(t, i, s.u[i], s.v[i], s.rho[i], take)
-                       : finishRatePair<Var, false>(t, i, s.u[i], s.v[i], s.rho[i], take);
+    const ParticleRate q = t.renormalised
+                               ? finishRatePair<Var, true>(t, i, s.u[i], s.v[i], s.rho[i], take)
+                               : finishRatePair<Var, false>(t, i, s.u[i], s.v[i], s.rho[i], take);
     r.rho[i] = q.rho;
     r.u[i] = q.u;
     r.v[i] = q.v;
@@ -103,10 +103,9 @@ void Solver::referenceDensityFor(const Particles& s, const kernels::DensityOutpu
     double own[densitySlots] = {};
     const OwnShare sink{own};
     cells_.forNeighbours(i, s.x, s.y, w.R2, [&](std::size_t j, double dx, double dy, double r2) {
-      const Partner pj{j,       s.u.data(), s.v.data(), s.rho.data(), V, nullptr,
-                       nullptr, nullptr,    nullptr,    nullptr};
-      densityPair<Lanes, Shift, Velocity, Moments>(c, me, pj, dx, dy, std::sqrt(r2) * w.invH,
-                                                   sink);
+      const Partner pj{j,       s.u.data(), s.v.data(), s.rho.data(), V,
+                       nullptr, nullptr,    nullptr,    nullptr,      nullptr};
+      densityPair<Lanes, Shift, Velocity, Moments>(c, me, pj, dx, dy, std::sqrt(r2) * w.invH, sink);
     });
     finishDensityPair<Shift, Velocity, Moments>(o, i, [&own](int k) { return own[k]; });
   });
@@ -128,7 +127,8 @@ void Solver::referenceShiftingFor(const Particles& s, const kernels::Shifting& s
     double own[physics::densitySlots] = {};
     const OwnShare sink{own};
     cells_.forNeighbours(i, s.x, s.y, w.R2, [&](std::size_t j, double dx, double dy, double r2) {
-      const Partner pj{j, nullptr, nullptr, nullptr, V, nullptr, nullptr, nullptr, nullptr, nullptr};
+      const Partner pj{j,       nullptr, nullptr, nullptr, V,
+                       nullptr, nullptr, nullptr, nullptr, nullptr};
       physics::shiftingPair<Lanes, Shift>(c, pj, dx, dy, std::sqrt(r2) * w.invH, sink);
     });
     physics::shiftingVelocityOf(own[physics::SX], own[physics::SY], shift, i);

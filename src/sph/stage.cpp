@@ -28,13 +28,14 @@ void Solver::rates(const Particles& s, Rate& r) {
     // The vector engine's rates pass takes B from here (RateTerms::b); the reference one sums
     // its own.
     if (vector) renormalisation_.resize(3 * s.size());
-    const kernels::DensityOutputs o{
-                       gradient ? gradRhoX_.data() : nullptr,
-                       gradient ? gradRhoY_.data() : nullptr,
-                       deconvolution_ > 0 ? lapRho_.data() : nullptr,
-                       renormalisation_.empty() ? nullptr : renormalisation_.data(),
-                       shiftNow ? &shift : nullptr, lapU_.empty() ? nullptr : lapU_.data(),
-                       lapV_.empty() ? nullptr : lapV_.data(), latticeTrace_};
+    const kernels::DensityOutputs o{gradient ? gradRhoX_.data() : nullptr,
+                                    gradient ? gradRhoY_.data() : nullptr,
+                                    deconvolution_ > 0 ? lapRho_.data() : nullptr,
+                                    renormalisation_.empty() ? nullptr : renormalisation_.data(),
+                                    shiftNow ? &shift : nullptr,
+                                    lapU_.empty() ? nullptr : lapU_.data(),
+                                    lapV_.empty() ? nullptr : lapV_.data(),
+                                    latticeTrace_};
     vector ? vectorDensity(s, o) : referenceDensity(s, o);
     shifted = shiftNow;
   }

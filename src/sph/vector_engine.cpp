@@ -55,8 +55,8 @@ void Solver::vectorShifting(const Particles& s, const kernels::Shifting& shift) 
 
 void Solver::vectorRates(const Particles& s, const kernels::RateTerms& t, Rate& r) {
   kernels::best().rates(s.size(), fields(s), neighbours(), pairKernel_, t,
-                        kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(),
-                                       r.y.data(), pairsPerParticle_.data()},
+                        kernels::Rates{r.rho.data(), r.u.data(), r.v.data(), r.x.data(), r.y.data(),
+                                       pairsPerParticle_.data()},
                         scratch(s.size()));
 }
 
