@@ -33,7 +33,12 @@ add_library(wctgv_core
   particles/hdf5_reader.cpp
   particles/readers.cpp
   particles/series.cpp
-  particles/vtk_reader.cpp
+  particles/legacy_vtk_reader.cpp
+  particles/pvd_reader.cpp
+  particles/vtk_binary.cpp
+  particles/vtk_values.cpp
+  particles/vtk_xml_reader.cpp
+  particles/xml_scanner.cpp
   particles/initial_state.cpp
   particles/writers.cpp
   reference/spectral.cpp
