@@ -5,6 +5,7 @@ add_library(wctgv_core
   core/process.cpp
   foam/case_check.cpp
   foam/case_reader.cpp
+  foam/case_scene.cpp
   foam/case_writer.cpp
   foam/centre_probes.cpp
   foam/dictionary.cpp

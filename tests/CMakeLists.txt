@@ -16,6 +16,7 @@ add_executable(wctgv_tests
   cli/test_solution_command.cpp
   foam/test_case_check.cpp
   foam/test_case_reader.cpp
+  foam/test_case_scene.cpp
   foam/test_case_writer.cpp
   foam/test_centre_probes.cpp
   foam/test_dictionary.cpp

@@ -14,10 +14,13 @@
 // are computed and how, not what they should be: a warning.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "foam/case_reader.hpp"
+// Not used here: run/openfoam_runner.cpp takes sceneFromCaseFiles from this header, where it was.
+#include "foam/case_scene.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::foam {
@@ -34,11 +37,13 @@ struct CheckOptions {
 std::vector<std::string> checkCase(const CaseReader& reader, const Scene& scene,
                                    const CheckOptions& options);
 
-// The scene of a case without system/wctgvDict, from the files the solver reads: cells and L
-// from the mesh, the solver from controlDict's application, rho0, p_ref, psi and mu from
-// constant/ (U0 and so Mach and Reynolds from the peak of 0/U), times from controlDict, and the
-// initial state and cell value as the ones whose 0/ the case holds to 1e-12. InputError naming
-// the file when the case is not a WC-TGV of any scene.
-Scene sceneFromCaseFiles(const CaseReader& reader);
+// The time directory 0 of the case, where the initial fields are; nullptr when it has none.
+const TimeDir* zeroTime(const CaseReader& reader);
+
+// The first value of `zero`'s fields that is not `scene`'s initial state (to 1e-12 of the field's
+// largest), as the InputError's message would give it; none when every field is the scene's. The
+// check of 0/, and the test that finds the scene of a case from its files (foam/case_scene.hpp).
+std::optional<std::string> initialFieldsDiffer(const CaseReader& reader, const TimeDir& zero,
+                                               const Scene& scene, const CheckOptions& options);
 
 }  // namespace wctgv::foam

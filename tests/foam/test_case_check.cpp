@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/text.hpp"
 #include "foam/case_check.hpp"
+#include "foam/case_fixture.hpp"
 #include "foam/case_reader.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_writer.hpp"
@@ -19,40 +19,13 @@
 namespace wctgv::foam {
 namespace {
 
+using fixture::setEntry;
+using fixture::small;
 using wctgv::testing::expectError;
 using wctgv::testing::TempDir;
 
-// Dimensional scales far from 1 and a large p_ref, so that a check in the wrong units, or one
-// whose tolerance is relative to p_ref alone, fails.
-Scene small(FoamSolver solver = FoamSolver::SonicLiquidFoam,
-            FoamFormat format = FoamFormat::Ascii) {
-  Scene s;
-  s.cells = 8;
-  s.scales.length = 0.5;
-  s.scales.velocity = 2.0;
-  s.scales.density = 1000.0;
-  s.scales.pRef = 1e5;
-  s.scales.mach = 0.2;
-  s.scales.reynolds = 50;
-  s.solver = solver;
-  s.viscousForm = viscousFormOf(solver);
-  s.format = format;
-  s.endTime = 0.1;
-  s.writeInterval = 0.05;
-  return s;
-}
-
 std::vector<std::string> check(const std::string& dir) {
   return checkCase(CaseReader(dir), readScene(dir), {sceneDictPath(dir), true});
-}
-
-// The line `key ...;` of a file replaced by `key value;`.
-void setEntry(const std::string& file, const std::string& key, const std::string& value) {
-  const std::string text = readFile(file);
-  const std::regex line("\n" + key + " +[^;]*;");
-  ASSERT_TRUE(std::regex_search(text, line)) << file << " has no " << key;
-  writeFileAtomic(file, std::regex_replace(text, line, "\n" + key + " " + value + ";",
-                                           std::regex_constants::format_first_only));
 }
 
 TEST(CaseCheck, ACaseAsInitWroteItPassesWithoutWarnings) {
@@ -250,84 +223,6 @@ TEST(CaseCheck, ASceneFromFlagsChecksTheMeshAndConstantOnly) {
         checkCase(reader, s, {"the flags", false});
       },
       "entry 'mu': 20, but the scene (the flags) gives 10");
-}
-
-TEST(CaseCheck, ACaseWithoutWctgvDictGivesItsSceneFromItsFiles) {
-  for (const FoamSolver solver : {FoamSolver::SonicLiquidFoam, FoamSolver::RhoPimpleFoam})
-    for (const auto state :
-         {analytic::InitialState::WeaklyCompressible, analytic::InitialState::Classic})
-      for (const CellValue value : {CellValue::Average, CellValue::Centre}) {
-        TempDir tmp;
-        const std::string dir = tmp / "c";
-        Scene s = small(solver, FoamFormat::Binary);
-        s.initialState = state;
-        s.cellValue = value;
-        writeCase(dir, s, false);
-        fs::remove(sceneDictPath(dir));
-        const Scene r = sceneFromCaseFiles(CaseReader(dir));
-        SCOPED_TRACE(std::string(toString(solver)) + " " + analytic::toString(state) + " " +
-                     toString(value));
-        EXPECT_EQ(r.cells, s.cells);
-        EXPECT_EQ(r.solver, s.solver);
-        EXPECT_EQ(r.viscousForm, s.viscousForm);
-        EXPECT_EQ(r.initialState, s.initialState);
-        EXPECT_EQ(r.cellValue, s.cellValue);
-        EXPECT_EQ(r.format, s.format);
-        for (const auto& [got, want] :
-             std::vector<std::pair<double, double>>{{r.scales.length, s.scales.length},
-                                                    {r.scales.velocity, s.scales.velocity},
-                                                    {r.scales.density, s.scales.density},
-                                                    {r.scales.pRef, s.scales.pRef},
-                                                    {r.scales.mach, s.scales.mach},
-                                                    {r.scales.reynolds, s.scales.reynolds},
-                                                    {r.endTime, s.endTime},
-                                                    {r.writeInterval, s.writeInterval}})
-          EXPECT_NEAR(got, want, 1e-12 * std::abs(want));
-        // The recovered scene passes the whole check, controlDict's warnings at most.
-        EXPECT_NO_THROW(checkCase(CaseReader(dir), r, {"the case files", true}));
-      }
-}
-
-// A time step whose acoustic Courant number is outside the scene's range (a controlDict edited by
-// hand, deltaT 100 times init's) gives the default courant, so that the scene is still found and
-// the different step is the check's warning, as for a case with wctgvDict.
-TEST(CaseCheck, ACaseWithoutWctgvDictWithAStepOutsideTheCourantRangeGivesTheDefault) {
-  TempDir tmp;
-  const std::string dir = tmp / "c";
-  const Scene s = small();
-  writeCase(dir, s, false);
-  fs::remove(sceneDictPath(dir));
-  const std::string dt = number(100 * s.scales.toTime(foam::timeStep(s)));
-  setEntry(dir + "/system/controlDict", "deltaT", dt);
-  const Scene r = sceneFromCaseFiles(CaseReader(dir));
-  EXPECT_EQ(r.courant, Scene{}.courant);
-  EXPECT_NEAR(r.scales.mach, s.scales.mach, 1e-12 * s.scales.mach);
-  const auto warnings = checkCase(CaseReader(dir), r, {"the case files", true});
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("entry 'deltaT': " + dt + ", but the scene (the case files) gives"),
-            std::string::npos)
-      << warnings[0];
-}
-
-TEST(CaseCheck, ACaseWithoutWctgvDictThatIsNoWcTgvIsAnError) {
-  TempDir tmp;
-  const std::string dir = tmp / "c";
-  const Scene s = small();
-  writeCase(dir, s, false);
-  fs::remove(sceneDictPath(dir));
-  VolField U = initialFields(s)[0];
-  U.values[7] *= 1.001;  // no scale of the vortex gives this
-  writeVolField(dir + "/0", "0", U, s.format);
-  expectError<InputError>([&] { sceneFromCaseFiles(CaseReader(dir)); },
-                          dir +
-                              "/0/U: the initial fields are not those of a WC-TGV scene with the "
-                              "mesh and constant/ of this case (tried wc average, wc centre, "
-                              "classic average, classic centre)");
-  setEntry(dir + "/system/controlDict", "application", "icoFoam");
-  expectError<InputError>([&] { sceneFromCaseFiles(CaseReader(dir)); },
-                          dir +
-                              "/system/controlDict: entry 'application': expected "
-                              "sonicLiquidFoam or rhoPimpleFoam, got 'icoFoam'");
 }
 
 }  // namespace

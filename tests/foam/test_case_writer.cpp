@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/fs.hpp"
 #include "core/time.hpp"
+#include "foam/case_fixture.hpp"
 #include "foam/case_writer.hpp"
 #include "foam/field_reader.hpp"
 #include "foam/scene_dict.hpp"
@@ -21,21 +22,7 @@ namespace {
 
 using wctgv::testing::expectError;
 using wctgv::testing::TempDir;
-
-Scene small(FoamFormat format = FoamFormat::Ascii) {
-  Scene s;
-  s.cells = 8;
-  s.scales.length = 0.5;
-  s.scales.velocity = 2.0;
-  s.scales.density = 1000.0;
-  s.scales.pRef = 1e5;
-  s.scales.mach = 0.2;
-  s.scales.reynolds = 50;
-  s.format = format;
-  s.endTime = 0.1;
-  s.writeInterval = 0.05;
-  return s;
-}
+using fixture::small;
 
 std::size_t entries(const std::string& dir) {
   std::size_t n = 0;
@@ -86,8 +73,8 @@ TEST(CaseWriter, FieldsAreTheExactCellAveragesAtTheDimensionalScale) {
 
 TEST(CaseWriter, BinaryHoldsTheSameValuesAsAscii) {
   TempDir tmp;
-  writeCase(tmp / "a", small(FoamFormat::Ascii), false);
-  writeCase(tmp / "b", small(FoamFormat::Binary), false);
+  writeCase(tmp / "a", small(FoamSolver::SonicLiquidFoam, FoamFormat::Ascii), false);
+  writeCase(tmp / "b", small(FoamSolver::SonicLiquidFoam, FoamFormat::Binary), false);
   for (const char* f : {"0/U", "0/p"}) {
     const FieldFile a = readField(tmp / ("a/" + std::string(f)));
     const FieldFile b = readField(tmp / ("b/" + std::string(f)));
