@@ -120,6 +120,9 @@ set_source_files_properties(study/spec.cpp PROPERTIES COMPILE_DEFINITIONS
 add_library(wctgv_cli
   cli/common.cpp
   cli/errors.cpp
+  cli/errors_cases.cpp
+  cli/errors_convergence.cpp
+  cli/errors_particles.cpp
   cli/export.cpp
   cli/init.cpp
   cli/reference.cpp

@@ -1,5 +1,6 @@
 // `wctgv errors CASE...`: how far each written time of each case is from the analytic WC-TGV; with
-// several cases of one study, the observed convergence order of each norm.
+// several cases of one study, the observed convergence order of each norm; with --particles,
+// another code's particle files against the scene of the one case (cli/errors_modes.hpp).
 #pragma once
 
 #include <iosfwd>

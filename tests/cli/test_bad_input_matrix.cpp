@@ -532,7 +532,9 @@ std::vector<Row> table(const std::string& dictText) {
          {"'X_L2=1'"});
   errors("--require-order word", {"{CASE}", "--require-order", "U_L2=abc"}, kUsage, {"'U_L2=abc'"});
   errors("--require-order nan", {"{CASE}", "--require-order", "U_L2=nan"}, kUsage, {"'U_L2=nan'"});
-  errors("--require-order one case", {"--require-order", "U_L2=1.8"}, kUsage, {"--require-order"});
+  errors("--require-order one case", {"--require-order", "U_L2=1.8"}, kUsage,
+         {"--require-order is for two or more OpenFOAM cases (their orders), not one OpenFOAM "
+          "case"});
   errors("scene flag with wctgvDict", {"--mach", "0.1"}, kUsage, {"wctgvDict", "--mach"});
   errors("unknown flag", {"--bogus"}, kUsage, {"--bogus"});
   errors("--against word", {"--against", "exact"}, kUsage,

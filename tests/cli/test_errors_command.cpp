@@ -88,6 +88,47 @@ TEST(ErrorsCommand, AllTimesFailingKeepsTheEarlierResults) {
   EXPECT_EQ(readFile(dir + "/postProcessing/wctgv/errors.csv"), good);
 }
 
+// Each mode refuses, before anything is measured, the flags it would ignore: the flag, what it is
+// for and the mode of the call in one line.
+TEST(ErrorsCommand, EachModeRefusesTheFlagsOfTheOthers) {
+  TempDir tmp;
+  const std::string a = makeCase(tmp, "a", 8), b = makeCase(tmp, "b", 16);
+  const std::string particles =
+      "--particles (another code's files, against the scene of "
+      "CASE/system/wctgvDict)";
+  std::ostringstream out, err;
+  ErrorsOptions o = options({a});
+  o.allowCount = true;
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "--allow-count is for " + particles + ", not one OpenFOAM case");
+  o = options({a, b});
+  o.times = {0.5};
+  expectError<UsageError>(
+      [&] { runErrors(o, out, err); },
+      "--times is for " + particles + ", not two or more OpenFOAM cases (their orders)");
+  o = options({a});
+  o.requireOrder = {"U_L2=1"};
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "--require-order is for two or more OpenFOAM cases (their orders), not "
+                          "one OpenFOAM case");
+  o = options({a});
+  o.particles = a + "/p.csv";
+  o.time = "latest";
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "--time is for OpenFOAM cases, not " + particles);
+  o.time = "all";
+  o.pRef = 2.0;  // a scene flag given by its value alone
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "--p-ref is for OpenFOAM cases, not " + particles);
+  o.pRef = ErrorsOptions{}.pRef;
+  o.allowMixed = true;
+  expectError<UsageError>([&] { runErrors(o, out, err); },
+                          "--allow-mixed is for OpenFOAM cases, not " + particles);
+  EXPECT_TRUE(out.str().empty()) << out.str();
+  EXPECT_FALSE(std::filesystem::exists(a + "/postProcessing"));
+  EXPECT_FALSE(std::filesystem::exists(b + "/postProcessing"));
+}
+
 TEST(ErrorsCommand, SceneComesFromTheDictOrFromFlagsNeverBoth) {
   TempDir tmp;
   const std::string dir = makeCase(tmp, "c", 8);
