@@ -23,20 +23,23 @@ Mode modeOf(const ErrorsOptions& o) {
   return o.cases.size() > 1 ? Convergence : OneCase;
 }
 
+struct ModeName {
+  Mode mode;
+  const char* name;
+};
+const ModeName modeNames[] = {
+    {Particles, "--particles (another code's files, against the scene of CASE/system/wctgvDict)"},
+    {OneCase, "one OpenFOAM case"},
+    {Convergence, "two or more OpenFOAM cases (their orders)"},
+};
+
 // How a refusal names a set of modes: the modes a flag is for, or the one of the call.
 std::string modesText(unsigned modes) {
-  switch (modes) {
-    case Particles:
-      return "--particles (another code's files, against the scene of CASE/system/wctgvDict)";
-    case OneCase:
-      return "one OpenFOAM case";
-    case Convergence:
-      return "two or more OpenFOAM cases (their orders)";
-    case OpenFoamCases:
-      return "OpenFOAM cases";
-    default:
-      return "any call";
-  }
+  if (modes == OpenFoamCases) return "OpenFOAM cases";
+  std::string text;
+  for (const ModeName& m : modeNames)
+    if (modes & m.mode) text += (text.empty() ? "" : " or ") + std::string(m.name);
+  return text;
 }
 
 // Given: not the value the flag leaves when absent (ErrorsOptions' default).
