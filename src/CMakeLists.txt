@@ -5,6 +5,7 @@ add_library(wctgv_core
   core/process.cpp
   foam/case_check.cpp
   foam/case_reader.cpp
+  foam/case_scene.cpp
   foam/case_writer.cpp
   foam/centre_probes.cpp
   foam/dictionary.cpp
@@ -33,7 +34,12 @@ add_library(wctgv_core
   particles/hdf5_reader.cpp
   particles/readers.cpp
   particles/series.cpp
-  particles/vtk_reader.cpp
+  particles/legacy_vtk_reader.cpp
+  particles/pvd_reader.cpp
+  particles/vtk_binary.cpp
+  particles/vtk_values.cpp
+  particles/vtk_xml_reader.cpp
+  particles/xml_scanner.cpp
   particles/initial_state.cpp
   particles/writers.cpp
   reference/spectral.cpp
@@ -114,6 +120,9 @@ set_source_files_properties(study/spec.cpp PROPERTIES COMPILE_DEFINITIONS
 add_library(wctgv_cli
   cli/common.cpp
   cli/errors.cpp
+  cli/errors_cases.cpp
+  cli/errors_convergence.cpp
+  cli/errors_particles.cpp
   cli/export.cpp
   cli/init.cpp
   cli/reference.cpp
