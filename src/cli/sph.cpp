@@ -107,9 +107,10 @@ void runSph(const SphOptions& o, std::ostream& out, std::ostream& err) {
     foam::writeScene(o.casePath, scene);
   }
   run::RunOptions ro;
-  ro.threads = o.threads;
   ro.against = against;
   ro.settings = o.settings;
+  // Its own --threads, which takes 0 (OpenMP's default), the runner's default.
+  if (o.threads > 0) ro.settings["threads"] = std::to_string(o.threads);
   ProgressLine progress(err, o.progress || ::isatty(2));
   run::RunResult r;
   try {

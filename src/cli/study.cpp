@@ -145,9 +145,6 @@ void setupRunCase(CLI::App& app) {
       ->required();
   // Each solver's own settings, as its runner declares them (its name in the help).
   for (const run::Runner* r : run::runners()) addSettings(*sub, *r, o->settings);
-  sub->add_option("--threads", o->threads, "OpenMP threads of an in-process solver (sph)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
   sub->add_option("--against", o->against, "measure against analytic or spectral")
       ->capture_default_str();
   sub->callback([o]() {
@@ -159,7 +156,6 @@ void setupRunCase(CLI::App& app) {
 void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   const run::Runner& runner = run::runner(o.solver, "--solver");
   run::RunOptions ro;
-  ro.threads = o.threads;
   ro.against = metrics::parseAgainst(o.against, "--against");
   for (const auto& [name, value] : o.settings) {
     const auto own = runner.settings();

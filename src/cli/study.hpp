@@ -26,7 +26,6 @@ struct StudyOptions {
 
 struct RunCaseOptions {
   std::string casePath, solver;
-  int threads = 1;
   std::string against = "analytic";
   // The solvers' own settings given (run::Setting), by name: only the chosen solver's may be.
   std::map<std::string, std::string> settings;

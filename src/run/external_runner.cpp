@@ -119,10 +119,8 @@ class ExternalRunner : public Runner {
            "{examples}/pysph/wctgv_pysph.py --state {state} --output {output} ...\" "
            "(docs/external.md)";
   }
-  int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
-  std::vector<std::string> flags(const RunOptions& o) const override {
-    return {"--threads", std::to_string(o.threads)};
-  }
+  std::vector<Setting> settings() const override { return {threadsSetting()}; }
+  int slots(const RunOptions& o) const override { return std::max(1, count(o, "threads")); }
 
   void clear(const std::string& casePath) const override {
     fs::remove_all(casePath + "/external");
@@ -137,7 +135,7 @@ class ExternalRunner : public Runner {
       throw InputError(foam::sceneDictPath(casePath) + ": " + missing);
     const ParticleFileOptions measuring = measureOptions(casePath, scene, o.against);
     const Paths p = pathsOf(casePath, scene);
-    const std::string command = commandLine(casePath, scene, p, o.threads);
+    const std::string command = commandLine(casePath, scene, p, count(o, "threads"));
     fs::create_directories(p.output);
     particles::ExportOptions exported;
     exported.dimensional = scene.external.dimensional;
@@ -176,9 +174,7 @@ class ExternalRunner : public Runner {
 
   Measured measure(const std::string& casePath, const MeasureOptions& o,
                    std::ostream& log) const override {
-    const Scene scene = o.scene ? o.scene(casePath, 0) : foam::readScene(casePath);
-    if (!o.caseChecked && !o.scene)
-      checkCase(casePath, scene, foam::sceneDictPath(casePath), true, log);
+    const Scene scene = measuredScene(casePath, o, false, nullptr, log).scene;
     return measureParticleFiles(casePath, pathsOf(casePath, scene).output,
                                 measureOptions(casePath, scene, o.against), log);
   }

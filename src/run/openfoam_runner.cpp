@@ -210,31 +210,7 @@ class OpenfoamRunner : public Runner {
   Measured measure(const std::string& path, const MeasureOptions& o,
                    std::ostream& out) const override {
     const foam::CaseReader reader(path);
-    Measured r;
-    r.path = path;
-    std::error_code ec;
-    const bool fromDict = fs::exists(foam::sceneDictPath(path), ec);
-    std::string source = foam::sceneDictPath(path);
-    if (o.scene) {
-      r.scene = o.scene(path, reader.mesh().cells);
-      if (!fromDict) source = o.sceneSource;
-    } else if (fromDict) {
-      r.scene = foam::readScene(path);
-    } else {
-      r.scene = foam::sceneFromCaseFiles(reader);
-      source = "the case files";
-    }
-    if (!fromDict)
-      out << path << ": no system/wctgvDict: the scene is from " << source << ": "
-          << toString(r.scene.solver) << ", " << r.scene.cells << "x" << r.scene.cells << ", L "
-          << formatNumber(r.scene.scales.length) << ", U0 " << formatNumber(r.scene.scales.velocity)
-          << ", Ma " << formatNumber(r.scene.scales.mach) << ", Re "
-          << formatNumber(r.scene.scales.reynolds) << ", "
-          << analytic::toString(r.scene.initialState) << " state, cellValue "
-          << toString(r.scene.cellValue) << "\n";
-    if (!o.caseChecked)
-      for (const auto& w : foam::checkCase(reader, r.scene, {source, fromDict}))
-        out << "wctgv: warning: " << w << "\n";
+    Measured r = measuredScene(path, o, true, &reader, out);
     const auto written = reader.times();
     if (o.requireRun && (o.times == "all" || o.times == "latest") &&
         std::none_of(written.begin(), written.end(),
@@ -312,7 +288,7 @@ class OpenfoamRunner : public Runner {
   }
 
  private:
-  int processes(const RunOptions& o) const { return std::stoi(setting(o, "processes")); }
+  int processes(const RunOptions& o) const { return count(o, "processes"); }
 };
 
 }  // namespace

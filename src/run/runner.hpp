@@ -21,6 +21,10 @@
 #include "run/record.hpp"
 #include "scene/scene.hpp"
 
+namespace wctgv::foam {
+class CaseReader;
+}
+
 namespace wctgv::run {
 
 // One of a solver's own run-time settings (OpenFOAM's MPI ranks, the particle solver's engine):
@@ -33,10 +37,19 @@ struct Setting {
   std::string value;  // the default ("false" for a switch)
   std::string help;
   std::vector<std::string> choices;
+  // Empty where the setting takes `given`, else why not ("expected a positive whole number, got
+  // '0'"): what a flag's or a spec's message says after its name.
+  std::string refusal(const std::string& given) const;
 };
 
+// Every setting of the runners, each name once (runners share `threads`), in the table's order.
+std::vector<Setting> allSettings();
+
+// `threads`: a run's threads, the particle solver's OpenMP threads or an external command's
+// {threads}, a setting of each runner that takes them; its default, 0, is OpenMP's (all cores).
+Setting threadsSetting();
+
 struct RunOptions {
-  int threads = 0;  // OpenMP threads of an in-process solver (or {threads} of a command); 0: all
   // What the run is measured against (its errors files: Runner::resultsDir(CASE, against)).
   metrics::Against against = metrics::Against::Analytic;
   // Runners' settings by name, as given; one a runner does not have is not its business, and one
@@ -129,6 +142,10 @@ class Runner {
   // The value of its setting `name` in `options`, else the default; UsageError "--NAME: expected
   // ..." for a value the setting does not take.
   std::string setting(const RunOptions& options, const std::string& name) const;
+  // A Count setting's value as a number.
+  int count(const RunOptions& options, const std::string& name) const {
+    return std::stoi(setting(options, name));
+  }
   // The cores a run takes and its `wctgv run-case` flags (its settings given in `options` among
   // them).
   virtual int slots(const RunOptions& options) const = 0;
@@ -173,6 +190,13 @@ const Runner& runner(const std::string& name, const std::string& what);
 // a line "wctgv: warning: ..." on `log`. `sceneSource` names where the scene came from.
 void checkCase(const std::string& casePath, const Scene& scene, const std::string& sceneSource,
                bool fromDict, std::ostream& log);
+
+// The start of every runner's measure(): the case's path and scene, MeasureOptions::scene's, else
+// its wctgvDict's, else (`fromCaseFiles`: the mesh solver's) the one the case's files give (said
+// on `log`), checked against the case unless the caller has. `reader`: the case's, where the
+// runner has read it already; else it is read here if needed.
+Measured measuredScene(const std::string& casePath, const MeasureOptions& options,
+                       bool fromCaseFiles, const foam::CaseReader* reader, std::ostream& log);
 
 // One run, the unit of a study: checks the case, clears, runs, writes the record last.
 RunResult runCase(const Runner& runner, const std::string& casePath, const RunOptions& options,

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cassert>
+#include <optional>
 #include <ostream>
 
 #include "core/error.hpp"
@@ -35,17 +36,18 @@ const Runner& runner(const std::string& name, const std::string& what) {
   throw UsageError(what + ": expected " + alternatives(runnerNames()) + ", got '" + name + "'");
 }
 
-std::string Runner::setting(const RunOptions& options, const std::string& name) const {
-  const auto all = settings();
-  const auto it =
-      std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.name == name; });
-  assert(it != all.end() && "a runner reads only its own settings");
-  const auto given = options.settings.find(name);
-  if (given == options.settings.end()) return it->value;
-  const std::string& v = given->second;
-  const std::string flag = "--" + name;
-  switch (it->kind) {
-    case Setting::Kind::Count: {
+Setting threadsSetting() {
+  return {"threads",
+          Setting::Kind::Count,
+          "0",
+          "threads of a run: the particle solver's OpenMP threads, an external command's "
+          "{threads} (default 0: OpenMP's, all cores; {threads} 1)",
+          {}};
+}
+
+std::string Setting::refusal(const std::string& v) const {
+  switch (kind) {
+    case Kind::Count: {
       std::size_t used = 0;
       long n = 0;
       try {
@@ -54,19 +56,38 @@ std::string Runner::setting(const RunOptions& options, const std::string& name) 
         used = 0;
       }
       if (used != v.size() || used == 0 || n < 1)
-        throw UsageError(flag + ": expected a positive whole number, got '" + v + "'");
-      return v;
+        return "expected a positive whole number, got '" + v + "'";
+      return "";
     }
-    case Setting::Kind::Switch:
-      if (v != "true" && v != "false")
-        throw UsageError(flag + ": expected true or false, got '" + v + "'");
-      return v;
-    case Setting::Kind::Choice:
+    case Kind::Switch:
+      return v == "true" || v == "false" ? "" : "expected true or false, got '" + v + "'";
+    case Kind::Choice:
       break;
   }
-  if (std::find(it->choices.begin(), it->choices.end(), v) == it->choices.end())
-    throw UsageError(flag + ": expected " + alternatives(it->choices) + ", got '" + v + "'");
-  return v;
+  if (std::find(choices.begin(), choices.end(), v) == choices.end())
+    return "expected " + alternatives(choices) + ", got '" + v + "'";
+  return "";
+}
+
+std::vector<Setting> allSettings() {
+  std::vector<Setting> all;
+  for (const Runner* r : runners())
+    for (const Setting& s : r->settings())
+      if (std::none_of(all.begin(), all.end(), [&](const Setting& a) { return a.name == s.name; }))
+        all.push_back(s);
+  return all;
+}
+
+std::string Runner::setting(const RunOptions& options, const std::string& name) const {
+  const auto all = settings();
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&](const Setting& s) { return s.name == name; });
+  assert(it != all.end() && "a runner reads only its own settings");
+  const auto given = options.settings.find(name);
+  if (given == options.settings.end()) return it->value;
+  if (const std::string why = it->refusal(given->second); !why.empty())
+    throw UsageError("--" + name + ": " + why);
+  return given->second;
 }
 
 std::vector<std::string> Runner::flags(const RunOptions& options) const {
@@ -94,6 +115,38 @@ void checkCase(const std::string& casePath, const Scene& scene, const std::strin
   const foam::CaseReader reader(casePath);
   for (const auto& w : foam::checkCase(reader, scene, {sceneSource, fromDict}))
     log << "wctgv: warning: " << w << "\n";
+}
+
+Measured measuredScene(const std::string& path, const MeasureOptions& o, bool fromCaseFiles,
+                       const foam::CaseReader* reader, std::ostream& log) {
+  Measured r;
+  r.path = path;
+  std::optional<foam::CaseReader> own;
+  auto caseFiles = [&]() -> const foam::CaseReader& { return reader ? *reader : own.emplace(path); };
+  std::error_code ec;
+  const bool fromDict = fs::exists(foam::sceneDictPath(path), ec);
+  std::string source = foam::sceneDictPath(path);
+  if (o.scene) {
+    r.scene = o.scene(path, caseFiles().mesh().cells);
+    if (!fromDict) source = o.sceneSource;
+  } else if (fromDict || !fromCaseFiles) {
+    r.scene = foam::readScene(path);  // without a wctgvDict, the error that says so
+  } else {
+    r.scene = foam::sceneFromCaseFiles(caseFiles());
+    source = "the case files";
+  }
+  if (!fromDict)
+    log << path << ": no system/wctgvDict: the scene is from " << source << ": "
+        << toString(r.scene.solver) << ", " << r.scene.cells << "x" << r.scene.cells << ", L "
+        << formatNumber(r.scene.scales.length) << ", U0 " << formatNumber(r.scene.scales.velocity)
+        << ", Ma " << formatNumber(r.scene.scales.mach) << ", Re "
+        << formatNumber(r.scene.scales.reynolds) << ", "
+        << analytic::toString(r.scene.initialState) << " state, cellValue "
+        << toString(r.scene.cellValue) << "\n";
+  if (!o.caseChecked)
+    for (const auto& w : foam::checkCase(caseFiles(), r.scene, {source, fromDict}))
+      log << "wctgv: warning: " << w << "\n";
+  return r;
 }
 
 RunResult runCase(const Runner& runner, const std::string& casePath, const RunOptions& options,

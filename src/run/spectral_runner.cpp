@@ -86,11 +86,7 @@ class SpectralRunner : public Runner {
   Measured measure(const std::string& casePath, const MeasureOptions& o,
                    std::ostream& log) const override {
     const foam::CaseReader reader(casePath);
-    Measured r;
-    r.path = casePath;
-    r.scene = o.scene ? o.scene(casePath, reader.mesh().cells) : foam::readScene(casePath);
-    if (!o.caseChecked && !o.scene)
-      checkCase(casePath, r.scene, foam::sceneDictPath(casePath), true, log);
+    Measured r = measuredScene(casePath, o, false, &reader, log);
     const Scene& scene = r.scene;
     const auto selected = foam::selectTimes(writeTimes(scene), o.times);
     std::vector<double> times;

@@ -128,7 +128,8 @@ class SphRunner : public Runner {
     return key.rfind("sph.", 0) == 0 || physicsKey(key);
   }
   std::vector<Setting> settings() const override {
-    return {{"engine",
+    return {threadsSetting(),
+            {"engine",
              Setting::Kind::Choice,
              "vector",
              "the particle solver's engine: vector, or reference (the scalar one the tests and the "
@@ -140,12 +141,7 @@ class SphRunner : public Runner {
              "particles.vtp also carries the exact solution and the errors (for ParaView)",
              {}}};
   }
-  int slots(const RunOptions& o) const override { return std::max(1, o.threads); }
-  std::vector<std::string> flags(const RunOptions& o) const override {
-    auto f = Runner::flags(o);
-    f.insert(f.begin(), {"--threads", std::to_string(o.threads)});
-    return f;
-  }
+  int slots(const RunOptions& o) const override { return std::max(1, count(o, "threads")); }
 
   void clear(const std::string& casePath) const override {
     fs::remove_all(casePath + "/sph");
@@ -161,7 +157,7 @@ class SphRunner : public Runner {
     RunRecord& r = result.record;
     std::vector<metrics::TimeErrors>& times = result.times;
     const Stopwatch clock(RUSAGE_SELF);
-    if (o.threads > 0) omp_set_num_threads(o.threads);
+    if (const int threads = count(o, "threads"); threads > 0) omp_set_num_threads(threads);
     sph::Solver solver(
         scene, setting(o, "engine") == "reference" ? sph::Engine::Reference : sph::Engine::Vector);
     const auto& s = scene.scales;
@@ -254,11 +250,7 @@ class SphRunner : public Runner {
   // The particles files a run wrote, measured again.
   Measured measure(const std::string& casePath, const MeasureOptions& o,
                    std::ostream& out) const override {
-    Measured r;
-    r.path = casePath;
-    r.scene = o.scene ? o.scene(casePath, 0) : foam::readScene(casePath);
-    if (!o.caseChecked && !o.scene)
-      checkCase(casePath, r.scene, foam::sceneDictPath(casePath), true, out);
+    Measured r = measuredScene(casePath, o, false, nullptr, out);
     const std::string dir = casePath + "/sph";
     const auto selected = foam::selectTimes(foam::listTimes(dir), o.times);
     std::vector<double> times;

@@ -62,7 +62,7 @@ const std::vector<std::string>& figureNames() {
 Spec parseSpec(std::string_view text, const std::string& file) {
   const Dictionary d = Dictionary::parse(text, file);
   d.rejectUnknown(
-      {"FoamFile", "name", "title", "scene", "vary", "solvers", "processes", "figures", "against",
+      {"FoamFile", "name", "title", "scene", "vary", "solvers", "settings", "figures", "against",
        "expect"});
   Spec s;
   s.file = file;
@@ -138,12 +138,20 @@ Spec parseSpec(std::string_view text, const std::string& file) {
       throw InputError(foam::where(d, d.require("against")) + e.what());
     }
   }
-  if (d.find("processes")) {
-    const long p = d.integer("processes");
-    if (p < 1 || p > 1024)
-      throw InputError(foam::where(d, d.require("processes")) +
-                       "expected a number of MPI ranks in [1, 1024], got " + std::to_string(p));
-    s.processes = static_cast<int>(p);
+  if (d.find("settings")) {
+    const Dictionary& given = d.subDict("settings");
+    const std::vector<run::Setting> known = run::allSettings();
+    std::vector<std::string> names;
+    for (const run::Setting& k : known) names.push_back(k.name);
+    given.rejectUnknown(names);
+    for (const auto& e : given.entries()) {
+      const std::string value = given.word(e.key);
+      const auto k = std::find_if(known.begin(), known.end(),
+                                  [&](const run::Setting& x) { return x.name == e.key; });
+      if (const std::string why = k->refusal(value); !why.empty())
+        throw InputError(foam::where(given, e) + why);
+      s.settings[e.key] = value;
+    }
   }
   if (d.find("figures")) {
     for (const auto& t : listItems(d, d.require("figures"))) {

@@ -6,7 +6,7 @@
 //   scene    { reynolds inf; cells 64; endTime 1; sph { shifting true; } }   // over the defaults
 //   vary     { mach (0.05 0.1 0.2); initialState (classic wc); }   // every combination
 //   solvers  (openfoam sph);                // openfoam: the scene's OpenFOAM solver
-//   processes 1;                            // MPI ranks of each OpenFOAM run (decomposePar)
+//   settings { processes 2; threads 1; }    // the runners' own (run::Setting), to each job
 //   figures  (centrePressure ke);           // what `wctgv report` draws
 //   expect   { headline { measure noiseRatio; cells 64; max 0.3; } }   // see expect.hpp
 //
@@ -14,6 +14,7 @@
 // typo fails at its line as it does there.
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,7 +42,9 @@ struct Spec {
   foam::Dictionary scene;  // a default wctgvDict with the spec's scene {} laid over it
   std::vector<Axis> vary;
   std::vector<std::string> solvers;  // runner names (run/runner.hpp); all when not given
-  int processes = 1;
+  // The runners' settings (run/runner.hpp) by name, as `settings { }` gives them: each job's
+  // runner takes those it has, over the study's own defaults (StudyOptions::sphThreads).
+  std::map<std::string, std::string> settings;
   std::vector<std::string> figures;
   // What every run is measured against (`against spectral;`): its errors and records are read
   // from the runner's results directory for that solution.

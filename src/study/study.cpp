@@ -375,8 +375,10 @@ std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
   const std::string exe =
       o.executable.empty() ? fs::read_symlink("/proc/self/exe").string() : o.executable;
   run::RunOptions ro;
-  ro.settings["processes"] = std::to_string(spec.processes);
-  ro.threads = o.sphThreads;
+  ro.settings = spec.settings;
+  // The study's own split of the cores, under what the spec says: runs side by side, one thread
+  // each by default (processes x threads, each job's slots).
+  ro.settings.emplace("threads", std::to_string(o.sphThreads));
   ro.against = spec.against;
   std::vector<Job> jobs;
   for (const Case& c : cases) {

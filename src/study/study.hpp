@@ -33,8 +33,9 @@ struct Job {
 
 struct StudyOptions {
   int cores = 0;           // cores to fill with jobs; 0: the machine's
-  int sphThreads = 1;      // OpenMP threads of each SPH run (one core each by default: runs in
-                           // parallel scale better than threads within one)
+  int sphThreads = 1;      // threads of each SPH (or external) run, under a spec's `threads`: one
+                           // core each by default, as runs in parallel scale better than threads
+                           // within one
   bool force = false;      // start over: remove DIR, every finished run included
   bool keep = false;       // another spec: move the cases it no longer has to DIR/kept/
   bool allowLong = false;  // cases of more than 1e6 time steps (foam::kMaxSteps), as init's flag
@@ -53,7 +54,8 @@ struct StudyOptions {
 // saying so on `out`; with force it starts over. The cases in expansion order.
 std::vector<Case> prepare(const Spec& spec, const std::string& dir, const StudyOptions& options,
                           std::ostream& out);
-// The runs of the cases without a record.
+// The runs of the cases without a record, each with the spec's settings its runner has (over
+// the study's own threads per run).
 std::vector<Job> pendingJobs(const Spec& spec, const std::vector<Case>& cases,
                              const std::string& dir, const StudyOptions& options);
 // Runs the jobs, up to `cores` slots at a time, each one's output in CASE/log.run-<solver>;

@@ -767,10 +767,11 @@ std::vector<Row> table(const std::string& dictText) {
        {at + "4: entry 'solvers': expected a list ( ... )"});
   spec("figures unknown", replaceFirst("figures (ke)", "figures (pie)"), kInput,
        {at + "5: entry 'figures': unknown figure 'pie'"});
-  spec("processes 0", replaceFirst("figures (ke);", "figures (ke);\nprocesses 0;"), kInput,
-       {at + "6: entry 'processes': expected a number of MPI ranks in [1, 1024], got 0"});
-  spec("processes word", replaceFirst("figures (ke);", "figures (ke);\nprocesses two;"), kInput,
-       {at + "6: entry 'processes': expected a number, got 'two'"});
+  spec("settings processes 0",
+       replaceFirst("figures (ke);", "figures (ke);\nsettings { processes 0; }"), kInput,
+       {at + "6: entry 'processes': expected a positive whole number, got '0'"});
+  spec("settings unknown", replaceFirst("figures (ke);", "figures (ke);\nsettings { procs 2; }"),
+       kInput, {at + "6: entry 'procs': unknown entry; expected one of: processes, threads"});
   auto expect = [&](const std::string& name, const std::string& block, std::string n) {
     spec("expect " + name, replaceFirst("figures (ke);", "figures (ke);\nexpect { " + block + " }"),
          kInput, {at + "6: " + n});

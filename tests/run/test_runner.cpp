@@ -71,15 +71,24 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_FALSE(ext.reads("format"));
   // Each runner reads its own settings and passes only those on.
   RunOptions o;
-  o.threads = 2;
+  o.settings = {{"threads", "2"}};
   EXPECT_EQ(of.slots(o), 1);
   EXPECT_EQ(of.flags(o), std::vector<std::string>{});
-  o.settings = {{"processes", "4"}, {"engine", "reference"}, {"with-errors", "true"}};
+  // threads is the particle solver's and the external command's, and nobody else's.
+  EXPECT_EQ(ext.slots(o), 2);
+  EXPECT_EQ(ext.flags(o), (std::vector<std::string>{"--threads", "2"}));
+  EXPECT_EQ(sph.slots(RunOptions{}), 1);  // default 0, OpenMP's: one slot
+  EXPECT_EQ(sph.setting(RunOptions{}, "threads"), "0");
+  o.settings = {{"threads", "2"}, {"processes", "4"}, {"engine", "reference"},
+                {"with-errors", "true"}};
   EXPECT_EQ(of.slots(o), 4);
   EXPECT_EQ(sph.slots(o), 2);
   EXPECT_EQ(of.flags(o), (std::vector<std::string>{"--processes", "4"}));
   EXPECT_EQ(sph.flags(o),
             (std::vector<std::string>{"--threads", "2", "--engine", "reference", "--with-errors"}));
+  std::vector<std::string> names;
+  for (const Setting& s : allSettings()) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"processes", "threads", "engine", "with-errors"}));
   EXPECT_EQ(sph.setting(o, "engine"), "reference");
   EXPECT_EQ(sph.setting(RunOptions{}, "engine"), "vector");
   o.settings = {{"processes", "0"}, {"engine", "fast"}, {"with-errors", "yes"}};
@@ -115,7 +124,7 @@ TEST(SphRunner, MeasuresWhatItWroteAsItMeasuredItWhileRunning) {
   std::ostringstream log;
   Quiet quiet;
   RunOptions o;
-  o.threads = 1;
+  o.settings["threads"] = "1";
   const RunResult r = runCase(sph, c, o, quiet, log);
   ASSERT_TRUE(r.record.ok) << r.record.message;
   ASSERT_EQ(r.times.size(), 3u);
@@ -151,7 +160,7 @@ TEST(SphRunner, MeasuredAgainstTheSpectralReferenceItWritesBesideTheAnalyticResu
   std::ostringstream log;
   Quiet quiet;
   RunOptions o;
-  o.threads = 1;
+  o.settings["threads"] = "1";
   const RunResult analytic = runCase(sph, c, o, quiet, log);
   o.against = metrics::Against::Spectral;
   const RunResult spectral = runCase(sph, c, o, quiet, log);
@@ -267,7 +276,7 @@ TEST(SphRunner, RecordsTheCentrePressureAtEveryStep) {
   std::ostringstream log;
   Quiet quiet;
   RunOptions o;
-  o.threads = 1;
+  o.settings["threads"] = "1";
   const RunResult r = runCase(sph, c, o, quiet, log);
   ASSERT_TRUE(r.record.ok) << r.record.message;
   const auto h = metrics::readCentreCsv(sph.resultsDir(c) + "/centre.csv");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "core/error.hpp"
@@ -111,8 +112,18 @@ TEST(Spec, MistakesFailAtTheirLine) {
       "f.dict:1: entry 'solvers': expected openfoam, sph, spectral and/or external, got 'lbm'");
   expectError<InputError>([] { parseSpec("figures (ke pie);", "f.dict"); },
                           "entry 'figures': unknown figure 'pie'; expected one of: ke, ");
-  expectError<InputError>([] { parseSpec("processes 0;", "f.dict"); },
-                          "entry 'processes': expected a number of MPI ranks in [1, 1024], got 0");
+  expectError<InputError>(
+      [] { parseSpec("name x;\nsettings { processes 2; procs 4; }", "f.dict"); },
+      "f.dict:2: entry 'procs': unknown entry; expected one of: processes, threads, engine, "
+      "with-errors");
+  expectError<InputError>([] { parseSpec("settings\n{\n processes 0;\n}", "f.dict"); },
+                          "f.dict:3: entry 'processes': expected a positive whole number, got '0'");
+  expectError<InputError>([] { parseSpec("settings { engine fast; }", "f.dict"); },
+                          "f.dict:1: entry 'engine': expected vector or reference, got 'fast'");
+  expectError<InputError>([] { parseSpec("settings { threads (1 2); }", "f.dict"); },
+                          "f.dict:1: entry 'threads': expected a single word, got '( 1 2 )'");
+  expectError<InputError>([] { parseSpec("processes 2;", "f.dict"); },
+                          "f.dict:1: entry 'processes': unknown entry; expected one of: ");
   expectError<InputError>(
       [] { parseSpec("study x;", "f.dict"); },
       "f.dict:1: entry 'study': unknown entry; expected one of: FoamFile, name");
@@ -121,6 +132,13 @@ TEST(Spec, MistakesFailAtTheirLine) {
                           "f.dict:3: entry 'cells': cells: expected N in [4, 65536], got 2");
   expectError<UsageError>([] { loadSpec("/nonexistent/spec"); },
                           "/nonexistent/spec: no such spec file or built-in study; built-in: ");
+}
+
+TEST(Spec, SettingsAreTheRunnersOwnByName) {
+  const Spec s = parseSpec("settings { processes 2; threads 3; with-errors true; }", "f.dict");
+  EXPECT_EQ(s.settings, (std::map<std::string, std::string>{
+                            {"processes", "2"}, {"threads", "3"}, {"with-errors", "true"}}));
+  EXPECT_TRUE(parseSpec("name x;", "f.dict").settings.empty());
 }
 
 TEST(Spec, AgainstNamesTheSolutionEveryRunIsMeasuredAgainst) {

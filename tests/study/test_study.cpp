@@ -90,6 +90,38 @@ TEST(Study, KeepMovesTheDroppedCasesAsideAndForceStartsOver) {
 
 // The guard of `wctgv init`: a slip such as reynolds 0.001 plans millions of steps; the study
 // refuses it as init does, before any case is written, and --allow-long lets it through.
+// A spec's settings reach each job's runner (its run-case flags, its slots), over the study's
+// own threads per run; a setting a runner does not have is not passed to it.
+TEST(Study, TheSpecsSettingsReachEveryJobsRunner) {
+  TempDir tmp;
+  const std::string dir = tmp / "s";
+  std::ostringstream out;
+  const Spec spec = parseSpec(
+      "name s;\nscene { mach 0.2; endTime 0.1; writeInterval 0.05; }\nsolvers (openfoam sph);\n"
+      "settings { processes 2; engine reference; }\n",
+      "s.dict");
+  StudyOptions o;
+  o.sphThreads = 3;
+  auto jobs = pendingJobs(spec, prepare(spec, dir, o, out), dir, o);
+  ASSERT_EQ(jobs.size(), 2u);
+  auto tail = [](const Job& j) { return std::vector<std::string>(j.argv.begin() + 5, j.argv.end()); };
+  EXPECT_EQ(jobs[0].runner->name(), "openfoam");
+  EXPECT_EQ(tail(jobs[0]), (std::vector<std::string>{"--processes", "2"}));
+  EXPECT_EQ(jobs[0].slots, 2);
+  EXPECT_EQ(jobs[1].runner->name(), "sph");
+  EXPECT_EQ(tail(jobs[1]), (std::vector<std::string>{"--threads", "3", "--engine", "reference"}));
+  EXPECT_EQ(jobs[1].slots, 3);
+  // The spec's threads over the study's.
+  const Spec one = parseSpec(
+      "name s;\nscene { mach 0.2; endTime 0.1; writeInterval 0.05; }\nsolvers (openfoam sph);\n"
+      "settings { processes 2; threads 1; }\n",
+      "s.dict");
+  jobs = pendingJobs(one, prepare(one, dir, o, out), dir, o);
+  ASSERT_EQ(jobs.size(), 2u);
+  EXPECT_EQ(tail(jobs[1]), (std::vector<std::string>{"--threads", "1"}));
+  EXPECT_EQ(jobs[1].slots, 1);
+}
+
 TEST(Study, RefusesACaseOfMillionsOfStepsAsInitDoes) {
   TempDir tmp;
   const std::string dir = tmp / "s";
