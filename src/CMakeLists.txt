@@ -63,11 +63,13 @@ add_library(wctgv_core
   sph/stage.cpp
   sph/vector_engine.cpp
   study/builtin.cpp
+  study/directory.cpp
   study/expect.cpp
+  study/jobs.cpp
   study/lock.cpp
   study/report.cpp
+  study/results.cpp
   study/spec.cpp
-  study/study.cpp
 )
 # One source, three instruction sets; pair_kernels.cpp picks one at run time (x86-64 only).
 # -fno-math-errno: with errno, sqrt() is a possible library call that GCC will not vectorise, so
