@@ -120,7 +120,6 @@ class ExternalRunner : public Runner {
            "(docs/external.md)";
   }
   std::vector<Setting> settings() const override { return {threadsSetting()}; }
-  int slots(const RunOptions& o) const override { return std::max(1, count(o, "threads")); }
 
   void clear(const std::string& casePath) const override {
     fs::remove_all(casePath + "/external");

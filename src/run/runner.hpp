@@ -146,9 +146,9 @@ class Runner {
   int count(const RunOptions& options, const std::string& name) const {
     return std::stoi(setting(options, name));
   }
-  // The cores a run takes and its `wctgv run-case` flags (its settings given in `options` among
-  // them).
-  virtual int slots(const RunOptions& options) const = 0;
+  // The cores a run takes (by default its `threads` where it has that setting, at least one; else
+  // one) and its `wctgv run-case` flags (its settings given in `options` among them).
+  virtual int slots(const RunOptions& options) const;
   virtual std::vector<std::string> flags(const RunOptions& options) const;
   // How far a running job has got (dimensionless time), from the case and the job's own log (the
   // run-case output); -1 when it cannot tell yet.

@@ -41,7 +41,7 @@ Setting threadsSetting() {
           Setting::Kind::Count,
           "0",
           "threads of a run: the particle solver's OpenMP threads, an external command's "
-          "{threads} (default 0: OpenMP's, all cores; {threads} 1)",
+          "{threads}; unset (0), OpenMP's default (all cores), and {threads} 1",
           {}};
 }
 
@@ -88,6 +88,13 @@ std::string Runner::setting(const RunOptions& options, const std::string& name) 
   if (const std::string why = it->refusal(given->second); !why.empty())
     throw UsageError("--" + name + ": " + why);
   return given->second;
+}
+
+int Runner::slots(const RunOptions& options) const {
+  const auto own = settings();
+  const bool threaded =
+      std::any_of(own.begin(), own.end(), [](const Setting& s) { return s.name == "threads"; });
+  return threaded ? std::max(1, count(options, "threads")) : 1;
 }
 
 std::vector<std::string> Runner::flags(const RunOptions& options) const {

@@ -44,7 +44,6 @@ class SpectralRunner : public Runner {
   bool reads(const std::string& key) const override {
     return key == "cellValue" || physicsKey(key);
   }
-  int slots(const RunOptions&) const override { return 1; }
 
   // The results and this runner's own solution, so that a run solves (and is timed) again; the
   // 64-mode reference other runners are measured against stays.

@@ -141,7 +141,6 @@ class SphRunner : public Runner {
              "particles.vtp also carries the exact solution and the errors (for ParaView)",
              {}}};
   }
-  int slots(const RunOptions& o) const override { return std::max(1, count(o, "threads")); }
 
   void clear(const std::string& casePath) const override {
     fs::remove_all(casePath + "/sph");
