@@ -53,7 +53,8 @@ void setupStudy(CLI::App& app) {
   sub->add_option("DIR", o->dir, "study directory");
   sub->add_option("--cores", o->cores, "cores to fill with runs (default: all)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--sph-threads", o->sphThreads, "OpenMP threads of each SPH run")
+  sub->add_option("--sph-threads", o->sphThreads,
+                  "threads of each SPH or external run, where the spec's settings give none")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--force", o->force,
