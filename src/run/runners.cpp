@@ -128,8 +128,11 @@ Measured measuredScene(const std::string& path, const MeasureOptions& o, bool fr
                        const foam::CaseReader* reader, std::ostream& log) {
   Measured r;
   r.path = path;
-  std::optional<foam::CaseReader> own;
-  auto caseFiles = [&]() -> const foam::CaseReader& { return reader ? *reader : own.emplace(path); };
+  std::optional<foam::CaseReader> own;  // read once, where needed and not given
+  auto caseFiles = [&]() -> const foam::CaseReader& {
+    if (!reader && !own) own.emplace(path);
+    return reader ? *reader : *own;
+  };
   std::error_code ec;
   const bool fromDict = fs::exists(foam::sceneDictPath(path), ec);
   std::string source = foam::sceneDictPath(path);
@@ -147,9 +150,8 @@ Measured measuredScene(const std::string& path, const MeasureOptions& o, bool fr
         << toString(r.scene.solver) << ", " << r.scene.cells << "x" << r.scene.cells << ", L "
         << formatNumber(r.scene.scales.length) << ", U0 " << formatNumber(r.scene.scales.velocity)
         << ", Ma " << formatNumber(r.scene.scales.mach) << ", Re "
-        << formatNumber(r.scene.scales.reynolds) << ", "
-        << analytic::toString(r.scene.initialState) << " state, cellValue "
-        << toString(r.scene.cellValue) << "\n";
+        << formatNumber(r.scene.scales.reynolds) << ", " << analytic::toString(r.scene.initialState)
+        << " state, cellValue " << toString(r.scene.cellValue) << "\n";
   if (!o.caseChecked)
     for (const auto& w : foam::checkCase(caseFiles(), r.scene, {source, fromDict}))
       log << "wctgv: warning: " << w << "\n";

@@ -20,7 +20,7 @@ struct Job {
   int slots = 1;                                          // cores it occupies
   std::vector<std::string> argv;                          // `wctgv run-case ...`
   double endTime = 0;                                     // the scene's, dimensionless
-  std::string command() const;  // argv as one shell-quoted line
+  std::string command() const;                            // argv as one shell-quoted line
 };
 
 // The runs of the cases without a record, each with the spec's settings its runner has (over

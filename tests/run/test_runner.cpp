@@ -79,8 +79,8 @@ TEST(Runners, EachIgnoresTheOtherSolversKeys) {
   EXPECT_EQ(ext.flags(o), (std::vector<std::string>{"--threads", "2"}));
   EXPECT_EQ(sph.slots(RunOptions{}), 1);  // default 0, OpenMP's: one slot
   EXPECT_EQ(sph.setting(RunOptions{}, "threads"), "0");
-  o.settings = {{"threads", "2"}, {"processes", "4"}, {"engine", "reference"},
-                {"with-errors", "true"}};
+  o.settings = {
+      {"threads", "2"}, {"processes", "4"}, {"engine", "reference"}, {"with-errors", "true"}};
   EXPECT_EQ(of.slots(o), 4);
   EXPECT_EQ(sph.slots(o), 2);
   EXPECT_EQ(of.flags(o), (std::vector<std::string>{"--processes", "4"}));

@@ -104,7 +104,9 @@ TEST(Study, TheSpecsSettingsReachEveryJobsRunner) {
   o.sphThreads = 3;
   auto jobs = pendingJobs(spec, prepare(spec, dir, o, out), dir, o);
   ASSERT_EQ(jobs.size(), 2u);
-  auto tail = [](const Job& j) { return std::vector<std::string>(j.argv.begin() + 5, j.argv.end()); };
+  auto tail = [](const Job& j) {
+    return std::vector<std::string>(j.argv.begin() + 5, j.argv.end());
+  };
   EXPECT_EQ(jobs[0].runner->name(), "openfoam");
   EXPECT_EQ(tail(jobs[0]), (std::vector<std::string>{"--processes", "2"}));
   EXPECT_EQ(jobs[0].slots, 2);
