@@ -53,7 +53,8 @@ void setupStudy(CLI::App& app) {
   sub->add_option("DIR", o->dir, "study directory");
   sub->add_option("--cores", o->cores, "cores to fill with runs (default: all)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--sph-threads", o->sphThreads, "OpenMP threads of each SPH run")
+  sub->add_option("--sph-threads", o->sphThreads,
+                  "threads of each SPH or external run, where the spec's settings give none")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--force", o->force,
@@ -145,9 +146,6 @@ void setupRunCase(CLI::App& app) {
       ->required();
   // Each solver's own settings, as its runner declares them (its name in the help).
   for (const run::Runner* r : run::runners()) addSettings(*sub, *r, o->settings);
-  sub->add_option("--threads", o->threads, "OpenMP threads of an in-process solver (sph)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
   sub->add_option("--against", o->against, "measure against analytic or spectral")
       ->capture_default_str();
   sub->callback([o]() {
@@ -159,7 +157,6 @@ void setupRunCase(CLI::App& app) {
 void runRunCase(const RunCaseOptions& o, std::ostream& out) {
   const run::Runner& runner = run::runner(o.solver, "--solver");
   run::RunOptions ro;
-  ro.threads = o.threads;
   ro.against = metrics::parseAgainst(o.against, "--against");
   for (const auto& [name, value] : o.settings) {
     const auto own = runner.settings();

@@ -44,7 +44,6 @@ class SpectralRunner : public Runner {
   bool reads(const std::string& key) const override {
     return key == "cellValue" || physicsKey(key);
   }
-  int slots(const RunOptions&) const override { return 1; }
 
   // The results and this runner's own solution, so that a run solves (and is timed) again; the
   // 64-mode reference other runners are measured against stays.
@@ -86,11 +85,7 @@ class SpectralRunner : public Runner {
   Measured measure(const std::string& casePath, const MeasureOptions& o,
                    std::ostream& log) const override {
     const foam::CaseReader reader(casePath);
-    Measured r;
-    r.path = casePath;
-    r.scene = o.scene ? o.scene(casePath, reader.mesh().cells) : foam::readScene(casePath);
-    if (!o.caseChecked && !o.scene)
-      checkCase(casePath, r.scene, foam::sceneDictPath(casePath), true, log);
+    Measured r = measuredScene(casePath, o, false, &reader, log);
     const Scene& scene = r.scene;
     const auto selected = foam::selectTimes(writeTimes(scene), o.times);
     std::vector<double> times;
