@@ -19,8 +19,6 @@
 #include <vector>
 
 #include "foam/case_reader.hpp"
-// Not used here: run/openfoam_runner.cpp takes sceneFromCaseFiles from this header, where it was.
-#include "foam/case_scene.hpp"
 #include "scene/scene.hpp"
 
 namespace wctgv::foam {

@@ -7,6 +7,7 @@
 #include "core/text.hpp"
 #include "foam/case_check.hpp"
 #include "foam/case_reader.hpp"
+#include "foam/case_scene.hpp"
 #include "foam/scene_dict.hpp"
 #include "run/runner.hpp"
 
