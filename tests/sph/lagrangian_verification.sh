@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Verification of the Lagrangian SPH (`sph { motion lagrangian; }` alone, its preset), Mach 0.1,
 # measured from the particle files as `wctgv sph` writes them:
-# - inviscid 32^2 to t = 5: the vortex kept (measured ke -7.2%, U_L2 2.8e-2 at t = 5), and the
+# - inviscid 32^2 to t = 5: the vortex kept (measured ke -5.2%, U_L2 2.4e-2 at t = 5), and the
 #   particles moved with it;
 # - Re 100, t = 0.5 against the spectral reference, 32^2 and 64^2: U_L2 converges (measured
-#   1.16e-3 -> 3.2e-4, order 1.85; 128^2 does not keep it, docs/sph.md).
+#   7.7e-4 -> 2.2e-4, order 1.78; 128^2 does not keep it, docs/sph.md).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 wctgv=${WCTGV:-$here/${WCTGV_BUILD_DIR:-build}/src/wctgv}
