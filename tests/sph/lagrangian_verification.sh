@@ -6,8 +6,8 @@
 # - Re 100, t = 0.5 against the spectral reference, 32^2 and 64^2: U_L2 converges (measured
 #   7.7e-4 -> 2.2e-4, order 1.78; 128^2 does not keep it, docs/sph.md).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
-wctgv=${WCTGV:-$here/${WCTGV_BUILD_DIR:-build}/src/wctgv}
+# wctgv: $WCTGV (CTest gives it), else the build the scripts find.
+source "$(dirname "$0")/../../scripts/lib/build-dir.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
