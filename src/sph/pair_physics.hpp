@@ -50,11 +50,13 @@ struct RateVariant {
 template <int Viscous, DensityDiffusion Diffusion, class F>
 static inline void withRateFlags(const kernels::RateTerms& t, F&& f) {
   // Moved particles' viscous moments: only with a viscous term, never with tildeU (Eulerian).
-  if (Viscous > 0 && t.latticeTrace > 0) {
-    if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true>{});
-    if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true>{});
-    if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true>{});
-    return f(RateVariant<Viscous, Diffusion, false, false, false, true>{});
+  if constexpr (Viscous > 0) {
+    if (t.latticeTrace > 0) {
+      if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true>{});
+      if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true>{});
+      if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true>{});
+      return f(RateVariant<Viscous, Diffusion, false, false, false, true>{});
+    }
   }
   if (t.shifting && t.tildeU && t.b)
     return f(RateVariant<Viscous, Diffusion, true, true, true, false>{});
