@@ -106,55 +106,133 @@ TEST(VectorEngine, EqualsTheScalarReferenceWithEulerianParticlesAndTheFilter) {
   }
 }
 
-TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const std::size_t n = 900;
-  std::vector<double> x(n), y(n), u(n), v(n), rho(n), V(n, 1.0 / n), P(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = uni(rng);
-    y[i] = uni(rng);
-    rho[i] = 1.0 + 0.01 * std::sin(6.0 * x[i]) * std::cos(4.0 * y[i]);
-  }
-  const double h = 0.05;
-  NeighbourList list(2 * h, 0.3 * h);
-  const std::vector<std::int32_t> order = list.sort(x, y);
-  for (std::vector<double>* a : {&x, &y, &rho}) {
-    std::vector<double> sorted(n);
-    for (std::size_t k = 0; k < n; ++k) sorted[k] = (*a)[static_cast<std::size_t>(order[k])];
-    a->swap(sorted);
-  }
-  list.build(x, y);
-  const kernels::Fields f{x.data(), y.data(), u.data(), v.data(), rho.data(), V.data(), P.data()};
-  const kernels::Neighbours nb{
-      list.count().data(), list.ranges().data(), static_cast<std::size_t>(list.stride()),
-      list.images(),       list.blocks().data(), static_cast<int>(list.blocks().size()) - 1};
-  const kernels::Kernel w{4 * h * h, 1 / h, -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)),
-                          7.0 / (4.0 * M_PI * h * h)};
+// 900 particles at random in the square, in the list's order, with smooth fields on them: what
+// each instruction set's kernels are compared on.
+struct RandomSet {
+  static constexpr std::size_t n = 900;
+  static constexpr double h = 0.05;
+  std::vector<double> x, y, u, v, rho, V, P;
+  NeighbourList list{2 * h, 0.3 * h};
   std::vector<kernels::Table> tables{kernels::generic::table()};
-  if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
-  if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
+  std::vector<double> sums = std::vector<double>(kernels::scratchSlots * kernels::scratchStride(n));
+
+  RandomSet() : x(n), y(n), u(n), v(n), rho(n), V(n, 1.0 / n), P(n) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = uni(rng);
+      y[i] = uni(rng);
+    }
+    const std::vector<std::int32_t> order = list.sort(x, y);
+    for (std::vector<double>* a : {&x, &y}) {
+      std::vector<double> sorted(n);
+      for (std::size_t k = 0; k < n; ++k) sorted[k] = (*a)[static_cast<std::size_t>(order[k])];
+      a->swap(sorted);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      rho[i] = 1.0 + 0.01 * std::sin(6.0 * x[i]) * std::cos(4.0 * y[i]);
+      u[i] = std::sin(2 * M_PI * x[i]) * std::cos(2 * M_PI * y[i]);
+      v[i] = -std::cos(2 * M_PI * x[i]) * std::sin(2 * M_PI * y[i]);
+      P[i] = 100.0 * (rho[i] - 1.0);
+    }
+    list.build(x, y);
+    if (kernels::avx2::supported()) tables.push_back(kernels::avx2::table());
+    if (kernels::avx512::supported()) tables.push_back(kernels::avx512::table());
+  }
+  kernels::Fields fields() const {
+    return {x.data(), y.data(), u.data(), v.data(), rho.data(), V.data(), P.data()};
+  }
+  kernels::Neighbours neighbours() const {
+    return {list.count().data(), list.ranges().data(), static_cast<std::size_t>(list.stride()),
+            list.images(),       list.blocks().data(), static_cast<int>(list.blocks().size()) - 1};
+  }
+  static kernels::Kernel kernel() {
+    return {4 * h * h, 1 / h, -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)),
+            7.0 / (4.0 * M_PI * h * h)};
+  }
+  kernels::Scratch scratch() { return {sums.data(), kernels::scratchStride(n)}; }
+  bool scratchIsZero() const {
+    return std::all_of(sums.begin(), sums.end(), [](double a) { return a == 0.0; });
+  }
+};
+
+TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
+  RandomSet s;
+  const std::size_t n = RandomSet::n;
   std::vector<double> gx0(n), gy0(n), lap0(n), gx(n), gy(n), lap(n);
-  std::vector<double> sums(kernels::scratchSlots * kernels::scratchStride(n), 0.0);
-  const kernels::Scratch sc{sums.data(), kernels::scratchStride(n)};
   auto outputs = [](std::vector<double>& gX, std::vector<double>& gY, std::vector<double>& l) {
     return kernels::DensityOutputs{gX.data(), gY.data(), l.data(), nullptr,
                                    nullptr,   nullptr,   nullptr,  0.0};
   };
-  tables[0].densityDerivatives(n, f, nb, w, outputs(gx0, gy0, lap0), sc);
+  s.tables[0].densityDerivatives(n, s.fields(), s.neighbours(), RandomSet::kernel(),
+                                 outputs(gx0, gy0, lap0), s.scratch());
   double scale = 0;
   for (double g : gx0) scale = std::max(scale, std::abs(g));
   ASSERT_GT(scale, 0.01);
-  for (const auto& t : tables) {
-    t.densityDerivatives(n, f, nb, w, outputs(gx, gy, lap), sc);
+  for (const auto& t : s.tables) {
+    t.densityDerivatives(n, s.fields(), s.neighbours(), RandomSet::kernel(), outputs(gx, gy, lap),
+                         s.scratch());
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(gx[i], gx0[i], 1e-12 * scale) << t.isa << " particle " << i;
       EXPECT_NEAR(lap[i], lap0[i], 1e-12 * std::abs(lap0[i]) + 1e-12) << t.isa;
     }
   }
-  EXPECT_TRUE(std::all_of(sums.begin(), sums.end(), [](double a) { return a == 0.0; }))
-      << "the scratch is left zero for the next pass";
-  EXPECT_STREQ(kernels::best().isa, tables.back().isa);
+  EXPECT_TRUE(s.scratchIsZero()) << "the scratch is left zero for the next pass";
+  EXPECT_STREQ(kernels::best().isa, s.tables.back().isa);
+}
+
+// The rates pass of each instruction set against the baseline one, with the Eulerian default's
+// terms (the ALE velocity -u with u~, the sixth-order filter's three kernels, Antuono's diffusion)
+// and with the moved particles' (their own viscous normalisation, Molteni-Colagrossi's
+// diffusion, a shifting velocity): on a machine with AVX-512 the runs use only its kernels.
+TEST(VectorEngine, EveryInstructionSetGivesTheSameRates) {
+  RandomSet s;
+  const std::size_t n = RandomSet::n;
+  std::vector<double> gX(n), gY(n), b(3 * n), su(n), sv(n), tu(n), tv(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    gX[i] = 0.06 * std::cos(6.0 * s.x[i]) * std::cos(4.0 * s.y[i]);
+    gY[i] = -0.04 * std::sin(6.0 * s.x[i]) * std::sin(4.0 * s.y[i]);
+    su[i] = 0.01 * std::sin(4.0 * s.y[i]);
+    sv[i] = 0.01 * std::cos(3.0 * s.x[i]);
+    tu[i] = 0.98 * s.u[i];
+    tv[i] = 0.98 * s.v[i];
+  }
+  const double G = RandomSet::kernel().G;
+  kernels::RateTerms eulerian{true,      true,      true,      true,     DensityDiffusion::Antuono,
+                              1.0,       -0.3 * G,  0.4 * G,   -0.1 * G, 0.01,
+                              -1.0,      gX.data(), gY.data(), nullptr,  su.data(),
+                              sv.data(), tu.data(), tv.data(), 0.0};
+  kernels::RateTerms moved = eulerian;
+  moved.diffusion = DensityDiffusion::MolteniColagrossi;
+  moved.viscousQuarter = 0;
+  moved.tildeU = moved.tildeV = nullptr;
+  moved.latticeTrace = 4.0;
+  for (const kernels::RateTerms& terms : {eulerian, moved}) {
+    std::vector<std::vector<double>> base;
+    for (const auto& t : s.tables) {
+      std::vector<std::vector<double>> out(5, std::vector<double>(n));
+      std::vector<std::uint64_t> pairs(n);
+      t.rates(n, s.fields(), s.neighbours(), RandomSet::kernel(), terms,
+              kernels::Rates{out[0].data(), out[1].data(), out[2].data(), out[3].data(),
+                             out[4].data(), pairs.data()},
+              s.scratch());
+      EXPECT_TRUE(s.scratchIsZero()) << t.isa;
+      if (base.empty()) {
+        base = out;
+        continue;
+      }
+      for (std::size_t k = 0; k < out.size(); ++k) {
+        double scale = 0, diff = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          scale = std::max(scale, std::abs(base[k][i]));
+          diff = std::max(diff, std::abs(out[k][i] - base[k][i]));
+        }
+        ASSERT_GT(scale, 1e-3) << "rate " << k << " is not trivial";
+        // The same sums in other orders: measured up to 1.2e-15 of each rate's largest.
+        EXPECT_LT(diff, 1e-13 * scale) << t.isa << " rate " << k << " (rho, u, v, x, y)";
+      }
+    }
+  }
 }
 
 // Particle i's neighbours as the list holds them: every index of its ranges with its range's
