@@ -175,14 +175,20 @@ TEST(Solver, ConsistentPressureGradientConvergesAtFourthOrderOnTheLattice) {
 // latticeTrace): a disordered set, each particle up to 0.2 dx off its site, against the exact
 // field. The viscous Laplacian: du/dt / nu with no pressure (rho = 1), no shifting, diffusion or
 // filter, of u = sin 2 pi x sin 2 pi y, whose Laplacian is -8 pi^2 u. RMS error over the RMS.
-double disorderedLaplacianError(int n, double disorder) {
-  Scene s = scene(n, 100);
+// The Lagrangian preset with only the operator under test: no diffusion, shifting or filter.
+Scene disorderedScene(int n, double reynolds, double disorder) {
+  Scene s = scene(n, reynolds);
   s.sph = sphPreset(ParticleMotion::Lagrangian);
   s.sph.delta = 0;
   s.sph.shiftStrength = 0;
   s.sph.filter = 0;
   s.sph.disorder = disorder;
   s.sph.seed = 3;
+  return s;
+}
+
+double disorderedLaplacianError(int n, double disorder) {
+  const Scene s = disorderedScene(n, 100, disorder);
   Solver solver(s);
   Particles p = solver.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -207,24 +213,18 @@ double disorderedLaplacianError(int n, double disorder) {
 // The inviscid acceleration -grad p / rho of the vortex's initial state on a disordered set: the
 // consistent gradient of p~ = p - a lap p, lap p on the particle's own neighbourhood.
 double disorderedAccelerationError(int n, double disorder) {
-  Scene s = scene(n, std::numeric_limits<double>::infinity());
-  s.sph = sphPreset(ParticleMotion::Lagrangian);
-  s.sph.delta = 0;
-  s.sph.shiftStrength = 0;
-  s.sph.filter = 0;
-  s.sph.disorder = disorder;
-  s.sph.seed = 3;
-  return accelerationError(s);
+  return accelerationError(disorderedScene(n, std::numeric_limits<double>::infinity(), disorder));
 }
 
 TEST(Solver, MovedParticlesOperatorsConvergeOnADisorderedSet) {
-  const double lattice32 = disorderedLaplacianError(32, 0), lattice64 = disorderedLaplacianError(64, 0);
+  const double lattice32 = disorderedLaplacianError(32, 0),
+               lattice64 = disorderedLaplacianError(64, 0);
   const double lap32 = disorderedLaplacianError(32, 0.2), lap64 = disorderedLaplacianError(64, 0.2);
   const double acc32 = disorderedAccelerationError(32, 0.2),
                acc64 = disorderedAccelerationError(64, 0.2);
-  std::cout << "disordered 0.2 dx: lap u error 32^2 " << lap32 << ", 64^2 " << lap64
-            << " (lattice " << lattice32 << ", " << lattice64 << "); acceleration " << acc32
-            << ", " << acc64 << "\n";
+  std::cout << "disordered 0.2 dx: lap u error 32^2 " << lap32 << ", 64^2 " << lap64 << " (lattice "
+            << lattice32 << ", " << lattice64 << "); acceleration " << acc32 << ", " << acc64
+            << "\n";
   // On the lattice Richardson's Laplacian is O((kh)^4): measured 3.6e-4, 2.6e-5.
   EXPECT_LT(lattice64, 5e-5);
   EXPECT_GT(std::log2(lattice32 / lattice64), 3.5);
@@ -541,7 +541,8 @@ TEST(SphCommand, RunsTheCaseSceneAndWritesTheSameMetricsFiles) {
   o.casePath = tmp / "c";
   std::ostringstream out, err;
   cli::runSph(o, out, err);
-  EXPECT_NE(out.str().find("sph (eulerian) 16x16 particles, h/dx 2.5, delta 0.1 (antuono)"), std::string::npos)
+  EXPECT_NE(out.str().find("sph (eulerian) 16x16 particles, h/dx 2.5, delta 0.1 (antuono)"),
+            std::string::npos)
       << out.str();
   for (const char* f : {"sph/0/particles", "sph/0.01/particles.vtp", "sph/0.02/particles",
                         "postProcessing/wctgv-sph/errors.csv",
