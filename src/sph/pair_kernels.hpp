@@ -54,7 +54,12 @@ struct RateTerms {
   // neighbourhood, not the lattice's, by subtracting their first moment times <grad u>_i (exact
   // for linear u) and scaling by the lattice's tr B over the particle's (the second moment):
   // latticeTrace is tr B on the lattice, 0: the lattice's constants as they are (Eulerian).
+  // There the viscous* kernels are the filter's alone, and nu lap u is the fit's
+  // (laplacian_fit.hpp): laplacianWeights five per particle from the density pass (null: no
+  // viscous term), its kernel fitWide t^3 + fitNarrow t1^3.
   double latticeTrace = 0;
+  const double* laplacianWeights = nullptr;
+  double fitWide = 0, fitNarrow = 0, nu = 0;
 };
 
 struct Rates {
@@ -71,7 +76,7 @@ struct Shifting {
 
 // The half-pair passes' sums of each particle's share from its partners: scratchSlots arrays of
 // n doubles, `stride` apart, all zero between passes (each pass leaves them so).
-constexpr int scratchSlots = 20;
+constexpr int scratchSlots = 26;
 struct Scratch {
   double* sums;
   std::size_t stride;
@@ -84,6 +89,13 @@ inline std::size_t scratchStride(std::size_t n) {
   return (n + 511) / 512 * 512 + 40;
 }
 
+// Moved particles' viscous fit (laplacian_fit.hpp): its kernel wide t^3 + narrow t1^3, h, and its
+// five weights per particle (out).
+struct LaplacianFit {
+  double wide, narrow, h;
+  double* weights;
+};
+
 // The density pass's outputs; a null one is skipped. shift non-null: the shifting velocity in the
 // same pass. lapU non-null: Brookshaw's lap u, lap v too. latticeTrace > 0 (moved particles): lap
 // rho on the particle's own neighbourhood, its first moment times <grad rho>_i subtracted and
@@ -95,6 +107,7 @@ struct DensityOutputs {
   const Shifting* shift;
   double *lapU, *lapV;
   double latticeTrace;
+  const LaplacianFit* fit = nullptr;  // the viscous fit's weights too
 };
 
 struct Table {

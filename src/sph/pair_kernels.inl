@@ -275,6 +275,14 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
         keep(VMX);
         keep(VMY);
       }
+      if constexpr (Var::fit) {
+        keep(LX);
+        keep(LY);
+        keep(LAU);
+        keep(LBU);
+        keep(LAV);
+        keep(LBV);
+      }
       if constexpr (Var::diffusion != DensityDiffusion::None) keep(DIFF);
       if constexpr (Var::ownGradient) {
         keep(GRX);
@@ -323,7 +331,7 @@ void rates(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w
   });
 }
 
-template <int Shift, bool Images, bool Velocity, bool Moments>
+template <int Shift, bool Images, bool Velocity, bool Moments, bool Fit>
 void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                 const DensityOutputs& o, const Scratch& sc) {
   using namespace physics;
@@ -335,8 +343,12 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
   const double* __restrict V = s.V;
   const double* __restrict none = nullptr;  // the partner's arrays this pass does not read
   const double invH = w.invH;
-  const DensityConstants c{w.G, Shift ? w.A / o.shift->w0 : 0.0, Shift ? o.shift->R : 0.0,
-                           Shift ? o.shift->e : 0.0};
+  const DensityConstants c{w.G,
+                           Shift ? w.A / o.shift->w0 : 0.0,
+                           Shift ? o.shift->R : 0.0,
+                           Shift ? o.shift->e : 0.0,
+                           Fit ? o.fit->wide : 0.0,
+                           Fit ? o.fit->narrow : 0.0};
   const auto count = static_cast<long>(n);
   const Sums sums(sc);
 #pragma omp parallel firstprivate(x, y, u, v, rho, V, none, invH, c, sums)  // as in ratesFor
@@ -352,7 +364,7 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
             const vd q = valid ? vsqrt(dx * dx + dy * dy) * invH : splat(4.0);
             const Partner pj{j, u, v, rho, V, none, none, none, none, none};
             const HalfPair sink{own, sums, j};
-            densityPair<Lanes, Shift, Velocity, Moments>(c, me, pj, dx, dy, q, sink);
+            densityPair<Lanes, Shift, Velocity, Moments, Fit>(c, me, pj, dx, dy, q, sink);
           });
       auto keep = [&](int k) { sums.keep(k, i, own[k]); };
       keep(BXX);
@@ -373,24 +385,42 @@ void densityFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kern
         keep(LAPU);
         keep(LAPV);
       }
+      if constexpr (Fit) {
+        keep(K1X);
+        keep(K1Y);
+        keep(K2XX);
+        keep(K2XY);
+        keep(K2YY);
+        keep(F3XXX);
+        keep(F3XXY);
+        keep(F3XYY);
+        keep(F3YYY);
+        keep(F4XXXX);
+        keep(F4XXXY);
+        keep(F4XXYY);
+        keep(F4XYYY);
+        keep(F4YYYY);
+      }
     });
 #pragma omp for schedule(static)
     for (long li = 0; li < count; ++li) {
       const auto i = static_cast<std::size_t>(li);
-      finishDensityPair<Shift, Velocity, Moments>(o, i, [&](int k) { return sums.take(k, i); });
+      finishDensityPair<Shift, Velocity, Moments, Fit>(o, i,
+                                                       [&](int k) { return sums.take(k, i); });
     }
   }
 }
 
 void densityDerivatives(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel& w,
                         const DensityOutputs& o, const Scratch& sc) {
-  physics::withDensityVariant(o, [&](auto shiftKind, auto velocity, auto moments) {
+  physics::withDensityVariant(o, [&](auto shiftKind, auto velocity, auto moments, auto fit) {
     constexpr int Shift = decltype(shiftKind)::value;
     constexpr bool Velocity = decltype(velocity)::value, Moments = decltype(moments)::value;
+    constexpr bool Fit = decltype(fit)::value;
     if (nb.images)
-      densityFor<Shift, true, Velocity, Moments>(n, s, nb, w, o, sc);
+      densityFor<Shift, true, Velocity, Moments, Fit>(n, s, nb, w, o, sc);
     else
-      densityFor<Shift, false, Velocity, Moments>(n, s, nb, w, o, sc);
+      densityFor<Shift, false, Velocity, Moments, Fit>(n, s, nb, w, o, sc);
   });
 }
 

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "sph/laplacian_fit.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/rate_finish.hpp"
 #include "sph/renormalisation.hpp"
@@ -30,9 +31,10 @@ namespace wctgv::sph::physics {
 // Which terms a rates pass sums: template parameters, so that a scene pays nothing for the terms
 // it does not have and each combination is its own loop.
 template <int Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Tilde,
-          bool Moments>
+          bool Moments, bool Fit = false>
 struct RateVariant {
-  // 0 none, 1 the two Laplacians' kernels, 2 the sixth-order filter's third one too.
+  // 0 none, 1 the two Laplacians' kernels, 2 the sixth-order filter's third one too. On moved
+  // particles (Moments) these kernels are the filter's alone, and the viscous term is the fit's.
   static constexpr int viscous = Viscous;
   static constexpr DensityDiffusion diffusion = Diffusion;
   static constexpr bool antuono = Diffusion == DensityDiffusion::Antuono;
@@ -45,18 +47,26 @@ struct RateVariant {
   static constexpr bool tilde = Tilde;
   // The viscous sums' first moment too (moved particles: RateTerms::latticeTrace).
   static constexpr bool moments = Moments && Viscous > 0;
+  // Moved particles' viscous Laplacian exact for quadratics (laplacian_fit.hpp): its five sums
+  // per velocity component, with RateTerms::laplacianWeights.
+  static constexpr bool fit = Fit;
 };
+
+template <int Viscous, DensityDiffusion Diffusion, bool Fit, class F>
+static inline void withMovedFlags(const kernels::RateTerms& t, F&& f) {
+  if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true, Fit>{});
+  if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true, Fit>{});
+  if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true, Fit>{});
+  f(RateVariant<Viscous, Diffusion, false, false, false, true, Fit>{});
+}
 
 template <int Viscous, DensityDiffusion Diffusion, class F>
 static inline void withRateFlags(const kernels::RateTerms& t, F&& f) {
-  // Moved particles' viscous moments: only with a viscous term, never with tildeU (Eulerian).
+  // Moved particles' filter moments and viscous fit: never with tildeU (Eulerian).
+  if (t.latticeTrace > 0 && t.laplacianWeights)
+    return withMovedFlags<Viscous, Diffusion, true>(t, f);
   if constexpr (Viscous > 0) {
-    if (t.latticeTrace > 0) {
-      if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true>{});
-      if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true>{});
-      if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true>{});
-      return f(RateVariant<Viscous, Diffusion, false, false, false, true>{});
-    }
+    if (t.latticeTrace > 0) return withMovedFlags<Viscous, Diffusion, false>(t, f);
   }
   if (t.shifting && t.tildeU && t.b)
     return f(RateVariant<Viscous, Diffusion, true, true, true, false>{});
@@ -112,6 +122,12 @@ enum RateSlot {
   TVY,
   VMX,
   VMY,
+  LX,  // the fit's sums: u_ji k V, u_ji F (dx^2 - dy^2) V, u_ji F dx dy V, and v's
+  LY,
+  LAU,
+  LBU,
+  LAV,
+  LBV,
   rateSlots
 };
 static_assert(rateSlots <= kernels::scratchSlots);
@@ -119,13 +135,15 @@ static_assert(rateSlots <= kernels::scratchSlots);
 // The rates pass's constants, held by value in the pass (a struct read through a pointer would be
 // reloaded after every store to the vector engine's scratch, which might alias it).
 struct RateConstants {
-  double G, wide, narrow, quarter, own;
+  double G, wide, narrow, quarter, own, fitWide, fitNarrow;
   RateConstants(const kernels::Kernel& w, const kernels::RateTerms& t)
       : G(w.G),
         wide(t.viscousWide),
         narrow(t.viscousNarrow),
         quarter(t.viscousQuarter),
-        own(t.ownPressure) {}
+        own(t.ownPressure),
+        fitWide(t.fitWide),
+        fitNarrow(t.fitNarrow) {}
 };
 
 // Particle i's values in the rates pass: own p_i is ownPressure p_i; gX, gY: Antuono's <grad
@@ -219,6 +237,28 @@ template <class Lanes, class Var, class Partner, class Sink>
       s.j(VMY, -(dy * kvi));
     }
   }
+  if constexpr (Var::fit) {
+    // The fit's test functions k, F (dx^2 - dy^2), F dx dy are even in x_i - x_j: j's sums of
+    // u_ij are the negatives'.
+    const L t1 = Lanes::positive(1.0 - M_SQRT1_2 * q);
+    const L k = c.fitWide * t3 + c.fitNarrow * t1 * t1 * t1;
+    const L kj = k * Vj, ki = k * i.V;
+    s.i(LX, du * kj);
+    s.i(LY, dv * kj);
+    s.j(LX, -(du * ki));
+    s.j(LY, -(dv * ki));
+    const L a = dx * dx - dy * dy, b = dx * dy;
+    const L Fj = F * Vj, Fi = F * i.V;
+    const L uj = du * Fj, vj = dv * Fj, ui = du * Fi, vi = dv * Fi;
+    s.i(LAU, uj * a);
+    s.i(LBU, uj * b);
+    s.i(LAV, vj * a);
+    s.i(LBV, vj * b);
+    s.j(LAU, -(ui * a));
+    s.j(LBU, -(ui * b));
+    s.j(LAV, -(vi * a));
+    s.j(LBV, -(vi * b));
+  }
 }
 
 // Particle i's rates from its totals: take(k) gives slot k's (each slot the variant sums, once).
@@ -248,6 +288,18 @@ static inline ParticleRate finishRatePair(const kernels::RateTerms& t, std::size
     r.mx = take(VMX);
     r.my = take(VMY);
   }
+  if constexpr (Var::fit) {
+    r.lu[0] = r.g.gux;
+    r.lu[1] = r.g.guy;
+    r.lu[2] = take(LX);
+    r.lu[3] = take(LAU);
+    r.lu[4] = take(LBU);
+    r.lv[0] = r.g.gvx;
+    r.lv[1] = r.g.gvy;
+    r.lv[2] = take(LY);
+    r.lv[3] = take(LAV);
+    r.lv[4] = take(LBV);
+  }
   if constexpr (Var::diffusion != DensityDiffusion::None) r.diff = take(DIFF);
   if constexpr (Var::ownGradient) {
     r.grx = take(GRX);
@@ -266,11 +318,40 @@ static inline ParticleRate finishRatePair(const kernels::RateTerms& t, std::size
   }
   const double* gX = Var::antuono ? t.gradRhoX : nullptr;
   const double* gY = Var::antuono ? t.gradRhoY : nullptr;
-  return finishRates<Renormalised, Var::moments>(r, t, i, ui, vi, rhoi, gX, gY);
+  return finishRates<Renormalised, Var::moments, Var::fit>(r, t, i, ui, vi, rhoi, gX, gY);
 }
 
 // The density-derivative pass's slots.
-enum DensitySlot { BXX, BXY, BYY, GX, GY, LAP, SX, SY, LAPU, LAPV, MX, MY, densitySlots };
+// K1X .. F4YYYY: the viscous fit's moments (fit::Moments, in its order).
+enum DensitySlot {
+  BXX,
+  BXY,
+  BYY,
+  GX,
+  GY,
+  LAP,
+  SX,
+  SY,
+  LAPU,
+  LAPV,
+  MX,
+  MY,
+  K1X,
+  K1Y,
+  K2XX,
+  K2XY,
+  K2YY,
+  F3XXX,
+  F3XXY,
+  F3XYY,
+  F3YYY,
+  F4XXXX,
+  F4XXXY,
+  F4XXYY,
+  F4XYYY,
+  F4YYYY,
+  densitySlots
+};
 static_assert(densitySlots <= kernels::scratchSlots);
 
 // The shifting's weight 1 + R (W_ij / w0)^e: A is the kernel's A / w0, e = 4 multiplied out
@@ -289,6 +370,7 @@ template <class Lanes, int Shift>
 
 struct DensityConstants {
   double G, A, R, e;  // the kernel's G, and the shifting's A / w0, R and e (Shifting)
+  double fitWide = 0, fitNarrow = 0;  // the viscous fit's kernel (Fit)
 };
 
 template <class L>
@@ -297,8 +379,8 @@ struct DensitySelf {
 };
 
 // Shift: 0 none, else shiftingWeight's. Velocity: lap u and lap v too. Moments: the first moment,
-// for lap rho on moved particles (latticeTrace).
-template <class Lanes, int Shift, bool Velocity, bool Moments, class Partner, class Sink>
+// for lap rho on moved particles (latticeTrace). Fit: the viscous fit's moments.
+template <class Lanes, int Shift, bool Velocity, bool Moments, bool Fit, class Partner, class Sink>
 [[gnu::always_inline]] static inline void densityPair(const DensityConstants& c,
                                                       const DensitySelf<typename Lanes::L>& i,
                                                       const Partner& j, typename Lanes::L dx,
@@ -346,6 +428,43 @@ template <class Lanes, int Shift, bool Velocity, bool Moments, class Partner, cl
     s.j(SX, -(w * wxi));  // antisymmetric
     s.j(SY, -(w * wyi));
   }
+  if constexpr (Fit) {
+    // Odd orders change sign from j's side (x_j - x_i), even ones do not.
+    const L t1 = Lanes::positive(1.0 - M_SQRT1_2 * q);
+    const L k = c.fitWide * tw * tw * tw + c.fitNarrow * t1 * t1 * t1;
+    const L kj = k * Vj, ki = k * i.V;
+    const L xx = dx * dx, xy = dx * dy, yy = dy * dy;
+    s.i(K1X, kj * dx);
+    s.i(K1Y, kj * dy);
+    s.j(K1X, -(ki * dx));
+    s.j(K1Y, -(ki * dy));
+    s.i(K2XX, kj * xx);
+    s.i(K2XY, kj * xy);
+    s.i(K2YY, kj * yy);
+    s.j(K2XX, ki * xx);
+    s.j(K2XY, ki * xy);
+    s.j(K2YY, ki * yy);
+    // grad_i W_ij V_j = (wxj, wyj) = F d V_j.
+    s.i(F3XXX, wxj * xx);
+    s.i(F3XXY, wxj * xy);
+    s.i(F3XYY, wxj * yy);
+    s.i(F3YYY, wyj * yy);
+    s.j(F3XXX, -(wxi * xx));
+    s.j(F3XXY, -(wxi * xy));
+    s.j(F3XYY, -(wxi * yy));
+    s.j(F3YYY, -(wyi * yy));
+    const L fxxj = fj * xx, fyyj = fj * yy, fxxi = fi * xx, fyyi = fi * yy;
+    s.i(F4XXXX, fxxj * xx);
+    s.i(F4XXXY, fxxj * xy);
+    s.i(F4XXYY, fxxj * yy);
+    s.i(F4XYYY, fyyj * xy);
+    s.i(F4YYYY, fyyj * yy);
+    s.j(F4XXXX, fxxi * xx);
+    s.j(F4XXXY, fxxi * xy);
+    s.j(F4XXYY, fxxi * yy);
+    s.j(F4XYYY, fyyi * xy);
+    s.j(F4YYYY, fyyi * yy);
+  }
 }
 
 // The shifting velocity's sums alone, where no density pass runs: each particle sums all its
@@ -376,7 +495,7 @@ static inline void shiftingVelocityOf(double sx, double sy, const kernels::Shift
 }
 
 // Particle i's outputs from its totals: take(k) gives slot k's (each slot the pass sums, once).
-template <int Shift, bool Velocity, bool Moments, class Take>
+template <int Shift, bool Velocity, bool Moments, bool Fit, class Take>
 static inline void finishDensityPair(const kernels::DensityOutputs& o, std::size_t i, Take&& take) {
   if constexpr (Shift > 0) {
     const double sX = take(SX);
@@ -402,27 +521,44 @@ static inline void finishDensityPair(const kernels::DensityOutputs& o, std::size
     o.b[3 * i + 1] = bXY;
     o.b[3 * i + 2] = bYY;
   }
+  if constexpr (Fit) {
+    fit::Moments m;
+    double* all[] = {m.k1,     m.k1 + 1, m.k2, m.k2 + 1, m.k2 + 2, m.f3,     m.f3 + 1,
+                     m.f3 + 2, m.f3 + 3, m.f4, m.f4 + 1, m.f4 + 2, m.f4 + 3, m.f4 + 4};
+    for (int k = 0; k < F4YYYY - K1X + 1; ++k) *all[k] = take(K1X + k);
+    double* lambda = o.fit->weights + 5 * i;
+    // Too few neighbours to fit a quadratic: NaN rates, which the step's check reports with the
+    // particle, its position and the time.
+    if (!fit::laplacianWeights(m, B, o.fit->h, lambda))
+      for (int k = 0; k < 5; ++k) lambda[k] = std::nan("");
+  }
 }
 
-// Calls f(std::integral_constant<int, Shift>, Velocity, Moments as bool constants) for the
+// Calls f(std::integral_constant<int, Shift>, Velocity, Moments, Fit as bool constants) for the
 // density pass's outputs.
 template <class F>
 static inline void withDensityVariant(const kernels::DensityOutputs& o, F&& f) {
   using Yes = std::true_type;
   using No = std::false_type;
   const int shift = !o.shift ? 0 : o.shift->e == 4.0 ? 1 : 2;
-  auto kind = [&](auto velocity, auto moments) {
-    if (shift == 0) f(std::integral_constant<int, 0>{}, velocity, moments);
-    if (shift == 1) f(std::integral_constant<int, 1>{}, velocity, moments);
-    if (shift == 2) f(std::integral_constant<int, 2>{}, velocity, moments);
+  auto kind = [&](auto velocity, auto moments, auto fit) {
+    if (shift == 0) f(std::integral_constant<int, 0>{}, velocity, moments, fit);
+    if (shift == 1) f(std::integral_constant<int, 1>{}, velocity, moments, fit);
+    if (shift == 2) f(std::integral_constant<int, 2>{}, velocity, moments, fit);
   };
-  // Moved particles' lap rho: never with lap u (deconvolveAdvection is Eulerian only).
-  if (o.latticeTrace > 0 && o.lap)
-    kind(No{}, Yes{});
+  // Moved particles' lap rho and viscous fit: never with lap u (deconvolveAdvection is Eulerian
+  // only).
+  const bool moved = o.latticeTrace > 0;
+  if (moved && o.lap && o.fit)
+    kind(No{}, Yes{}, Yes{});
+  else if (moved && o.lap)
+    kind(No{}, Yes{}, No{});
+  else if (o.fit)
+    kind(No{}, No{}, Yes{});
   else if (o.lapU)
-    kind(Yes{}, No{});
+    kind(Yes{}, No{}, No{});
   else
-    kind(No{}, No{});
+    kind(No{}, No{}, No{});
 }
 
 }  // namespace wctgv::sph::physics

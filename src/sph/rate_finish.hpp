@@ -19,12 +19,15 @@ struct RateSums {
   // The ALE term's velocity sums: g's u_ji (x) grad W V or, with t.tildeU, u~_ji's.
   double aux = 0, auy = 0, avx = 0, avy = 0;
   double mx = 0, my = 0;  // the viscous sums' first moment sum (x_i - x_j) kv V (t.latticeTrace)
+  // The viscous fit's five sums of u_ji and of v_ji (laplacian_fit.hpp; t.laplacianWeights).
+  double lu[5] = {}, lv[5] = {};
 };
 
-// The viscous sums (vx, vy) of moved particles on their own neighbourhood: u_ji less its linear
+// The filter's sums (vx, vy) of moved particles on their own neighbourhood: u_ji less its linear
 // part r_ji . <grad u>_i, so that a linear field gives zero whatever the particles' arrangement
 // (the lattice's symmetry gave it before), and scaled by the second moment's tr B, which on the
-// lattice is latticeTrace. `static` as finishRates below.
+// lattice is latticeTrace. (The filter's kernel has no second moment on the lattice, so it cannot
+// be normalised by its own, as the viscous fit is.) `static` as finishRates below.
 static inline void particleMoments(const RateSums& s, double latticeTrace, double& vx, double& vy) {
   const VelocityGradient& g = s.g;
   double ux, uy, wx, wy;
@@ -57,7 +60,7 @@ struct ParticleRate {
 // template parameter too, so that the Eulerian loop is the code it was (GCC contracts the
 // vector engine's arithmetic into FMAs by the shape of the whole loop: a run-time branch moved
 // the Eulerian results by round-off).
-template <bool Renormalised, bool Moments = false>
+template <bool Renormalised, bool Moments = false, bool Fit = false>
 static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTerms& t,
                                        std::size_t i, double ui, double vi, double rhoi,
                                        const double* gradRhoX, const double* gradRhoY) {
@@ -69,7 +72,20 @@ static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTer
   if (t.consistent) g.b.solve(fx, fy, fx, fy);
   double vx = s.vx, vy = s.vy;
   if constexpr (Moments) particleMoments(s, t.latticeTrace, vx, vy);
-  double dudt = (fx + t.K * vx) / rhoi, dvdt = (fy + t.K * vy) / rhoi;
+  double dudt, dvdt;
+  if constexpr (Fit) {
+    const double* w = t.laplacianWeights + 5 * i;
+    double lapU = 0, lapV = 0;
+    for (int k = 0; k < 5; ++k) {
+      lapU += w[k] * s.lu[k];
+      lapV += w[k] * s.lv[k];
+    }
+    dudt = (fx + t.K * vx + t.nu * lapU) / rhoi;
+    dvdt = (fy + t.K * vy + t.nu * lapV) / rhoi;
+  } else {
+    dudt = (fx + t.K * vx) / rhoi;
+    dvdt = (fy + t.K * vy) / rhoi;
+  }
   double xdot = ui, ydot = vi;
   if (t.shifting) {
     // The particle moves with u + du; each field f it carries changes by du . grad f on top of

@@ -85,18 +85,22 @@ void Solver::referenceRatesFor(const Particles& s, const kernels::RateTerms& t, 
 }
 
 void Solver::referenceDensity(const Particles& s, const kernels::DensityOutputs& o) {
-  physics::withDensityVariant(o, [&](auto shift, auto velocity, auto moments) {
-    referenceDensityFor<decltype(shift)::value, decltype(velocity)::value,
-                        decltype(moments)::value>(s, o);
+  physics::withDensityVariant(o, [&](auto shift, auto velocity, auto moments, auto fit) {
+    referenceDensityFor<decltype(shift)::value, decltype(velocity)::value, decltype(moments)::value,
+                        decltype(fit)::value>(s, o);
   });
 }
 
-template <int Shift, bool Velocity, bool Moments>
+template <int Shift, bool Velocity, bool Moments, bool Fit>
 void Solver::referenceDensityFor(const Particles& s, const kernels::DensityOutputs& o) {
   using namespace physics;
   const kernels::Kernel& w = pairKernel_;
-  const DensityConstants c{w.G, Shift ? w.A / o.shift->w0 : 0.0, Shift ? o.shift->R : 0.0,
-                           Shift ? o.shift->e : 0.0};
+  const DensityConstants c{w.G,
+                           Shift ? w.A / o.shift->w0 : 0.0,
+                           Shift ? o.shift->R : 0.0,
+                           Shift ? o.shift->e : 0.0,
+                           Fit ? o.fit->wide : 0.0,
+                           Fit ? o.fit->narrow : 0.0};
   const double* V = volume_.data();
   cells_.forEachParticle([&](std::size_t i) {
     const DensitySelf<double> me{s.rho[i], V[i], s.u[i], s.v[i]};
@@ -105,9 +109,10 @@ void Solver::referenceDensityFor(const Particles& s, const kernels::DensityOutpu
     cells_.forNeighbours(i, s.x, s.y, w.R2, [&](std::size_t j, double dx, double dy, double r2) {
       const Partner pj{j,       s.u.data(), s.v.data(), s.rho.data(), V,
                        nullptr, nullptr,    nullptr,    nullptr,      nullptr};
-      densityPair<Lanes, Shift, Velocity, Moments>(c, me, pj, dx, dy, std::sqrt(r2) * w.invH, sink);
+      densityPair<Lanes, Shift, Velocity, Moments, Fit>(c, me, pj, dx, dy, std::sqrt(r2) * w.invH,
+                                                        sink);
     });
-    finishDensityPair<Shift, Velocity, Moments>(o, i, [&own](int k) { return own[k]; });
+    finishDensityPair<Shift, Velocity, Moments, Fit>(o, i, [&own](int k) { return own[k]; });
   });
 }
 

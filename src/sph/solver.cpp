@@ -103,10 +103,13 @@ Solver::Solver(const Scene& scene, Engine engine)
   viscousFactor_ = -2.0 * nu_;
   viscous_ = nu_ > 0;
   const double nuF = scene.sph.filter * h;
+  double filterWide = 0, filterNarrow = 0, filterQuarter = 0;  // the filter's part alone
   if (nuF > 0 && scene.sph.filterOrder == FilterOrder::Fourth) {
     // nu <lap u> - nu_f (L_h / b - L_{h/sqrt2} / b1) u, nu_f = beta U0 h: with L_h / b =
     // 2 sum u_ji wide t^3 V_j and L_{h/sqrt2} / b1 = -sum u_ji narrow t1^3 V_j, one sum of
     // u_ji [(-2 nu - 2 nu_f) wide t^3 + (-2 nu - nu_f) narrow t1^3] V_j.
+    filterWide = viscousWide_ * -2.0 * nuF;
+    filterNarrow = viscousNarrow_ * -nuF;
     viscousWide_ *= -2.0 * nu_ - 2.0 * nuF;
     viscousNarrow_ *= -2.0 * nu_ - nuF;
     viscousFactor_ = 1.0;
@@ -125,6 +128,22 @@ Solver::Solver(const Scene& scene, Engine engine)
     viscousQuarter_ = -32.0 * nuF * aq * G / b2;
     viscousFactor_ = 1.0;
     viscous_ = true;
+    filterWide = -2.0 * nuF * G / b;
+    filterNarrow = -8.0 * nuF * an * G / b1;
+    filterQuarter = viscousQuarter_;
+  }
+  if (!eulerian()) {
+    // Moved particles: nu lap u is the fit's (laplacian_fit.hpp), with Richardson's kernel as its
+    // test function (on the lattice the fit is that kernel's sum over its own second moment, the
+    // lattice scheme's Laplacian); the folded sums keep the filter's part alone.
+    fitWide_ = -G / b;
+    fitNarrow_ = 8.0 * G / b1;
+    if (nu_ > 0) laplacianWeights_.assign(5 * count, 0.0);
+    viscousWide_ = filterWide;
+    viscousNarrow_ = filterNarrow;
+    viscousQuarter_ = filterQuarter;
+    viscousFactor_ = 1.0;
+    viscous_ = nuF > 0;
   }
   if (scene.sph.shifting || scene.sph.motion == ParticleMotion::Eulerian) {
     shiftU_.assign(count, 0.0);
@@ -182,7 +201,7 @@ std::size_t Solver::bytes() const {
     doubles +=
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_,
-                        &lapU_, &lapV_, &tildeU_, &tildeV_})
+                        &lapU_, &lapV_, &tildeU_, &tildeV_, &laplacianWeights_})
     doubles += a->capacity();
   doubles += scratch_.capacity() + renormalisation_.capacity() + sums_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +

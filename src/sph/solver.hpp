@@ -117,7 +117,7 @@ class Solver {
   void referenceDensity(const Particles& s, const kernels::DensityOutputs& o);
   void referenceShifting(const Particles& s, const kernels::Shifting& shift);
   void referenceRates(const Particles& s, const kernels::RateTerms& t, Rate& r);
-  template <int Shift, bool Velocity, bool Moments>
+  template <int Shift, bool Velocity, bool Moments, bool Fit>
   void referenceDensityFor(const Particles& s, const kernels::DensityOutputs& o);
   template <int Shift>
   void referenceShiftingFor(const Particles& s, const kernels::Shifting& shift);
@@ -145,6 +145,11 @@ class Solver {
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
   double viscousQuarter_ = 0;  // and t2^3 (W_{h/2}, t2 = 1 - q): the sixth-order filter's
+  // Moved particles: the viscous fit's kernel (fitWide_ t^3 + fitNarrow_ t1^3) and its five
+  // weights per particle (laplacian_fit.hpp; empty when inviscid or Eulerian); viscous*_ are then
+  // the filter's alone.
+  double fitWide_ = 0, fitNarrow_ = 0;
+  std::vector<double> laplacianWeights_;
   // Their factor (-2 nu), and whether the pass has the term: with the velocity filter its
   // coefficients are folded into the two weights and the factor is 1.
   double viscousFactor_ = 0;

@@ -21,10 +21,14 @@ void Solver::rates(const Particles& s, Rate& r) {
   const kernels::Shifting shift = shiftingTerms();
   const bool shiftNow = shiftsNow(s);
   bool shifted = false;
-  // The density pass: <grad rho> for Antuono's diffusion, lap rho for p~ (and lap u for u~), and
-  // the shifting velocity with them, sharing the kernel's evaluation.
-  if (diffusion() == DensityDiffusion::Antuono || deconvolution_ > 0) {
+  // The density pass: <grad rho> for Antuono's diffusion, lap rho for p~ (and lap u for u~), the
+  // viscous fit's weights of moved particles (laplacian_fit.hpp), and the shifting velocity with
+  // them, sharing the kernel's evaluation.
+  const bool fit = !laplacianWeights_.empty();
+  if (diffusion() == DensityDiffusion::Antuono || deconvolution_ > 0 || fit) {
     const bool gradient = !gradRhoX_.empty();
+    const kernels::LaplacianFit laplacianFit{fitWide_, fitNarrow_, kernel_.h(),
+                                             laplacianWeights_.data()};
     // The vector engine's rates pass takes B from here (RateTerms::b); the reference one sums
     // its own.
     if (vector) renormalisation_.resize(3 * s.size());
@@ -35,7 +39,8 @@ void Solver::rates(const Particles& s, Rate& r) {
                                     shiftNow ? &shift : nullptr,
                                     lapU_.empty() ? nullptr : lapU_.data(),
                                     lapV_.empty() ? nullptr : lapV_.data(),
-                                    latticeTrace_};
+                                    latticeTrace_,
+                                    fit ? &laplacianFit : nullptr};
     vector ? vectorDensity(s, o) : referenceDensity(s, o);
     shifted = shiftNow;
   }
@@ -76,7 +81,11 @@ kernels::RateTerms Solver::rateTerms() const {
                             shiftV_.data(),
                             tildeU_.empty() ? nullptr : tildeU_.data(),
                             tildeV_.empty() ? nullptr : tildeV_.data(),
-                            viscous_ ? latticeTrace_ : 0.0};
+                            viscous_ || !laplacianWeights_.empty() ? latticeTrace_ : 0.0,
+                            laplacianWeights_.empty() ? nullptr : laplacianWeights_.data(),
+                            fitWide_,
+                            fitNarrow_,
+                            nu_};
 }
 
 DensityDiffusion Solver::diffusion() const {

@@ -47,6 +47,13 @@ double difference(const Particles& a, const Particles& b) {
   return d;
 }
 
+// The Lagrangian preset at Re 100: the viscous fit beside the sixth-order filter's moments.
+Scene lagrangianPreset() {
+  Scene s = sceneWith(100, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
+  s.sph = sphPreset(ParticleMotion::Lagrangian);
+  return s;
+}
+
 Scene tiny() {
   Scene s = sceneWith(100, DensityDiffusion::Antuono, true, PressureGradient::Consistent);
   s.cells = 8;  // the kernel's disk spans the square: the list's nearest-image mode
@@ -56,11 +63,11 @@ Scene tiny() {
 TEST(VectorEngine, EqualsTheScalarReferenceForEveryTerm) {
   const double inf = std::numeric_limits<double>::infinity();
   using D = DensityDiffusion;
-  for (const Scene& s :
-       {sceneWith(100, D::Antuono, true, PressureGradient::Consistent), tiny(),
-        sceneWith(inf, D::MolteniColagrossi, false, PressureGradient::Symmetric),
-        sceneWith(inf, D::None, true, PressureGradient::Symmetric),
-        sceneWith(100, D::MolteniColagrossi, false, PressureGradient::Consistent)}) {
+  for (const Scene& s : {sceneWith(100, D::Antuono, true, PressureGradient::Consistent), tiny(),
+                         sceneWith(inf, D::MolteniColagrossi, false, PressureGradient::Symmetric),
+                         sceneWith(inf, D::None, true, PressureGradient::Symmetric),
+                         sceneWith(100, D::MolteniColagrossi, false, PressureGradient::Consistent),
+                         lagrangianPreset()}) {
     Solver vector(s, Engine::Vector), reference(s, Engine::Reference);
     vector.advance(0.05);
     reference.advance(0.05);
@@ -181,6 +188,35 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   EXPECT_STREQ(kernels::best().isa, s.tables.back().isa);
 }
 
+// The moved particles' density pass with the viscous fit's weights (laplacian_fit.hpp), each
+// instruction set against the baseline's.
+TEST(VectorEngine, EveryInstructionSetGivesTheSameLaplacianFit) {
+  RandomSet s;
+  const std::size_t n = RandomSet::n;
+  const double G = RandomSet::kernel().G;
+  std::vector<double> gx(n), gy(n), lap(n), w0, w;
+  auto weights = [&](const kernels::Table& t) {
+    std::vector<double> out(5 * n);
+    const kernels::LaplacianFit fit{-G, 8 * G, RandomSet::h, out.data()};
+    const kernels::DensityOutputs o{gx.data(), gy.data(), lap.data(), nullptr, nullptr,
+                                    nullptr,   nullptr,   4.0,        &fit};
+    t.densityDerivatives(n, s.fields(), s.neighbours(), RandomSet::kernel(), o, s.scratch());
+    return out;
+  };
+  w0 = weights(s.tables[0]);
+  double scale = 0;
+  for (double a : w0) scale = std::max(scale, std::abs(a));
+  ASSERT_GT(scale, 0.0);
+  ASSERT_TRUE(std::all_of(w0.begin(), w0.end(), [](double a) { return std::isfinite(a); }));
+  for (const auto& t : s.tables) {
+    w = weights(t);
+    for (std::size_t k = 0; k < w.size(); ++k)
+      ASSERT_NEAR(w[k], w0[k], 1e-11 * scale)
+          << t.isa << " weight " << k % 5 << ", particle " << k / 5;
+  }
+  EXPECT_TRUE(s.scratchIsZero());
+}
+
 // The rates pass of each instruction set against the baseline one, with the Eulerian default's
 // terms (the ALE velocity -u with u~, the sixth-order filter's three kernels, Antuono's diffusion)
 // and with the moved particles' (their own viscous normalisation, Molteni-Colagrossi's
@@ -207,7 +243,15 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameRates) {
   moved.viscousQuarter = 0;
   moved.tildeU = moved.tildeV = nullptr;
   moved.latticeTrace = 4.0;
-  for (const kernels::RateTerms& terms : {eulerian, moved}) {
+  // And with the viscous fit (weights of any size: the test is of the sums, not the fit).
+  std::vector<double> weights(5 * n);
+  for (std::size_t k = 0; k < weights.size(); ++k) weights[k] = std::cos(0.37 * double(k)) / G;
+  kernels::RateTerms fitted = moved;
+  fitted.laplacianWeights = weights.data();
+  fitted.fitWide = -G;
+  fitted.fitNarrow = 8 * G;
+  fitted.nu = 0.01;
+  for (const kernels::RateTerms& terms : {eulerian, moved, fitted}) {
     std::vector<std::vector<double>> base;
     for (const auto& t : s.tables) {
       std::vector<std::vector<double>> out(5, std::vector<double>(n));

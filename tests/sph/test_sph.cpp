@@ -210,6 +210,38 @@ double disorderedLaplacianError(int n, double disorder) {
   return std::sqrt(e2 / n2);
 }
 
+// The fit is exact for quadratic fields on any arrangement: u = a x^2 + b xy + c y^2 about the
+// square's centre, on the particles whose neighbourhoods do not reach the periodic seam (the
+// fit is local; the field is not periodic).
+TEST(Solver, MovedParticlesViscousLaplacianIsExactForQuadratics) {
+  const int n = 32;
+  const Scene s = disorderedScene(n, 100, 0.2);
+  Solver solver(s);
+  Particles p = solver.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.x[i] - 0.5, y = p.y[i] - 0.5;
+    p.u[i] = x * x + 0.5 * x * y + 2 * y * y;  // lap u = 6
+    p.v[i] = -3 * x * x + y * y;               // lap v = -4
+    p.rho[i] = 1;
+    p.m[i] = 1.0 / (n * n);
+  }
+  solver.setState(p);
+  std::vector<double> drho, du, dv;
+  solver.derivatives(drho, du, dv);
+  const double nu = s.scales.nu();
+  double worst = 0;
+  int inside = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::abs(p.x[i] - 0.5) > 0.3 || std::abs(p.y[i] - 0.5) > 0.3) continue;
+    ++inside;
+    worst = std::max({worst, std::abs(du[i] / nu - 6), std::abs(dv[i] / nu + 4)});
+  }
+  EXPECT_GT(inside, 300);
+  // Round-off: measured 2e-13 of the Laplacians' 6 and 4, where the cubic terms of the vortex
+  // leave 1e-2 (MovedParticlesOperatorsConvergeOnADisorderedSet).
+  EXPECT_LT(worst, 1e-9);
+}
+
 // The inviscid acceleration -grad p / rho of the vortex's initial state on a disordered set: the
 // consistent gradient of p~ = p - a lap p, lap p on the particle's own neighbourhood.
 double disorderedAccelerationError(int n, double disorder) {
@@ -228,13 +260,12 @@ TEST(Solver, MovedParticlesOperatorsConvergeOnADisorderedSet) {
   // On the lattice Richardson's Laplacian is O((kh)^4): measured 3.6e-4, 2.6e-5.
   EXPECT_LT(lattice64, 5e-5);
   EXPECT_GT(std::log2(lattice32 / lattice64), 3.5);
-  // Disordered, measured 6.8e-2 at both: the linear part is cancelled (with the lattice's
-  // constants the error grew as N, 0.44 then 0.94, the first moment over h^2), what is left is
-  // the second moment's anisotropy, which the scalar tr B normalisation cannot see: zeroth order,
-  // bounded. A full second-moment correction would make it converge (docs/sph.md).
-  EXPECT_LT(lap32, 0.1);
-  EXPECT_LT(lap64, 0.1);
-  EXPECT_LT(lap64, 1.05 * lap32) << "it must not grow with N";
+  // Disordered, the fit of the gradient and the Hessian together (laplacian_fit.hpp), exact
+  // for quadratics: measured 2.7e-2 -> 1.4e-2, first order (the cubic terms on an arrangement
+  // with no symmetry). With the lattice's constants the error grew as N (0.44, 0.94); with the
+  // first moment alone subtracted and tr B's normalisation it stayed at 6.8e-2 (docs/sph.md).
+  EXPECT_LT(lap64, 0.02);
+  EXPECT_GT(std::log2(lap32 / lap64), 0.75) << lap32 << " -> " << lap64;
   // The pressure gradient (exact for linear p) of p~ with lap p on the particle's own
   // neighbourhood: measured 2.0e-2 -> 5.3e-3, order 1.9 (with the lattice's constants 2.1e-2
   // -> 9.1e-3, order 1.2).
