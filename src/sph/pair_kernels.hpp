@@ -55,10 +55,10 @@ struct RateTerms {
   // for linear u) and scaling by the lattice's tr B over the particle's (the second moment):
   // latticeTrace is tr B on the lattice, 0: the lattice's constants as they are (Eulerian).
   // There the viscous* kernels are the filter's alone, and nu lap u is the fit's
-  // (laplacian_fit.hpp): laplacianWeights five per particle from the density pass (null: no
-  // viscous term), its kernel fitWide t^3 + fitNarrow t1^3.
+  // (laplacian_fit.hpp): fitInverse its M^-1 per particle (25) from the density pass (null: no
+  // viscous term and no filter), its kernel fitWide t^3 + fitNarrow t1^3.
   double latticeTrace = 0;
-  const double* laplacianWeights = nullptr;
+  const double* fitInverse = nullptr;
   double fitWide = 0, fitNarrow = 0, nu = 0;
 };
 
@@ -76,7 +76,7 @@ struct Shifting {
 
 // The half-pair passes' sums of each particle's share from its partners: scratchSlots arrays of
 // n doubles, `stride` apart, all zero between passes (each pass leaves them so).
-constexpr int scratchSlots = 26;
+constexpr int scratchSlots = 29;
 struct Scratch {
   double* sums;
   std::size_t stride;
@@ -89,11 +89,11 @@ inline std::size_t scratchStride(std::size_t n) {
   return (n + 511) / 512 * 512 + 40;
 }
 
-// Moved particles' viscous fit (laplacian_fit.hpp): its kernel wide t^3 + narrow t1^3, h, and its
-// five weights per particle (out).
+// Moved particles' fit (laplacian_fit.hpp): its kernel wide t^3 + narrow t1^3, h, and its M^-1
+// per particle (25, out).
 struct LaplacianFit {
   double wide, narrow, h;
-  double* weights;
+  double* inverse;
 };
 
 // The density pass's outputs; a null one is skipped. shift non-null: the shifting velocity in the
@@ -107,7 +107,7 @@ struct DensityOutputs {
   const Shifting* shift;
   double *lapU, *lapV;
   double latticeTrace;
-  const LaplacianFit* fit = nullptr;  // the viscous fit's weights too
+  const LaplacianFit* fit = nullptr;  // the fit's M^-1 too
 };
 
 struct Table {

@@ -274,6 +274,9 @@ void ratesFor(std::size_t n, const Fields& s, const Neighbours& nb, const Kernel
       if constexpr (Var::moments) {
         keep(VMX);
         keep(VMY);
+        keep(VQXX);
+        keep(VQXY);
+        keep(VQYY);
       }
       if constexpr (Var::fit) {
         keep(LX);

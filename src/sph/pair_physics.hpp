@@ -31,10 +31,10 @@ namespace wctgv::sph::physics {
 // Which terms a rates pass sums: template parameters, so that a scene pays nothing for the terms
 // it does not have and each combination is its own loop.
 template <int Viscous, DensityDiffusion Diffusion, bool Shifting, bool GivenB, bool Tilde,
-          bool Moments, bool Fit = false>
+          bool Moved>
 struct RateVariant {
   // 0 none, 1 the two Laplacians' kernels, 2 the sixth-order filter's third one too. On moved
-  // particles (Moments) these kernels are the filter's alone, and the viscous term is the fit's.
+  // particles these kernels are the filter's alone, and the viscous term is the fit's.
   static constexpr int viscous = Viscous;
   static constexpr DensityDiffusion diffusion = Diffusion;
   static constexpr bool antuono = Diffusion == DensityDiffusion::Antuono;
@@ -45,28 +45,20 @@ struct RateVariant {
   static constexpr bool givenB = GivenB;
   // The ALE term's velocity gradient is of u~ = u - a lap u (RateTerms::tildeU), its own sums.
   static constexpr bool tilde = Tilde;
-  // The viscous sums' first moment too (moved particles: RateTerms::latticeTrace).
-  static constexpr bool moments = Moments && Viscous > 0;
-  // Moved particles' viscous Laplacian exact for quadratics (laplacian_fit.hpp): its five sums
-  // per velocity component, with RateTerms::laplacianWeights.
-  static constexpr bool fit = Fit;
+  // Moved particles (RateTerms::latticeTrace): the fit's five sums per velocity component
+  // (laplacian_fit.hpp, with RateTerms::fitInverse), and the filter's first and second moments.
+  static constexpr bool fit = Moved;
+  static constexpr bool moments = Moved && Viscous > 0;
 };
-
-template <int Viscous, DensityDiffusion Diffusion, bool Fit, class F>
-static inline void withMovedFlags(const kernels::RateTerms& t, F&& f) {
-  if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true, Fit>{});
-  if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true, Fit>{});
-  if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true, Fit>{});
-  f(RateVariant<Viscous, Diffusion, false, false, false, true, Fit>{});
-}
 
 template <int Viscous, DensityDiffusion Diffusion, class F>
 static inline void withRateFlags(const kernels::RateTerms& t, F&& f) {
-  // Moved particles' filter moments and viscous fit: never with tildeU (Eulerian).
-  if (t.latticeTrace > 0 && t.laplacianWeights)
-    return withMovedFlags<Viscous, Diffusion, true>(t, f);
-  if constexpr (Viscous > 0) {
-    if (t.latticeTrace > 0) return withMovedFlags<Viscous, Diffusion, false>(t, f);
+  // Moved particles' fit (and the filter's moments): never with tildeU (Eulerian).
+  if (t.latticeTrace > 0 && t.fitInverse) {
+    if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true>{});
+    if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true>{});
+    if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true>{});
+    return f(RateVariant<Viscous, Diffusion, false, false, false, true>{});
   }
   if (t.shifting && t.tildeU && t.b)
     return f(RateVariant<Viscous, Diffusion, true, true, true, false>{});
@@ -120,8 +112,11 @@ enum RateSlot {
   TUY,
   TVX,
   TVY,
-  VMX,
+  VMX,  // the filter's moments: (x_i - x_j) kv V and its products (moved particles)
   VMY,
+  VQXX,
+  VQXY,
+  VQYY,
   LX,  // the fit's sums: u_ji k V, u_ji F (dx^2 - dy^2) V, u_ji F dx dy V, and v's
   LY,
   LAU,
@@ -235,6 +230,13 @@ template <class Lanes, class Var, class Partner, class Sink>
       s.i(VMY, dy * kvj);
       s.j(VMX, -(dx * kvi));  // antisymmetric
       s.j(VMY, -(dy * kvi));
+      const L xx = dx * dx, xy = dx * dy, yy = dy * dy;
+      s.i(VQXX, xx * kvj);
+      s.i(VQXY, xy * kvj);
+      s.i(VQYY, yy * kvj);
+      s.j(VQXX, xx * kvi);  // symmetric
+      s.j(VQXY, xy * kvi);
+      s.j(VQYY, yy * kvi);
     }
   }
   if constexpr (Var::fit) {
@@ -287,6 +289,9 @@ static inline ParticleRate finishRatePair(const kernels::RateTerms& t, std::size
   if constexpr (Var::moments) {
     r.mx = take(VMX);
     r.my = take(VMY);
+    r.qxx = take(VQXX);
+    r.qxy = take(VQXY);
+    r.qyy = take(VQYY);
   }
   if constexpr (Var::fit) {
     r.lu[0] = r.g.gux;
@@ -526,11 +531,11 @@ static inline void finishDensityPair(const kernels::DensityOutputs& o, std::size
     double* all[] = {m.k1,     m.k1 + 1, m.k2, m.k2 + 1, m.k2 + 2, m.f3,     m.f3 + 1,
                      m.f3 + 2, m.f3 + 3, m.f4, m.f4 + 1, m.f4 + 2, m.f4 + 3, m.f4 + 4};
     for (int k = 0; k < F4YYYY - K1X + 1; ++k) *all[k] = take(K1X + k);
-    double* lambda = o.fit->weights + 5 * i;
+    double* inverse = o.fit->inverse + 25 * i;
     // Too few neighbours to fit a quadratic: NaN rates, which the step's check reports with the
     // particle, its position and the time.
-    if (!fit::laplacianWeights(m, B, o.fit->h, lambda))
-      for (int k = 0; k < 5; ++k) lambda[k] = std::nan("");
+    if (!fit::inverse(m, B, o.fit->h, inverse))
+      for (int k = 0; k < 25; ++k) inverse[k] = std::nan("");
   }
 }
 

@@ -4,6 +4,7 @@
 // hands the sums here.
 #pragma once
 
+#include "sph/laplacian_fit.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/renormalisation.hpp"
 
@@ -18,24 +19,36 @@ struct RateSums {
   double grx = 0, gry = 0;  // sum rho_ji grad W V, the ALE term's (unless given)
   // The ALE term's velocity sums: g's u_ji (x) grad W V or, with t.tildeU, u~_ji's.
   double aux = 0, auy = 0, avx = 0, avy = 0;
-  double mx = 0, my = 0;  // the viscous sums' first moment sum (x_i - x_j) kv V (t.latticeTrace)
-  // The viscous fit's five sums of u_ji and of v_ji (laplacian_fit.hpp; t.laplacianWeights).
+  // Moved particles (t.latticeTrace): the filter's moments sum (x_i - x_j) kv V and sum
+  // (x_i - x_j)^2 kv V (xx, xy, yy), and the fit's five sums of u_ji and of v_ji
+  // (laplacian_fit.hpp, t.fitInverse).
+  double mx = 0, my = 0, qxx = 0, qxy = 0, qyy = 0;
   double lu[5] = {}, lv[5] = {};
 };
 
-// The filter's sums (vx, vy) of moved particles on their own neighbourhood: u_ji less its linear
-// part r_ji . <grad u>_i, so that a linear field gives zero whatever the particles' arrangement
-// (the lattice's symmetry gave it before), and scaled by the second moment's tr B, which on the
-// lattice is latticeTrace. (The filter's kernel has no second moment on the lattice, so it cannot
-// be normalised by its own, as the viscous fit is.) `static` as finishRates below.
-static inline void particleMoments(const RateSums& s, double latticeTrace, double& vx, double& vy) {
-  const VelocityGradient& g = s.g;
-  double ux, uy, wx, wy;
-  g.b.solve(g.gux, g.guy, ux, uy);
-  g.b.solve(g.gvx, g.gvy, wx, wy);
-  const double scale = latticeTrace / (g.b.xx + g.b.yy);
-  vx = (s.vx + ux * s.mx + uy * s.my) * scale;
-  vy = (s.vy + wx * s.mx + wy * s.my) * scale;
+// Moved particles' viscous and filter terms from the fit (laplacian_fit.hpp): c = M^-1 S of u
+// and v, the Laplacian c_3 + c_5, and the filter's sums less the fitted quadratic's (zero on any
+// quadratic field, as the lattice's vanishing moments make the filter there), scaled by the
+// lattice's tr B over the particle's (the filter's kernel has no second moment on the lattice to
+// be normalised by). `static` as finishRates below.
+template <bool Filter>
+static inline void fittedTerms(const RateSums& s, const kernels::RateTerms& t, std::size_t i,
+                               double& lapU, double& lapV, double& vx, double& vy) {
+  const double* inverse = t.fitInverse + 25 * i;
+  double cu[5], cv[5];
+  fit::coefficients(inverse, s.lu, cu);
+  fit::coefficients(inverse, s.lv, cv);
+  lapU = cu[2] + cu[4];
+  lapV = cv[2] + cv[4];
+  if constexpr (Filter) {
+    // sum (c . P) kv V, P = (-dx, -dy, dx^2 / 2, dx dy, dy^2 / 2).
+    auto quadratic = [&s](const double* c) {
+      return -c[0] * s.mx - c[1] * s.my + 0.5 * c[2] * s.qxx + c[3] * s.qxy + 0.5 * c[4] * s.qyy;
+    };
+    const double scale = t.latticeTrace / (s.g.b.xx + s.g.b.yy);
+    vx = (s.vx - quadratic(cu)) * scale;
+    vy = (s.vy - quadratic(cv)) * scale;
+  }
 }
 
 // Brookshaw's Laplacian lap = -2 sum f_ji F V of moved particles on their own neighbourhood:
@@ -56,10 +69,10 @@ struct ParticleRate {
 // then B^-1 (grx, gry). Renormalised: t.renormalised, a template parameter so that the vector
 // engine's finishing loop is one loop per value (as GCC unswitched it before). `static`: the vector
 // engine's copies are compiled for their own instruction sets (pair_kernels_*.cpp) and must not be
-// merged with the baseline one. Moments: moved particles' viscous sums (particleMoments), a
-// template parameter too, so that the Eulerian loop is the code it was (GCC contracts the
-// vector engine's arithmetic into FMAs by the shape of the whole loop: a run-time branch moved
-// the Eulerian results by round-off).
+// merged with the baseline one. Fit: moved particles' viscous and filter terms (fittedTerms;
+// Moments: with the filter), template parameters too, so that the Eulerian loop is the code it
+// was (GCC contracts the vector engine's arithmetic into FMAs by the shape of the whole loop: a
+// run-time branch moved the Eulerian results by round-off).
 template <bool Renormalised, bool Moments = false, bool Fit = false>
 static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTerms& t,
                                        std::size_t i, double ui, double vi, double rhoi,
@@ -71,15 +84,10 @@ static inline ParticleRate finishRates(const RateSums& s, const kernels::RateTer
   // -B^-1 sum (p~_j - p~_i) grad W V_j: exact for linear p on any particle distribution.
   if (t.consistent) g.b.solve(fx, fy, fx, fy);
   double vx = s.vx, vy = s.vy;
-  if constexpr (Moments) particleMoments(s, t.latticeTrace, vx, vy);
   double dudt, dvdt;
   if constexpr (Fit) {
-    const double* w = t.laplacianWeights + 5 * i;
-    double lapU = 0, lapV = 0;
-    for (int k = 0; k < 5; ++k) {
-      lapU += w[k] * s.lu[k];
-      lapV += w[k] * s.lv[k];
-    }
+    double lapU, lapV;
+    fittedTerms<Moments>(s, t, i, lapU, lapV, vx, vy);
     dudt = (fx + t.K * vx + t.nu * lapU) / rhoi;
     dvdt = (fy + t.K * vy + t.nu * lapV) / rhoi;
   } else {

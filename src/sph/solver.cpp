@@ -135,10 +135,11 @@ Solver::Solver(const Scene& scene, Engine engine)
   if (!eulerian()) {
     // Moved particles: nu lap u is the fit's (laplacian_fit.hpp), with Richardson's kernel as its
     // test function (on the lattice the fit is that kernel's sum over its own second moment, the
-    // lattice scheme's Laplacian); the folded sums keep the filter's part alone.
+    // lattice scheme's Laplacian), and the filter's sums are less the fitted quadratic's; the
+    // folded sums keep the filter's part alone.
     fitWide_ = -G / b;
     fitNarrow_ = 8.0 * G / b1;
-    if (nu_ > 0) laplacianWeights_.assign(5 * count, 0.0);
+    if (nu_ > 0 || nuF > 0) fitInverse_.assign(25 * count, 0.0);
     viscousWide_ = filterWide;
     viscousNarrow_ = filterNarrow;
     viscousQuarter_ = filterQuarter;
@@ -201,7 +202,7 @@ std::size_t Solver::bytes() const {
     doubles +=
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_,
-                        &lapU_, &lapV_, &tildeU_, &tildeV_, &laplacianWeights_})
+                        &lapU_, &lapV_, &tildeU_, &tildeV_, &fitInverse_})
     doubles += a->capacity();
   doubles += scratch_.capacity() + renormalisation_.capacity() + sums_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +

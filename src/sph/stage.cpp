@@ -24,11 +24,10 @@ void Solver::rates(const Particles& s, Rate& r) {
   // The density pass: <grad rho> for Antuono's diffusion, lap rho for p~ (and lap u for u~), the
   // viscous fit's weights of moved particles (laplacian_fit.hpp), and the shifting velocity with
   // them, sharing the kernel's evaluation.
-  const bool fit = !laplacianWeights_.empty();
+  const bool fit = !fitInverse_.empty();
   if (diffusion() == DensityDiffusion::Antuono || deconvolution_ > 0 || fit) {
     const bool gradient = !gradRhoX_.empty();
-    const kernels::LaplacianFit laplacianFit{fitWide_, fitNarrow_, kernel_.h(),
-                                             laplacianWeights_.data()};
+    const kernels::LaplacianFit laplacianFit{fitWide_, fitNarrow_, kernel_.h(), fitInverse_.data()};
     // The vector engine's rates pass takes B from here (RateTerms::b); the reference one sums
     // its own.
     if (vector) renormalisation_.resize(3 * s.size());
@@ -81,8 +80,8 @@ kernels::RateTerms Solver::rateTerms() const {
                             shiftV_.data(),
                             tildeU_.empty() ? nullptr : tildeU_.data(),
                             tildeV_.empty() ? nullptr : tildeV_.data(),
-                            viscous_ || !laplacianWeights_.empty() ? latticeTrace_ : 0.0,
-                            laplacianWeights_.empty() ? nullptr : laplacianWeights_.data(),
+                            fitInverse_.empty() ? 0.0 : latticeTrace_,
+                            fitInverse_.empty() ? nullptr : fitInverse_.data(),
                             fitWide_,
                             fitNarrow_,
                             nu_};

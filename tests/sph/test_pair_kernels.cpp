@@ -188,31 +188,32 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   EXPECT_STREQ(kernels::best().isa, s.tables.back().isa);
 }
 
-// The moved particles' density pass with the viscous fit's weights (laplacian_fit.hpp), each
-// instruction set against the baseline's.
-TEST(VectorEngine, EveryInstructionSetGivesTheSameLaplacianFit) {
-  RandomSet s;
+// The moved particles' density pass with the fit's M^-1 (laplacian_fit.hpp), each instruction
+// set against the baseline's.
+std::vector<double> fitInverse(RandomSet& s, const kernels::Table& t) {
   const std::size_t n = RandomSet::n;
   const double G = RandomSet::kernel().G;
-  std::vector<double> gx(n), gy(n), lap(n), w0, w;
-  auto weights = [&](const kernels::Table& t) {
-    std::vector<double> out(5 * n);
-    const kernels::LaplacianFit fit{-G, 8 * G, RandomSet::h, out.data()};
-    const kernels::DensityOutputs o{gx.data(), gy.data(), lap.data(), nullptr, nullptr,
-                                    nullptr,   nullptr,   4.0,        &fit};
-    t.densityDerivatives(n, s.fields(), s.neighbours(), RandomSet::kernel(), o, s.scratch());
-    return out;
-  };
-  w0 = weights(s.tables[0]);
+  std::vector<double> gx(n), gy(n), lap(n), out(25 * n);
+  const kernels::LaplacianFit fit{-G, 8 * G, RandomSet::h, out.data()};
+  const kernels::DensityOutputs o{gx.data(), gy.data(), lap.data(), nullptr, nullptr,
+                                  nullptr,   nullptr,   4.0,        &fit};
+  t.densityDerivatives(n, s.fields(), s.neighbours(), RandomSet::kernel(), o, s.scratch());
+  return out;
+}
+
+TEST(VectorEngine, EveryInstructionSetGivesTheSameLaplacianFit) {
+  RandomSet s;
+  const std::vector<double> base = fitInverse(s, s.tables[0]);
   double scale = 0;
-  for (double a : w0) scale = std::max(scale, std::abs(a));
+  for (double a : base) scale = std::max(scale, std::abs(a));
   ASSERT_GT(scale, 0.0);
-  ASSERT_TRUE(std::all_of(w0.begin(), w0.end(), [](double a) { return std::isfinite(a); }));
+  ASSERT_TRUE(std::all_of(base.begin(), base.end(), [](double a) { return std::isfinite(a); }));
   for (const auto& t : s.tables) {
-    w = weights(t);
+    const std::vector<double> w = fitInverse(s, t);
+    // Measured ... of the largest entry: the same sums in other orders, through a 5 x 5 inverse.
     for (std::size_t k = 0; k < w.size(); ++k)
-      ASSERT_NEAR(w[k], w0[k], 1e-11 * scale)
-          << t.isa << " weight " << k % 5 << ", particle " << k / 5;
+      ASSERT_NEAR(w[k], base[k], 1e-11 * scale)
+          << t.isa << " entry " << k % 25 << ", particle " << k / 25;
   }
   EXPECT_TRUE(s.scratchIsZero());
 }
@@ -238,20 +239,18 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameRates) {
                               1.0,       -0.3 * G,  0.4 * G,   -0.1 * G, 0.01,
                               -1.0,      gX.data(), gY.data(), nullptr,  su.data(),
                               sv.data(), tu.data(), tv.data(), 0.0};
+  // Moved particles: the fit's viscous term and the filter's sums less the fitted quadratic's.
+  const std::vector<double> inverse = fitInverse(s, s.tables[0]);
   kernels::RateTerms moved = eulerian;
   moved.diffusion = DensityDiffusion::MolteniColagrossi;
   moved.viscousQuarter = 0;
   moved.tildeU = moved.tildeV = nullptr;
   moved.latticeTrace = 4.0;
-  // And with the viscous fit (weights of any size: the test is of the sums, not the fit).
-  std::vector<double> weights(5 * n);
-  for (std::size_t k = 0; k < weights.size(); ++k) weights[k] = std::cos(0.37 * double(k)) / G;
-  kernels::RateTerms fitted = moved;
-  fitted.laplacianWeights = weights.data();
-  fitted.fitWide = -G;
-  fitted.fitNarrow = 8 * G;
-  fitted.nu = 0.01;
-  for (const kernels::RateTerms& terms : {eulerian, moved, fitted}) {
+  moved.fitInverse = inverse.data();
+  moved.fitWide = -G;
+  moved.fitNarrow = 8 * G;
+  moved.nu = 0.01;
+  for (const kernels::RateTerms& terms : {eulerian, moved}) {
     std::vector<std::vector<double>> base;
     for (const auto& t : s.tables) {
       std::vector<std::vector<double>> out(5, std::vector<double>(n));
