@@ -55,11 +55,11 @@ struct RateTerms {
   // for linear u) and scaling by the lattice's tr B over the particle's (the second moment):
   // latticeTrace is tr B on the lattice, 0: the lattice's constants as they are (Eulerian).
   // There the viscous* kernels are the filter's alone, and nu lap u is the fit's
-  // (laplacian_fit.hpp): fitInverse its M^-1 per particle (25) from the density pass (null: no
-  // viscous term and no filter), its kernel fitWide t^3 + fitNarrow t1^3.
+  // (laplacian_fit.hpp): fitMoments its moments per particle (14) from the density pass (null:
+  // no viscous term and no filter), its kernel fitWide t^3 + fitNarrow t1^3, fitH = h.
   double latticeTrace = 0;
-  const double* fitInverse = nullptr;
-  double fitWide = 0, fitNarrow = 0, nu = 0;
+  const double* fitMoments = nullptr;
+  double fitWide = 0, fitNarrow = 0, fitH = 0, nu = 0;
 };
 
 struct Rates {
@@ -89,11 +89,11 @@ inline std::size_t scratchStride(std::size_t n) {
   return (n + 511) / 512 * 512 + 40;
 }
 
-// Moved particles' fit (laplacian_fit.hpp): its kernel wide t^3 + narrow t1^3, h, and its M^-1
-// per particle (25, out).
+// Moved particles' fit (laplacian_fit.hpp): its kernel wide t^3 + narrow t1^3, and its moments
+// per particle (fit::momentCount, out).
 struct LaplacianFit {
-  double wide, narrow, h;
-  double* inverse;
+  double wide, narrow;
+  double* moments;
 };
 
 // The density pass's outputs; a null one is skipped. shift non-null: the shifting velocity in the
@@ -107,7 +107,7 @@ struct DensityOutputs {
   const Shifting* shift;
   double *lapU, *lapV;
   double latticeTrace;
-  const LaplacianFit* fit = nullptr;  // the fit's M^-1 too
+  const LaplacianFit* fit = nullptr;  // the fit's moments too
 };
 
 struct Table {

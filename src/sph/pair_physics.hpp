@@ -46,7 +46,7 @@ struct RateVariant {
   // The ALE term's velocity gradient is of u~ = u - a lap u (RateTerms::tildeU), its own sums.
   static constexpr bool tilde = Tilde;
   // Moved particles (RateTerms::latticeTrace): the fit's five sums per velocity component
-  // (laplacian_fit.hpp, with RateTerms::fitInverse), and the filter's first and second moments.
+  // (laplacian_fit.hpp, with RateTerms::fitMoments), and the filter's first and second moments.
   static constexpr bool fit = Moved;
   static constexpr bool moments = Moved && Viscous > 0;
 };
@@ -54,7 +54,7 @@ struct RateVariant {
 template <int Viscous, DensityDiffusion Diffusion, class F>
 static inline void withRateFlags(const kernels::RateTerms& t, F&& f) {
   // Moved particles' fit (and the filter's moments): never with tildeU (Eulerian).
-  if (t.latticeTrace > 0 && t.fitInverse) {
+  if (t.latticeTrace > 0 && t.fitMoments) {
     if (t.shifting && t.b) return f(RateVariant<Viscous, Diffusion, true, true, false, true>{});
     if (t.shifting) return f(RateVariant<Viscous, Diffusion, true, false, false, true>{});
     if (t.b) return f(RateVariant<Viscous, Diffusion, false, true, false, true>{});
@@ -527,15 +527,9 @@ static inline void finishDensityPair(const kernels::DensityOutputs& o, std::size
     o.b[3 * i + 2] = bYY;
   }
   if constexpr (Fit) {
-    fit::Moments m;
-    double* all[] = {m.k1,     m.k1 + 1, m.k2, m.k2 + 1, m.k2 + 2, m.f3,     m.f3 + 1,
-                     m.f3 + 2, m.f3 + 3, m.f4, m.f4 + 1, m.f4 + 2, m.f4 + 3, m.f4 + 4};
-    for (int k = 0; k < F4YYYY - K1X + 1; ++k) *all[k] = take(K1X + k);
-    double* inverse = o.fit->inverse + 25 * i;
-    // Too few neighbours to fit a quadratic: NaN rates, which the step's check reports with the
-    // particle, its position and the time.
-    if (!fit::inverse(m, B, o.fit->h, inverse))
-      for (int k = 0; k < 25; ++k) inverse[k] = std::nan("");
+    static_assert(F4YYYY - K1X + 1 == fit::momentCount, "the slots in fit::Moments' order");
+    double* m = o.fit->moments + fit::momentCount * i;
+    for (int k = 0; k < fit::momentCount; ++k) m[k] = take(K1X + k);
   }
 }
 

@@ -4,6 +4,9 @@
 // hands the sums here.
 #pragma once
 
+#include <cmath>
+#include <cstring>
+
 #include "sph/laplacian_fit.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/renormalisation.hpp"
@@ -21,29 +24,35 @@ struct RateSums {
   double aux = 0, auy = 0, avx = 0, avy = 0;
   // Moved particles (t.latticeTrace): the filter's moments sum (x_i - x_j) kv V and sum
   // (x_i - x_j)^2 kv V (xx, xy, yy), and the fit's five sums of u_ji and of v_ji
-  // (laplacian_fit.hpp, t.fitInverse).
+  // (laplacian_fit.hpp, t.fitMoments).
   double mx = 0, my = 0, qxx = 0, qxy = 0, qyy = 0;
   double lu[5] = {}, lv[5] = {};
 };
 
 // Moved particles' viscous and filter terms from the fit (laplacian_fit.hpp): c = M^-1 S of u
-// and v, the Laplacian c_3 + c_5, and the filter's sums less the fitted quadratic's (zero on any
+// and v, the Laplacian c_3, and the filter's sums less the fitted quadratic's (zero on any
 // quadratic field, as the lattice's vanishing moments make the filter there), scaled by the
 // lattice's tr B over the particle's (the filter's kernel has no second moment on the lattice to
 // be normalised by). `static` as finishRates below.
 template <bool Filter>
 static inline void fittedTerms(const RateSums& s, const kernels::RateTerms& t, std::size_t i,
                                double& lapU, double& lapV, double& vx, double& vy) {
-  const double* inverse = t.fitInverse + 25 * i;
+  fit::Moments m;
+  std::memcpy(&m, t.fitMoments + fit::momentCount * i, sizeof m);
   double cu[5], cv[5];
-  fit::coefficients(inverse, s.lu, cu);
-  fit::coefficients(inverse, s.lv, cv);
-  lapU = cu[2] + cu[4];
-  lapV = cv[2] + cv[4];
+  if (!fit::coefficients(m, s.g.b, t.fitH, s.lu, s.lv, cu, cv)) {
+    // Too few neighbours to fit a quadratic: NaN rates, which the step's check reports with the
+    // particle, its position and the time.
+    lapU = lapV = vx = vy = std::nan("");
+    return;
+  }
+  lapU = cu[2];
+  lapV = cv[2];
   if constexpr (Filter) {
-    // sum (c . P) kv V, P = (-dx, -dy, dx^2 / 2, dx dy, dy^2 / 2).
-    auto quadratic = [&s](const double* c) {
-      return -c[0] * s.mx - c[1] * s.my + 0.5 * c[2] * s.qxx + c[3] * s.qxy + 0.5 * c[4] * s.qyy;
+    // sum (c . P) kv V, P = (-dx, -dy, r^2 / 4, (dx^2 - dy^2) / 4, dx dy).
+    const double trace = 0.25 * (s.qxx + s.qyy), difference = 0.25 * (s.qxx - s.qyy);
+    auto quadratic = [&](const double* c) {
+      return -c[0] * s.mx - c[1] * s.my + c[2] * trace + c[3] * difference + c[4] * s.qxy;
     };
     const double scale = t.latticeTrace / (s.g.b.xx + s.g.b.yy);
     vx = (s.vx - quadratic(cu)) * scale;

@@ -6,6 +6,7 @@
 #include "analytic/wctgv_solution.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "sph/laplacian_fit.hpp"
 #include "sph/lattice.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/rate_finish.hpp"
@@ -139,7 +140,7 @@ Solver::Solver(const Scene& scene, Engine engine)
     // folded sums keep the filter's part alone.
     fitWide_ = -G / b;
     fitNarrow_ = 8.0 * G / b1;
-    if (nu_ > 0 || nuF > 0) fitInverse_.assign(25 * count, 0.0);
+    if (nu_ > 0 || nuF > 0) fitMoments_.assign(fit::momentCount * count, 0.0);
     viscousWide_ = filterWide;
     viscousNarrow_ = filterNarrow;
     viscousQuarter_ = filterQuarter;
@@ -202,7 +203,7 @@ std::size_t Solver::bytes() const {
     doubles +=
         q->x.capacity() + q->y.capacity() + q->u.capacity() + q->v.capacity() + q->rho.capacity();
   for (const auto* a : {&gradRhoX_, &gradRhoY_, &volume_, &pressure_, &lapRho_, &shiftU_, &shiftV_,
-                        &lapU_, &lapV_, &tildeU_, &tildeV_, &fitInverse_})
+                        &lapU_, &lapV_, &tildeU_, &tildeV_, &fitMoments_})
     doubles += a->capacity();
   doubles += scratch_.capacity() + renormalisation_.capacity() + sums_.capacity();
   return doubles * sizeof(double) + pairsPerParticle_.capacity() * sizeof(std::uint64_t) +

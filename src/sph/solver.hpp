@@ -145,11 +145,11 @@ class Solver {
   // Richardson's viscous Laplacian: the weights of t^3 (W_h) and t1^3 (W_{h/sqrt2}).
   double viscousWide_ = 0, viscousNarrow_ = 0;
   double viscousQuarter_ = 0;  // and t2^3 (W_{h/2}, t2 = 1 - q): the sixth-order filter's
-  // Moved particles: the fit's kernel (fitWide_ t^3 + fitNarrow_ t1^3) and its M^-1 per particle
-  // (laplacian_fit.hpp; empty when Eulerian, or with no viscosity and no filter); viscous*_ are
-  // then the filter's alone.
+  // Moved particles: the fit's kernel (fitWide_ t^3 + fitNarrow_ t1^3) and its moments per
+  // particle (laplacian_fit.hpp; empty when Eulerian, or with no viscosity and no filter);
+  // viscous*_ are then the filter's alone.
   double fitWide_ = 0, fitNarrow_ = 0;
-  std::vector<double> fitInverse_;
+  std::vector<double> fitMoments_;
   // Their factor (-2 nu), and whether the pass has the term: with the velocity filter its
   // coefficients are folded into the two weights and the factor is 1.
   double viscousFactor_ = 0;

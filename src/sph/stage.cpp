@@ -24,10 +24,10 @@ void Solver::rates(const Particles& s, Rate& r) {
   // The density pass: <grad rho> for Antuono's diffusion, lap rho for p~ (and lap u for u~), the
   // viscous fit's weights of moved particles (laplacian_fit.hpp), and the shifting velocity with
   // them, sharing the kernel's evaluation.
-  const bool fit = !fitInverse_.empty();
+  const bool fit = !fitMoments_.empty();
   if (diffusion() == DensityDiffusion::Antuono || deconvolution_ > 0 || fit) {
     const bool gradient = !gradRhoX_.empty();
-    const kernels::LaplacianFit laplacianFit{fitWide_, fitNarrow_, kernel_.h(), fitInverse_.data()};
+    const kernels::LaplacianFit laplacianFit{fitWide_, fitNarrow_, fitMoments_.data()};
     // The vector engine's rates pass takes B from here (RateTerms::b); the reference one sums
     // its own.
     if (vector) renormalisation_.resize(3 * s.size());
@@ -80,10 +80,11 @@ kernels::RateTerms Solver::rateTerms() const {
                             shiftV_.data(),
                             tildeU_.empty() ? nullptr : tildeU_.data(),
                             tildeV_.empty() ? nullptr : tildeV_.data(),
-                            fitInverse_.empty() ? 0.0 : latticeTrace_,
-                            fitInverse_.empty() ? nullptr : fitInverse_.data(),
+                            fitMoments_.empty() ? 0.0 : latticeTrace_,
+                            fitMoments_.empty() ? nullptr : fitMoments_.data(),
                             fitWide_,
                             fitNarrow_,
+                            kernel_.h(),
                             nu_};
 }
 

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Verification of the Lagrangian SPH (`sph { motion lagrangian; }` alone, its preset), Mach 0.1,
 # measured from the particle files as `wctgv sph` writes them:
-# - inviscid 32^2 to t = 5: the vortex kept (measured ke -5.2%, U_L2 2.4e-2 at t = 5), and the
+# - inviscid 32^2 to t = 5: the vortex kept (measured ke -3.4%, U_L2 2.8e-2 at t = 5), and the
 #   particles moved with it;
 # - Re 100, t = 0.5 against the spectral reference, 32^2 and 64^2: U_L2 converges (measured
-#   7.7e-4 -> 2.2e-4, order 1.78; 128^2 does not keep it, docs/sph.md).
+#   8.8e-4 -> 8.6e-5, order 3.35; 1.26e-5 at 128^2, docs/sph.md).
 set -euo pipefail
 # wctgv: $WCTGV (CTest gives it), else the build the scripts find.
 source "$(dirname "$0")/../../scripts/lib/build-dir.sh"
@@ -75,8 +75,8 @@ for n in 32 64; do
   e=$(latest "$work/re$n/postProcessing/wctgv-sph-spectral/errors.csv" U_L2)
   echo "Re 100, ${n}^2, t = 0.5: U_L2 $e against the spectral reference"
   if [ -n "$prev" ]; then
-    python3 -c "import math, sys; o = math.log2($prev / $e); print('order', round(o, 2)); sys.exit(0 if o > 1.6 and $e < 4e-4 else 1)" ||
-      { echo "FAIL: Re 100 convergence (order > 1.6, U_L2 < 4e-4 at 64^2)"; exit 1; }
+    python3 -c "import math, sys; o = math.log2($prev / $e); print('order', round(o, 2)); sys.exit(0 if o > 2.5 and $e < 1.5e-4 else 1)" ||
+      { echo "FAIL: Re 100 convergence (order > 2.5, U_L2 < 1.5e-4 at 64^2)"; exit 1; }
   fi
   prev=$e
 done

@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "sph/laplacian_fit.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/solver.hpp"
@@ -188,13 +189,13 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameDensityDerivatives) {
   EXPECT_STREQ(kernels::best().isa, s.tables.back().isa);
 }
 
-// The moved particles' density pass with the fit's M^-1 (laplacian_fit.hpp), each instruction
-// set against the baseline's.
-std::vector<double> fitInverse(RandomSet& s, const kernels::Table& t) {
+// The moved particles' density pass with the fit's moments (laplacian_fit.hpp), each
+// instruction set against the baseline's.
+std::vector<double> fitMoments(RandomSet& s, const kernels::Table& t) {
   const std::size_t n = RandomSet::n;
   const double G = RandomSet::kernel().G;
-  std::vector<double> gx(n), gy(n), lap(n), out(25 * n);
-  const kernels::LaplacianFit fit{-G, 8 * G, RandomSet::h, out.data()};
+  std::vector<double> gx(n), gy(n), lap(n), out(fit::momentCount * n);
+  const kernels::LaplacianFit fit{-G, 8 * G, out.data()};
   const kernels::DensityOutputs o{gx.data(), gy.data(), lap.data(), nullptr, nullptr,
                                   nullptr,   nullptr,   4.0,        &fit};
   t.densityDerivatives(n, s.fields(), s.neighbours(), RandomSet::kernel(), o, s.scratch());
@@ -203,17 +204,17 @@ std::vector<double> fitInverse(RandomSet& s, const kernels::Table& t) {
 
 TEST(VectorEngine, EveryInstructionSetGivesTheSameLaplacianFit) {
   RandomSet s;
-  const std::vector<double> base = fitInverse(s, s.tables[0]);
+  const std::vector<double> base = fitMoments(s, s.tables[0]);
   double scale = 0;
   for (double a : base) scale = std::max(scale, std::abs(a));
   ASSERT_GT(scale, 0.0);
   ASSERT_TRUE(std::all_of(base.begin(), base.end(), [](double a) { return std::isfinite(a); }));
   for (const auto& t : s.tables) {
-    const std::vector<double> w = fitInverse(s, t);
-    // Measured ... of the largest entry: the same sums in other orders, through a 5 x 5 inverse.
+    const std::vector<double> w = fitMoments(s, t);
+    // The same sums in other orders.
     for (std::size_t k = 0; k < w.size(); ++k)
-      ASSERT_NEAR(w[k], base[k], 1e-11 * scale)
-          << t.isa << " entry " << k % 25 << ", particle " << k / 25;
+      ASSERT_NEAR(w[k], base[k], 1e-13 * scale)
+          << t.isa << " moment " << k % fit::momentCount << ", particle " << k / fit::momentCount;
   }
   EXPECT_TRUE(s.scratchIsZero());
 }
@@ -240,13 +241,14 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameRates) {
                               -1.0,      gX.data(), gY.data(), nullptr,  su.data(),
                               sv.data(), tu.data(), tv.data(), 0.0};
   // Moved particles: the fit's viscous term and the filter's sums less the fitted quadratic's.
-  const std::vector<double> inverse = fitInverse(s, s.tables[0]);
+  const std::vector<double> moments = fitMoments(s, s.tables[0]);
   kernels::RateTerms moved = eulerian;
   moved.diffusion = DensityDiffusion::MolteniColagrossi;
   moved.viscousQuarter = 0;
   moved.tildeU = moved.tildeV = nullptr;
   moved.latticeTrace = 4.0;
-  moved.fitInverse = inverse.data();
+  moved.fitMoments = moments.data();
+  moved.fitH = RandomSet::h;
   moved.fitWide = -G;
   moved.fitNarrow = 8 * G;
   moved.nu = 0.01;
@@ -271,8 +273,11 @@ TEST(VectorEngine, EveryInstructionSetGivesTheSameRates) {
           diff = std::max(diff, std::abs(out[k][i] - base[k][i]));
         }
         ASSERT_GT(scale, 1e-3) << "rate " << k << " is not trivial";
-        // The same sums in other orders: measured up to 1.2e-15 of each rate's largest.
-        EXPECT_LT(diff, 1e-13 * scale) << t.isa << " rate " << k << " (rho, u, v, x, y)";
+        // The same sums in other orders: measured up to 1.2e-15 of each rate's largest, and
+        // with the fit 1.1e-13 (it solves each particle's moments, which on points at random
+        // are far from a lattice's and amplify the sums' round-off).
+        const double tolerance = terms.fitMoments ? 1e-11 : 1e-13;
+        EXPECT_LT(diff, tolerance * scale) << t.isa << " rate " << k << " (rho, u, v, x, y)";
       }
     }
   }

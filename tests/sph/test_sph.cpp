@@ -298,8 +298,8 @@ TEST(Solver, MassIsCarriedAndMomentumConserved) {
     scale += p.m[i] * std::abs(p.u[i]);
   }
   EXPECT_GT(moved, 0.1 / s.cells) << "the particles moved";
-  // Measured 1.3e-8: the viscous sums normalised on each particle's own neighbourhood are not
-  // antisymmetric pair by pair (consistency bought with conservation, to O(h^2)).
+  // Measured 1.3e-8: the viscous fit and the filter's residual, taken on each particle's own
+  // neighbourhood, are not antisymmetric pair by pair (consistency bought with conservation).
   EXPECT_LT(std::abs(mx) / scale, 1e-7);
   EXPECT_LT(std::abs(my) / scale, 1e-7);
 
