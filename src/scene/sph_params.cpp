@@ -113,15 +113,13 @@ SphParams sphPreset(ParticleMotion motion) {
   p.motion = motion;
   if (motion == ParticleMotion::Lagrangian) {
     // The Eulerian advection's deconvolution has nothing to correct when the particles carry the
-    // fields. The filter damps the particle-scale noise of the rearranging lattice, and its own
-    // dissipation is the long run's loss: 32^2, inviscid, to t = 5, ke -41% without it, -5.2% at
-    // 0.025, -7.2% at 0.05, -19% at 0.2; 64^2 to t = 10, ke -1.7% / -2.6% / -2.9% / -3.4% /
-    // -5.0% at 0.01 / 0.02 / 0.025 / 0.03 / 0.05, with the centre-pressure noise least (1.5e-2)
-    // at 0.02 to 0.025 (docs/sph-history.md, session 11). A weaker tensile term
-    // trades the headline for the viscous accuracy (64^2, Mach 0.1: noise ratio wc/classic
-    // 0.28 / 0.30 / 0.36 at R 0.2 / 0.1 / 0.05; Re 100, t = 0.5, U_L2 against the spectral
-    // reference 3.8e-4 / 2.1e-4 / 1.6e-4): the shifting's rearrangement sets the Lagrangian
-    // scheme's error (docs/sph.md).
+    // fields. The filter damps the particle-scale noise of the rearranging lattice (32^2,
+    // inviscid, to t = 5: ke -41% without it); taken less the fitted quadratic (laplacian_fit.hpp)
+    // it no longer costs the resolved flow its energy (64^2 to t = 10: ke -0.84% / -0.83% at
+    // 0.0125 / 0.025), and 0.025 keeps the vortex's symmetric state as long or longer at 48^2 and
+    // 80^2 (docs/sph.md). A weaker tensile term trades the headline for the viscous accuracy
+    // (session 10, 64^2, Mach 0.1: noise ratio wc/classic 0.28 / 0.30 / 0.36 at R 0.2 / 0.1 /
+    // 0.05).
     p.deconvolveAdvection = false;
     p.filter = 0.025;
     p.shiftR = 0.1;

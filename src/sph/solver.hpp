@@ -9,8 +9,9 @@
 //                            + (nu/rho_i) <lap u>_i + du_i . <grad u>_i,
 //               <lap u>_i  = 2 L_i(h/sqrt2) / b1 - L_i(h) / b  (Richardson on Morris' Laplacian
 //               L_i(h) = 2 sum_j u_ij (r_ij . grad_i W_ij(h)) / |r_ij|^2 V_j, b: its lattice
-//               moment) (consistent, the default; symmetric: -(1/rho_i) sum_j (p_i + p_j) grad W
-//               V_j)
+//               moment; moved particles: the fit of the gradient and the Hessian together on
+//               each particle's own neighbourhood, exact for quadratics, laplacian_fit.hpp)
+//               (consistent, the default; symmetric: -(1/rho_i) sum_j (p_i + p_j) grad W V_j)
 //   position    d x_i/dt  = u_i + du_i   (du: the shifting velocity, held over a step)
 //   state       p = c0^2 (rho - rho0),   V_j = m_j / rho_j (Eulerian particles: 1 / N^2, the
 //               lattice's own area)
