@@ -24,8 +24,8 @@ inline double uniformFraction(std::mt19937_64& rng) {
 }
 
 // Particle j N + i at ((i + 0.5) dx, (j + 0.5) dx), x and y each drawn in that order.
-inline void latticePositions(int cells, double disorder, std::uint64_t seed, std::vector<double>& x,
-                             std::vector<double>& y) {
+inline void latticePositions(int cells, double disorder, std::uint64_t seed,
+                             std::vector<double>& x, std::vector<double>& y) {
   const auto n = static_cast<std::size_t>(cells);
   const double dx = 1.0 / cells;
   x.resize(n * n);

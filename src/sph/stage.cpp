@@ -22,7 +22,7 @@ void Solver::rates(const Particles& s, Rate& r) {
   const bool shiftNow = shiftsNow(s);
   bool shifted = false;
   // The density pass: <grad rho> for Antuono's diffusion, lap rho for p~ (and lap u for u~), the
-  // viscous fit's weights of moved particles (laplacian_fit.hpp), and the shifting velocity with
+  // fit's moments of moved particles (laplacian_fit.hpp), and the shifting velocity with
   // them, sharing the kernel's evaluation.
   const bool fit = !fitMoments_.empty();
   if (diffusion() == DensityDiffusion::Antuono || deconvolution_ > 0 || fit) {
