@@ -148,6 +148,17 @@ struct RateSelf {
   L u, v, rho, p, V, gX, gY, tu, tv;
 };
 
+// The fit's test function k (laplacian_fit.hpp), Richardson's wide t^3 + narrow t1^3 (t1 = 1 -
+// q / sqrt 2): the density pass's moments and the rates pass's sums must take the same one.
+template <class Lanes>
+[[gnu::always_inline]] static inline typename Lanes::L fitKernel(double wide, double narrow,
+                                                                 typename Lanes::L t3,
+                                                                 typename Lanes::L q) {
+  using L = typename Lanes::L;
+  const L t1 = Lanes::positive(1.0 - M_SQRT1_2 * q);
+  return wide * t3 + narrow * t1 * t1 * t1;
+}
+
 template <class Lanes, class Var, class Partner, class Sink>
 [[gnu::always_inline]] static inline void ratePair(const RateConstants& c,
                                                    const RateSelf<typename Lanes::L>& i,
@@ -242,8 +253,7 @@ template <class Lanes, class Var, class Partner, class Sink>
   if constexpr (Var::fit) {
     // The fit's test functions k, F (dx^2 - dy^2), F dx dy are even in x_i - x_j: j's sums of
     // u_ij are the negatives'.
-    const L t1 = Lanes::positive(1.0 - M_SQRT1_2 * q);
-    const L k = c.fitWide * t3 + c.fitNarrow * t1 * t1 * t1;
+    const L k = fitKernel<Lanes>(c.fitWide, c.fitNarrow, t3, q);
     const L kj = k * Vj, ki = k * i.V;
     s.i(LX, du * kj);
     s.i(LY, dv * kj);
@@ -435,8 +445,7 @@ template <class Lanes, int Shift, bool Velocity, bool Moments, bool Fit, class P
   }
   if constexpr (Fit) {
     // Odd orders change sign from j's side (x_j - x_i), even ones do not.
-    const L t1 = Lanes::positive(1.0 - M_SQRT1_2 * q);
-    const L k = c.fitWide * tw * tw * tw + c.fitNarrow * t1 * t1 * t1;
+    const L k = fitKernel<Lanes>(c.fitWide, c.fitNarrow, tw * tw * tw, q);
     const L kj = k * Vj, ki = k * i.V;
     const L xx = dx * dx, xy = dx * dy, yy = dy * dy;
     s.i(K1X, kj * dx);

@@ -187,24 +187,45 @@ Scene disorderedScene(int n, double reynolds, double disorder) {
   return s;
 }
 
-double disorderedLaplacianError(int n, double disorder) {
+// The viscous term alone of the field (u, v)(x, y) on the disordered set (rho = 1: no pressure):
+// the particles, and du/dt / nu, dv/dt / nu at each.
+struct Laplacians {
+  Particles p;
+  std::vector<double> u, v;
+};
+
+template <class F, class G>
+Laplacians disorderedLaplacians(int n, double disorder, F&& u, G&& v) {
   const Scene s = disorderedScene(n, 100, disorder);
   Solver solver(s);
-  Particles p = solver.particles();
+  Laplacians out{solver.particles(), {}, {}};
+  Particles& p = out.p;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.u[i] = std::sin(2 * M_PI * p.x[i]) * std::sin(2 * M_PI * p.y[i]);
-    p.v[i] = 0;
+    p.u[i] = u(p.x[i], p.y[i]);
+    p.v[i] = v(p.x[i], p.y[i]);
     p.rho[i] = 1;
     p.m[i] = 1.0 / (n * n);
   }
   solver.setState(p);
-  std::vector<double> drho, du, dv;
-  solver.derivatives(drho, du, dv);
+  std::vector<double> drho;
+  solver.derivatives(drho, out.u, out.v);
   const double nu = s.scales.nu();
-  double e2 = 0, n2 = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double exact = -8 * M_PI * M_PI * p.u[i];
-    e2 += std::pow(du[i] / nu - exact, 2) + std::pow(dv[i] / nu, 2);
+    out.u[i] /= nu;
+    out.v[i] /= nu;
+  }
+  return out;
+}
+
+double disorderedLaplacianError(int n, double disorder) {
+  const Laplacians l = disorderedLaplacians(
+      n, disorder,
+      [](double x, double y) { return std::sin(2 * M_PI * x) * std::sin(2 * M_PI * y); },
+      [](double, double) { return 0.0; });
+  double e2 = 0, n2 = 0;
+  for (std::size_t i = 0; i < l.p.size(); ++i) {
+    const double exact = -8 * M_PI * M_PI * l.p.u[i];
+    e2 += std::pow(l.u[i] - exact, 2) + std::pow(l.v[i], 2);
     n2 += exact * exact;
   }
   return std::sqrt(e2 / n2);
@@ -214,27 +235,19 @@ double disorderedLaplacianError(int n, double disorder) {
 // square's centre, on the particles whose neighbourhoods do not reach the periodic seam (the
 // fit is local; the field is not periodic).
 TEST(Solver, MovedParticlesViscousLaplacianIsExactForQuadratics) {
-  const int n = 32;
-  const Scene s = disorderedScene(n, 100, 0.2);
-  Solver solver(s);
-  Particles p = solver.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x = p.x[i] - 0.5, y = p.y[i] - 0.5;
-    p.u[i] = x * x + 0.5 * x * y + 2 * y * y;  // lap u = 6
-    p.v[i] = -3 * x * x + y * y;               // lap v = -4
-    p.rho[i] = 1;
-    p.m[i] = 1.0 / (n * n);
-  }
-  solver.setState(p);
-  std::vector<double> drho, du, dv;
-  solver.derivatives(drho, du, dv);
-  const double nu = s.scales.nu();
+  const Laplacians l = disorderedLaplacians(
+      32, 0.2,
+      [](double x, double y) {  // lap u = 6
+        return (x - 0.5) * (x - 0.5) + 0.5 * (x - 0.5) * (y - 0.5) + 2 * (y - 0.5) * (y - 0.5);
+      },
+      [](double x, double y) { return -3 * (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5); });
+  const Particles& p = l.p;
   double worst = 0;
   int inside = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (std::abs(p.x[i] - 0.5) > 0.3 || std::abs(p.y[i] - 0.5) > 0.3) continue;
     ++inside;
-    worst = std::max({worst, std::abs(du[i] / nu - 6), std::abs(dv[i] / nu + 4)});
+    worst = std::max({worst, std::abs(l.u[i] - 6), std::abs(l.v[i] + 4)});
   }
   EXPECT_GT(inside, 300);
   // Round-off: measured 2e-13 of the Laplacians' 6 and 4, where the cubic terms of the vortex
