@@ -120,9 +120,15 @@ SphParams sphPreset(ParticleMotion motion) {
     // 80^2 (docs/sph.md). A weaker tensile term trades the headline for the viscous accuracy
     // (session 10, 64^2, Mach 0.1: noise ratio wc/classic 0.28 / 0.30 / 0.36 at R 0.2 / 0.1 /
     // 0.05).
+    // The shifting's strength sets how soon the rearranging rows at the compressive hyperbolic
+    // points break the mirror symmetry, which the unstable vortex then grows: the field's defect
+    // at t = 1 at 64^2 is 8.0e-6 at S 8, 8.2e-5 at 10, 1.4e-4 at 16; to t = 10, U_L2rel 10.7% /
+    // 8.1% / 9.2% at 48^2 / 64^2 / 80^2 (19.9% / 14.3% / 11.5% at 16), for a headline ratio of
+    // 0.28 against 0.19 at 64^2 (docs/sph.md).
     p.deconvolveAdvection = false;
     p.filter = 0.025;
     p.shiftR = 0.1;
+    p.shiftStrength = 8;
   }
   return p;
 }

@@ -89,7 +89,8 @@ struct SphParams {
   // du_i = -shiftStrength h U0 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j moves the particles
   // with u + du, and the fields follow with du . grad (consistent, ALE). On by default: without
   // it the lattice that the vortex stretches at its hyperbolic points breaks up by t ~ 0.2.
-  // The strength 16 (8x Sun et al.'s 2) keeps the stretched lattice regular enough there.
+  // The strength 16 (8x Sun et al.'s 2) kept the stretched lattice regular enough there before
+  // the moved particles' fit; the Lagrangian preset takes 8 (sphPreset).
   bool shifting = true;
   // Eulerian: the particles stay on the lattice and the ALE terms of the shifting carry the
   // fields (du = -u at every stage, so dx/dt = u + du = 0 exactly). On the lattice every sum is

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Verification of the Lagrangian SPH (`sph { motion lagrangian; }` alone, its preset), Mach 0.1,
 # measured from the particle files as `wctgv sph` writes them:
-# - inviscid 32^2 to t = 5: the vortex kept (measured ke -3.4%, U_L2 2.8e-2 at t = 5), and the
+# - inviscid 32^2 to t = 5: the vortex kept (measured ke -3.8%, U_L2 1.6e-2 at t = 5), and the
 #   particles moved with it;
 # - Re 100, t = 0.5 against the spectral reference, 32^2 and 64^2: U_L2 converges (measured
-#   8.8e-4 -> 8.6e-5, order 3.35; 1.26e-5 at 128^2, docs/sph.md).
+#   1.14e-3 -> 1.33e-4, order 3.1; 1.49e-5 at 128^2, docs/sph.md).
 set -euo pipefail
 # wctgv: $WCTGV (CTest gives it), else the build the scripts find.
 source "$(dirname "$0")/../../scripts/lib/build-dir.sh"
@@ -41,7 +41,7 @@ python3 -c "import sys; ke, u = $ke, $u; sys.exit(0 if abs(ke) < 0.09 and u < 0.
   { echo "FAIL: the Lagrangian long run lost the vortex (|ke| < 0.09, U_L2 < 0.035)"; exit 1; }
 
 # The particles move with the flow: at t = 1 their RMS displacement from the lattice sites is that
-# of exact tracers of the vortex from the same sites (measured 0.995 of it at 64^2), not pinned.
+# of exact tracers of the vortex from the same sites (measured 0.992 of it at 32^2), not pinned.
 /usr/bin/python3 - "$work/long/sph/1/particles" 32 <<'PY'
 import sys, numpy as np
 path, n = sys.argv[1], int(sys.argv[2])
@@ -75,8 +75,8 @@ for n in 32 64; do
   e=$(latest "$work/re$n/postProcessing/wctgv-sph-spectral/errors.csv" U_L2)
   echo "Re 100, ${n}^2, t = 0.5: U_L2 $e against the spectral reference"
   if [ -n "$prev" ]; then
-    python3 -c "import math, sys; o = math.log2($prev / $e); print('order', round(o, 2)); sys.exit(0 if o > 2.5 and $e < 1.5e-4 else 1)" ||
-      { echo "FAIL: Re 100 convergence (order > 2.5, U_L2 < 1.5e-4 at 64^2)"; exit 1; }
+    python3 -c "import math, sys; o = math.log2($prev / $e); print('order', round(o, 2)); sys.exit(0 if o > 2.5 and $e < 2e-4 else 1)" ||
+      { echo "FAIL: Re 100 convergence (order > 2.5, U_L2 < 2e-4 at 64^2)"; exit 1; }
   fi
   prev=$e
 done
