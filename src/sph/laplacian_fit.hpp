@@ -9,12 +9,13 @@
 // (its moments, summed in the density pass), S the rates pass's five sums of each velocity
 // component, solved where the rates pass ends. In this basis M near the lattice is B beside a
 // diagonal 3 x 3 block (its off-diagonal blocks vanish there), so it is solved by its blocks
-// without pivoting (a third of the cost of Gaussian elimination with it). The velocity filter (moved particles)
-// takes the same c: its sum less the fitted quadratic's, so that the filter is zero on any
-// quadratic field, as on the lattice its vanishing moments make it; without that its second
-// moment off the lattice acts as a viscosity on the resolved flow. The anisotropic rows take F,
-// not k: Richardson's k is made to have no fourth moment on the lattice, so with it those rows
-// would be near zero and the fit near singular (measured: errors of 2.7 at 32^2 growing as N).
+// without pivoting (the solve's share of a run 7.7%, against 12.5% by elimination with pivoting).
+// The velocity filter (moved particles) takes the same c: its sum less the fitted quadratic's, so
+// that the filter is zero on any quadratic field, as on the lattice its vanishing moments make it;
+// without that its second moment off the lattice acts as a viscosity on the resolved flow. The
+// anisotropic rows take F, not k: Richardson's k is made to have no fourth moment on the lattice,
+// so with it those rows would be near zero and the fit near singular (measured: errors of 2.7 at
+// 32^2 growing as N).
 //
 // Taking the gradient and the Laplacian's corrections one after the other cannot do this on a
 // disordered set: the renormalised gradient's error there is O(h) H (the kernel's third moments),
@@ -43,22 +44,23 @@ static_assert(sizeof(Moments) == momentCount * sizeof(double));
 
 // Solves A y = z for two right-hand sides (A 5 x 5, row-major) by its blocks: the gradient's
 // 2 x 2 one P (B) and the Schur complement T - R P^-1 Q of the Hessian's 3 x 3 one T, each
-// inverted by its cofactors. No pivoting: false where either determinant is below 1e-6 of its
-// diagonal's product (far from the lattice, where the blocks are all but decoupled and T is
-// diagonal, or singular).
+// inverted by its cofactors. No pivoting (near the lattice the blocks are all but decoupled and
+// T is diagonal): false where either determinant is below 1e-6 of its diagonal's product (far
+// from the lattice, or singular).
 static inline bool solveBlocks(const double (&a)[5][5], double (&z)[2][5]) {
   const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
   if (!(std::abs(det) > 1e-6 * std::abs(a[0][0] * a[1][1]))) return false;
-  const double p00 = a[1][1] / det, p01 = -a[0][1] / det, p10 = -a[1][0] / det,
-               p11 = a[0][0] / det;
+  const double p00 = a[1][1] / det, p01 = -a[0][1] / det, p10 = -a[1][0] / det, p11 = a[0][0] / det;
   double x[2][3], t[3][3];  // X = P^-1 Q, and T - R X
   for (int k = 0; k < 3; ++k) {
     x[0][k] = p00 * a[0][2 + k] + p01 * a[1][2 + k];
     x[1][k] = p10 * a[0][2 + k] + p11 * a[1][2 + k];
   }
   for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) t[r][k] = a[2 + r][2 + k] - a[2 + r][0] * x[0][k] - a[2 + r][1] * x[1][k];
-  const double c00 = t[1][1] * t[2][2] - t[1][2] * t[2][1], c01 = t[1][2] * t[2][0] - t[1][0] * t[2][2],
+    for (int k = 0; k < 3; ++k)
+      t[r][k] = a[2 + r][2 + k] - a[2 + r][0] * x[0][k] - a[2 + r][1] * x[1][k];
+  const double c00 = t[1][1] * t[2][2] - t[1][2] * t[2][1],
+               c01 = t[1][2] * t[2][0] - t[1][0] * t[2][2],
                c02 = t[1][0] * t[2][1] - t[1][1] * t[2][0];
   const double d3 = t[0][0] * c00 + t[0][1] * c01 + t[0][2] * c02;
   if (!(std::abs(d3) > 1e-6 * std::abs(t[0][0] * t[1][1] * t[2][2]))) return false;
@@ -116,8 +118,8 @@ static inline void scaledMatrix(const Moments& m, const RenormalisationMatrix& b
   const double h2 = h * h, s1 = h, s2 = h2;  // column scales: P_1,2 ~ h, P_3..5 ~ h^2
   const double* k1 = m.k1;
   const double* k2 = m.k2;
-  const double* f3 = m.f3;  // xxx, xxy, xyy, yyy
-  const double* f4 = m.f4;  // xxxx, xxxy, xxyy, xyyy, yyyy
+  const double* f3 = m.f3;                // xxx, xxy, xyy, yyy
+  const double* f4 = m.f4;                // xxxx, xxxy, xxyy, xyyy, yyyy
   const double r = s1 / h2, q = s2 / h2;  // rows 4 and 5 over h^2
   const double s4 = 0.25 * s2, q4 = 0.25 * q;
   const double rows[5][5] = {
