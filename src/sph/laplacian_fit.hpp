@@ -111,25 +111,26 @@ static inline bool solvePivoted(double (&a)[5][5], double (&z)[2][5]) {
   return true;
 }
 
+struct Matrix {
+  double a[5][5];
+};
+
 // M, in units of h (columns P_b / h^p, rows 4 and 5 over h^2, so that its entries are of one
 // size), for a particle of moments m and B.
-static inline void scaledMatrix(const Moments& m, const RenormalisationMatrix& b, double h,
-                                double (&a)[5][5]) {
+static inline Matrix scaledMatrix(const Moments& m, const RenormalisationMatrix& b, double h) {
   const double h2 = h * h, s1 = h, s2 = h2;  // column scales: P_1,2 ~ h, P_3..5 ~ h^2
   const double* k1 = m.k1;
   const double* k2 = m.k2;
-  const double* f3 = m.f3;                // xxx, xxy, xyy, yyy
-  const double* f4 = m.f4;                // xxxx, xxxy, xxyy, xyyy, yyyy
-  const double r = s1 / h2, q = s2 / h2;  // rows 4 and 5 over h^2
-  const double s4 = 0.25 * s2, q4 = 0.25 * q;
-  const double rows[5][5] = {
-      {b.xx * s1, b.xy * s1, (f3[0] + f3[2]) * s4, (f3[0] - f3[2]) * s4, f3[1] * s2},
-      {b.xy * s1, b.yy * s1, (f3[1] + f3[3]) * s4, (f3[1] - f3[3]) * s4, f3[2] * s2},
-      {-k1[0] * s1, -k1[1] * s1, (k2[0] + k2[2]) * s4, (k2[0] - k2[2]) * s4, k2[1] * s2},
-      {-(f3[0] - f3[2]) * r, -(f3[1] - f3[3]) * r, (f4[0] - f4[4]) * q4,
-       (f4[0] - 2 * f4[2] + f4[4]) * q4, (f4[1] - f4[3]) * q},
-      {-f3[1] * r, -f3[2] * r, (f4[1] + f4[3]) * q4, (f4[1] - f4[3]) * q4, f4[2] * q}};
-  std::copy(&rows[0][0], &rows[0][0] + 25, &a[0][0]);
+  const double* f3 = m.f3;  // xxx, xxy, xyy, yyy
+  const double* f4 = m.f4;  // xxxx, xxxy, xxyy, xyyy, yyyy
+  // Rows 4 and 5 over h^2: their columns 1, 2 over h, 3 to 5 as they are.
+  const double r = 1 / h, s4 = 0.25 * s2;
+  return {{{b.xx * s1, b.xy * s1, (f3[0] + f3[2]) * s4, (f3[0] - f3[2]) * s4, f3[1] * s2},
+           {b.xy * s1, b.yy * s1, (f3[1] + f3[3]) * s4, (f3[1] - f3[3]) * s4, f3[2] * s2},
+           {-k1[0] * s1, -k1[1] * s1, (k2[0] + k2[2]) * s4, (k2[0] - k2[2]) * s4, k2[1] * s2},
+           {-(f3[0] - f3[2]) * r, -(f3[1] - f3[3]) * r, 0.25 * (f4[0] - f4[4]),
+            0.25 * (f4[0] - 2 * f4[2] + f4[4]), f4[1] - f4[3]},
+           {-f3[1] * r, -f3[2] * r, 0.25 * (f4[1] + f4[3]), 0.25 * (f4[1] - f4[3]), f4[2]}}};
 }
 
 // c = M^-1 S of two fields (u's sums su, v's sv) for a particle of moments m and B, h the
@@ -139,13 +140,13 @@ static inline bool coefficients(const Moments& m, const RenormalisationMatrix& b
                                 const double* su, const double* sv, double* cu, double* cv) {
   // A = D_r M D_c: M c = S is A (D_c^-1 c) = D_r S.
   const double dr[5] = {1, 1, 1, 1 / (h * h), 1 / (h * h)}, dc[5] = {h, h, h * h, h * h, h * h};
-  double a[5][5], z[2][5];
+  double z[2][5];
   for (int k = 0; k < 5; ++k) {
     z[0][k] = dr[k] * su[k];
     z[1][k] = dr[k] * sv[k];
   }
-  scaledMatrix(m, b, h, a);
-  if (!solveBlocks(a, z) && !solvePivoted(a, z)) return false;
+  Matrix a = scaledMatrix(m, b, h);
+  if (!solveBlocks(a.a, z) && !solvePivoted(a.a, z)) return false;
   for (int k = 0; k < 5; ++k) {
     cu[k] = dc[k] * z[0][k];
     cv[k] = dc[k] * z[1][k];
